@@ -1,0 +1,181 @@
+// The tables msspc generates, one set per program: fields of the state, blocks, branch sites.
+// They are plain data with function pointers, so the runtime handles any state type.
+//
+//   static const mssp::Program program = {
+//       "heat",
+//       mssp::state_type<Heat>(),
+//       {mssp::field<&Heat::n>("n"), mssp::field<&Heat::cells>("cells"), ...},
+//       {{"relax", mssp::BlockKind::ParallelFor, 64,
+//         {{kCells, mssp::Mode::Read, mssp::Extent::Partitioned, -1, 1},
+//          {kNext, mssp::Mode::Write, mssp::Extent::Partitioned},
+//          {kTotal, mssp::Mode::Reduce}},
+//         {{kBias, mssp::Predictor::Stride}},
+//         "heat.cpp:31:5", &relax_slave}},
+//       {"heat.cpp:28:3 (while)"}};
+#pragma once
+
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "mssp/buffer.h"
+#include "mssp/codec.h"
+
+namespace mssp {
+
+// How a field is laid out: one value, or a std::vector whose elements (or rows, when the
+// elements are vectors themselves) can travel alone for partitioned accesses.
+enum class FieldShape : std::uint8_t { Whole, Elements, Rows };
+
+// What a speculate() input is, for the value predictors (only arithmetic scalars qualify).
+enum class ScalarKind : std::uint8_t { None, Signed, Unsigned, Floating };
+
+struct FieldInfo {
+  const char* name;
+  FieldShape shape;
+  ScalarKind scalar;
+  std::uint8_t scalar_bytes;  // sizeof the scalar, 0 when scalar == None
+  void (*save)(const void* state, Buffer&);
+  void (*load)(void* state, Buffer&);
+  // Elements or rows of a vector field (1 for a Whole field, whose single "element" is itself).
+  std::int64_t (*size)(const void* state);
+  void (*resize)(void* state, std::int64_t size);
+  void (*save_range)(const void* state, std::int64_t lo, std::int64_t hi, Buffer&);
+  void (*load_range)(void* state, std::int64_t lo, std::int64_t hi, Buffer&);
+  // reduce(+) support; nullptr when the field's type is not reducible.
+  void (*zero)(void* state);
+  void (*add)(void* state, Buffer& partial);
+};
+
+enum class Mode : std::uint8_t { Read, Write, Reduce };
+// Whole: the entire field. Partitioned (vector fields only): the instance with iteration range
+// [lo, hi) touches f[i + c] for first_offset <= c <= last_offset, i.e. the elements
+// [lo + first_offset, hi + last_offset), clamped to the vector's bounds.
+enum class Extent : std::uint8_t { Whole, Partitioned };
+
+// One inferred access; a read-modify-write of f[i] is two accesses (Read and Write).
+// A Reduce access is always whole: the slave runs the block on a zeroed copy of the field and
+// sends that partial sum back; the master adds partials in chunk order.
+struct Access {
+  int field;
+  Mode mode;
+  Extent extent = Extent::Whole;
+  std::int64_t first_offset = 0;
+  std::int64_t last_offset = 0;
+};
+
+enum class Predictor : std::uint8_t { Last, Stride, Fcm, Dfcm };
+
+struct Speculation {
+  int field;  // an arithmetic scalar field (ScalarKind != None)
+  Predictor predictor;
+};
+
+enum class BlockKind : std::uint8_t { Block, ParallelFor, SequentialFor };
+
+struct BlockInfo {
+  const char* name;
+  BlockKind kind;
+  std::int64_t chunk;  // iterations per instance for a parallel_for, else 1
+  std::vector<Access> accesses;
+  std::vector<Speculation> speculate;
+  const char* source_location;  // "file.cpp:line:col" of the pragma
+  // Slave side: run iterations [lo, hi) (a Block gets [0, 1), a sequential_for iteration
+  // [k, k + 1)) on the slave's copy of the state; locals as packed by the master.
+  void (*run)(void* state, Buffer& locals, std::int64_t lo, std::int64_t hi);
+};
+
+struct StateType {
+  void* (*create)();
+  void (*destroy)(void*);
+};
+
+struct Program {
+  const char* name;
+  StateType state;
+  std::vector<FieldInfo> fields;
+  std::vector<BlockInfo> blocks;
+  std::vector<const char*> branch_sites;  // "file.cpp:line:col" of each branch site id
+};
+
+// ---- helpers that build the tables from a pointer to member -------------------------------
+
+namespace detail {
+template <class M>
+struct MemberTraits;
+template <class S, class T>
+struct MemberTraits<T S::*> {
+  using State = S;
+  using Type = T;
+};
+template <class T>
+struct VectorTraits : std::false_type {};
+template <class U>
+struct VectorTraits<std::vector<U>> : std::true_type {
+  using Element = U;
+};
+}  // namespace detail
+
+template <class State>
+StateType state_type() {
+  return {[]() -> void* { return new State(); }, [](void* s) { delete static_cast<State*>(s); }};
+}
+
+// FieldInfo for `&State::member`, e.g. mssp::field<&Scene::patches>("patches").
+template <auto Member>
+FieldInfo field(const char* name) {
+  using State = typename detail::MemberTraits<decltype(Member)>::State;
+  using T = typename detail::MemberTraits<decltype(Member)>::Type;
+  constexpr bool is_vector = detail::VectorTraits<T>::value;
+  FieldInfo info{};
+  info.name = name;
+  info.save = [](const void* s, Buffer& b) { Codec<T>::save(b, static_cast<const State*>(s)->*Member); };
+  info.load = [](void* s, Buffer& b) { Codec<T>::load(b, static_cast<State*>(s)->*Member); };
+  if constexpr (std::is_arithmetic_v<T>) {
+    info.scalar = std::is_floating_point_v<T> ? ScalarKind::Floating
+                  : std::is_signed_v<T>        ? ScalarKind::Signed
+                                               : ScalarKind::Unsigned;
+    info.scalar_bytes = sizeof(T);
+  } else {
+    info.scalar = ScalarKind::None;
+    info.scalar_bytes = 0;
+  }
+  if constexpr (is_vector) {
+    using E = typename detail::VectorTraits<T>::Element;
+    info.shape = detail::VectorTraits<E>::value ? FieldShape::Rows : FieldShape::Elements;
+    info.size = [](const void* s) {
+      return static_cast<std::int64_t>((static_cast<const State*>(s)->*Member).size());
+    };
+    info.resize = [](void* s, std::int64_t n) { (static_cast<State*>(s)->*Member).resize(n); };
+    info.save_range = [](const void* s, std::int64_t lo, std::int64_t hi, Buffer& b) {
+      Codec<T>::save_elements(b, static_cast<const State*>(s)->*Member, lo, hi);
+    };
+    info.load_range = [](void* s, std::int64_t lo, std::int64_t hi, Buffer& b) {
+      Codec<T>::load_elements(b, static_cast<State*>(s)->*Member, lo, hi);
+    };
+  } else {
+    info.shape = FieldShape::Whole;
+    info.size = [](const void*) -> std::int64_t { return 1; };
+    info.resize = [](void*, std::int64_t) {};
+    info.save_range = [](const void* s, std::int64_t, std::int64_t, Buffer& b) {
+      Codec<T>::save(b, static_cast<const State*>(s)->*Member);
+    };
+    info.load_range = [](void* s, std::int64_t, std::int64_t, Buffer& b) {
+      Codec<T>::load(b, static_cast<State*>(s)->*Member);
+    };
+  }
+  if constexpr (is_reducible<T>::value) {
+    info.zero = [](void* s) { Reduce<T>::zero(static_cast<State*>(s)->*Member); };
+    info.add = [](void* s, Buffer& b) {
+      T partial;
+      Codec<T>::load(b, partial);
+      Reduce<T>::add(static_cast<State*>(s)->*Member, partial);
+    };
+  } else {
+    info.zero = nullptr;
+    info.add = nullptr;
+  }
+  return info;
+}
+
+}  // namespace mssp

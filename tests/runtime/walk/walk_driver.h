@@ -1,0 +1,75 @@
+// The master's main of the walk test program: the original main (set up, run, report) plus
+// checks against the sequential original, so a wrong runtime makes the run fail.
+//   walk_master [--limit N] [--cells N] [--expect-squashes] [--expect-branch-misses]
+#pragma once
+
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "walk_generated.h"
+
+namespace walk_generated {
+
+inline std::uint64_t digest(const Walk& s) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over every field's bytes
+  auto mix = [&h](const void* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<const unsigned char*>(p)[i]) * 1099511628211ull;
+  };
+  mix(&s.limit, sizeof s.limit);
+  mix(&s.counter, sizeof s.counter);
+  mix(&s.bias, sizeof s.bias);
+  mix(s.cells.data(), s.cells.size() * sizeof(double));
+  mix(&s.total, sizeof s.total);
+  return h;
+}
+
+inline int drive(int argc, char** argv) {
+  Walk s;
+  s.limit = 20;
+  std::int64_t cells = 40;
+  bool expect_squashes = false, expect_branch_misses = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--limit" && i + 1 < argc) {
+      s.limit = std::atoll(argv[++i]);
+    } else if (arg == "--cells" && i + 1 < argc) {
+      cells = std::atoll(argv[++i]);
+    } else if (arg == "--expect-squashes") {
+      expect_squashes = true;
+    } else if (arg == "--expect-branch-misses") {
+      expect_branch_misses = true;
+    } else {
+      std::fprintf(stderr, "walk: unknown argument '%s'\n", argv[i]);
+      return 2;
+    }
+  }
+  s.cells.assign(cells, 1.0);
+  Walk sequential = s;
+  ::walk(sequential);
+  const mssp::Stats stats = walk_generated::walk(s);
+
+  int failures = 0;
+  auto check = [&failures](bool ok, const char* what) {
+    if (!ok) {
+      std::fprintf(stderr, "walk: FAILED: %s\n", what);
+      ++failures;
+    }
+  };
+  check(s.counter == sequential.counter && s.bias == sequential.bias, "counter and bias match the sequential run");
+  check(s.cells == sequential.cells, "cells are bit-identical to the sequential run");
+  check(std::fabs(s.total - sequential.total) <= 1e-12 * std::fabs(sequential.total), "total within 1e-12");
+  check(stats.instances_committed > 0, "instances committed");
+  if (expect_squashes) check(stats.instances_squashed > 0, "squashes > 0");
+  if (expect_branch_misses) check(stats.branch_mispredictions > 0, "branch mispredictions > 0");
+  std::printf("digest %016" PRIx64 "\n", digest(s));
+  std::printf("committed %" PRId64 " squashed %" PRId64 " value_mispredictions %" PRId64
+              " branch_mispredictions %" PRId64 "\n",
+              stats.instances_committed, stats.instances_squashed, stats.value_mispredictions,
+              stats.branch_mispredictions);
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace walk_generated

@@ -1,0 +1,43 @@
+// The program a user writes, as the sequential original (g++ ignores the pragmas):
+// a walk whose bias is speculated and often wrong, a loop exit the master must predict, and a
+// parallel_for with a partitioned read-modify-write and a reduction.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#pragma mssp state
+struct Walk {
+  std::int64_t limit = 0;
+  std::int64_t counter = 0;
+  double bias = 0;
+  std::vector<double> cells;
+  double total = 0;
+};
+
+// The bias grows by an irregular step: a stride predictor is wrong about one time in three.
+inline void advance_bias(Walk& s) {
+  s.bias += (s.counter % 3 == 0) ? 1.5 : 0.25;
+  s.counter += 1;
+}
+
+inline double relaxed_cell(double cell, double bias, std::int64_t j, std::int64_t round) {
+  return 0.5 * cell + std::sin(bias + 0.01 * static_cast<double>(j) + static_cast<double>(round));
+}
+
+#pragma mssp program
+inline void walk(Walk& s) {
+  std::int64_t round = 0;
+  const std::int64_t n = static_cast<std::int64_t>(s.cells.size());
+  while (s.counter < s.limit) {
+#pragma mssp block advance speculate(bias: stride, counter: stride)
+    advance_bias(s);
+#pragma mssp parallel_for relax chunk(8) reduce(+: total) speculate(bias: stride)
+    for (std::int64_t j = 0; j < n; ++j) {
+      s.cells[j] = relaxed_cell(s.cells[j], s.bias, j, round);
+      s.total += s.cells[j];
+    }
+    ++round;
+  }
+}
