@@ -1,0 +1,32 @@
+# The annotated sequential radiosity solver: library `radiosity` (everything the blocks call,
+# compiled into master and slave alike once translated) and the `multipath` program.
+find_package(embree 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_library(radiosity STATIC
+  embree_scene.cpp
+  first_shot.cpp
+  global_lines.cpp
+  line_casting.cpp
+  mesh.cpp
+  output_files.cpp
+  polygon_geometry.cpp
+  power_exchange.cpp
+  progress.cpp
+  scene.cpp
+)
+target_include_directories(radiosity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(radiosity PRIVATE RADIOSITY_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_link_libraries(radiosity PUBLIC embree tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json PkgConfig::STB)
+
+# The annotated program: the state, the program function and its blocks.
+add_library(radiosity_program STATIC multipath_program.cpp)
+target_link_libraries(radiosity_program PUBLIC radiosity)
+# The pragmas are for msspc; g++ does not know them.
+target_compile_options(radiosity_program PRIVATE -Wno-unknown-pragmas)
+
+add_executable(multipath main.cpp)
+target_link_libraries(multipath PRIVATE radiosity_program)

@@ -1,0 +1,77 @@
+#include "line_casting.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace radiosity {
+namespace {
+
+struct Crossing {
+  double distance;
+  std::int32_t patch;
+  bool leavesFront;  // the patch's front faces along the line's direction
+};
+
+// Sorted crossings with coincident ones merged. Within a cluster of crossings closer than
+// `tolerance`, one of each facing survives, the arriving one first: a line through an edge of
+// one surface counts once, and two surfaces in contact (back to back) exchange nothing.
+void mergeCoincident(std::vector<Crossing>& crossings, double tolerance) {
+  std::sort(crossings.begin(), crossings.end(),
+            [](const Crossing& a, const Crossing& b) { return a.distance < b.distance; });
+  size_t out = 0;
+  for (size_t begin = 0; begin < crossings.size();) {
+    size_t end = begin + 1;
+    while (end < crossings.size() && crossings[end].distance - crossings[end - 1].distance <= tolerance) ++end;
+    const Crossing* arriving = nullptr;
+    const Crossing* leaving = nullptr;
+    for (size_t k = begin; k < end; ++k) {
+      const Crossing*& slot = crossings[k].leavesFront ? leaving : arriving;
+      if (!slot) slot = &crossings[k];
+    }
+    const Crossing keepArriving = arriving ? *arriving : Crossing{};
+    const Crossing keepLeaving = leaving ? *leaving : Crossing{};
+    if (arriving) crossings[out++] = keepArriving;
+    if (leaving) crossings[out++] = keepLeaving;
+    begin = end;
+  }
+  crossings.resize(out);
+}
+
+}  // namespace
+
+std::vector<Transfer> castLines(const EmbreeScene& bvh, const std::vector<Patch>& patches,
+                                const BoundingSphere& sphere, std::uint64_t seed,
+                                std::int64_t firstLine, std::int64_t count) {
+  std::vector<Transfer> transfers;
+  std::vector<RayHit> hits;
+  std::vector<Crossing> crossings;
+  const double tolerance = 1e-6 * sphere.radius;
+  for (std::int64_t k = firstLine; k < firstLine + count; ++k) {
+    const Line line = globalLine(sphere, seed, static_cast<std::uint64_t>(k));
+    hits.clear();
+    bvh.allHits(line.origin, line.direction, line.length, hits);
+    crossings.clear();
+    for (const auto& hit : hits) {
+      const double facing = dot(patches[hit.patch].normal, line.direction);
+      if (facing != 0) crossings.push_back({hit.distance, hit.patch, facing > 0});
+    }
+    mergeCoincident(crossings, tolerance);
+    for (size_t i = 0; i < crossings.size(); ++i) {
+      const Crossing& c = crossings[i];
+      std::int32_t to = kNowhere;
+      if (c.leavesFront) {
+        if (i + 1 < crossings.size() && !crossings[i + 1].leavesFront) to = crossings[i + 1].patch;
+      } else if (i > 0 && crossings[i - 1].leavesFront) {
+        to = crossings[i - 1].patch;
+      }
+      transfers.push_back({c.patch, to});
+    }
+  }
+  return transfers;
+}
+
+void countCrossings(const std::vector<Transfer>& transfers, std::vector<double>& crossings) {
+  for (const auto& t : transfers) crossings[t.from] += 1;
+}
+
+}  // namespace radiosity

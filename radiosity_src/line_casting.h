@@ -1,0 +1,30 @@
+// Lines to transfers: each crossing of a patch's front by a global line becomes one Transfer,
+// from that patch to the patch its front faces along the line (or to nothing).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "embree_scene.h"
+#include "global_lines.h"
+
+namespace radiosity {
+
+// Power leaving `from`'s front along a line lands on `to`'s front; to == kNowhere when it
+// escapes the scene or meets the back of a one-sided face (where it is absorbed).
+struct Transfer {
+  std::int32_t from;
+  std::int32_t to;
+};
+constexpr std::int32_t kNowhere = -1;
+
+// Transfers of the lines [firstLine, firstLine + count) in line order, crossings along each
+// line in order. Coincident crossings (a line through a shared edge or vertex) count once.
+std::vector<Transfer> castLines(const EmbreeScene& bvh, const std::vector<Patch>& patches,
+                                const BoundingSphere& sphere, std::uint64_t seed,
+                                std::int64_t firstLine, std::int64_t count);
+
+// Adds one per transfer to crossings[from] (the actual count of lines leaving each patch).
+void countCrossings(const std::vector<Transfer>& transfers, std::vector<double>& crossings);
+
+}  // namespace radiosity

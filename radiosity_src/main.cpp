@@ -1,0 +1,104 @@
+// multipath: the sequential multipath radiosity solver's command line.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "output_files.h"
+#include "scene.h"
+#include "solver.h"
+#include "stopwatch.h"
+
+using namespace radiosity;
+
+namespace {
+
+Camera parseCamera(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) v.push_back(std::stod(part));
+  if (v.size() != 7 || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+    throw InputError("--camera: expected EX,EY,EZ,TX,TY,TZ,FOV (seven numbers), got '" + text + "'");
+  Camera camera;
+  camera.eye = {v[0], v[1], v[2]};
+  camera.target = {v[3], v[4], v[5]};
+  camera.verticalFovDegrees = v[6];
+  return camera;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Stopwatch wall;
+  CLI::App app{"Sequential Monte Carlo multipath radiosity (global lines on Embree 3, one thread)."};
+  std::string sceneArg = "cornell_box", csvPath, pngPath, jsonPath, cameraArg, imageSize = "512x512";
+  SolverOptions options;
+  double lines = double(options.lines), firstShotLines = -1;
+  app.add_option("--scene", sceneArg, "OBJ file, or a built-in scene: cornell_box, office, cube")
+      ->capture_default_str();
+  app.add_option("--lines", lines, "global lines cast and stored for the multipath iterations")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--first-shot-lines", firstShotLines, "rays shot from the emitters for direct light (default: --lines)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed", options.seed, "seed of the counter-based random numbers")->capture_default_str();
+  app.add_option("--patch-area", options.patchArea, "largest patch area, in scene units squared")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--unshot", options.unshot, "immediate (the original algorithm) or deferred (parallel form)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, UnshotMode>{{"immediate", UnshotMode::Immediate},
+                                                                          {"deferred", UnshotMode::Deferred}}))
+      ->capture_default_str();
+  app.add_option("--share-by", options.shareBy,
+                 "split unshot power by the actual or the expected number of lines crossing a patch")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, ShareBy>{{"actual", ShareBy::ActualCrossings},
+                                                                       {"expected", ShareBy::ExpectedCrossings}}))
+      ->capture_default_str();
+  app.add_option("--tolerance", options.tolerance, "stop when the unshot power left is under this fraction of the emitted")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--iterations", options.maxIterations, "stop after this many iterations at the latest")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--out-csv", csvPath, "per-patch radiosity (CSV)");
+  app.add_option("--out-png", pngPath, "image of the solution from the scene's camera (PNG)");
+  app.add_option("--out-json", jsonPath, "run summary (JSON)");
+  app.add_option("--camera", cameraArg, "EX,EY,EZ,TX,TY,TZ,FOV: eye, target and vertical field of view in degrees");
+  app.add_option("--image-size", imageSize, "WIDTHxHEIGHT of the PNG")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    if (std::fmod(lines, 1) != 0 || (firstShotLines > 0 && std::fmod(firstShotLines, 1) != 0))
+      throw InputError("--lines and --first-shot-lines take whole numbers (1e6 is fine)");
+    options.lines = static_cast<std::int64_t>(lines);
+    options.firstShotLines = static_cast<std::int64_t>(firstShotLines);
+    int width = 0, height = 0;
+    char x = 0;
+    std::istringstream size(imageSize);
+    if (!(size >> width >> x >> height) || x != 'x' || width <= 0 || height <= 0)
+      throw InputError("--image-size: expected WIDTHxHEIGHT, got '" + imageSize + "'");
+    const std::optional<Camera> camera = cameraArg.empty() ? std::nullopt : std::optional(parseCamera(cameraArg));
+
+    const Scene scene = loadScene(resolveScenePath(sceneArg));
+    if (scene.droppedDegenerateFaces > 0)
+      std::fprintf(stderr, "multipath: warning: %s: %d zero-area faces dropped\n", scene.source.c_str(),
+                   scene.droppedDegenerateFaces);
+    const Solution solution = solve(scene, options);
+    const RunSummary& s = solution.summary;
+    std::fprintf(stderr, "multipath: %lld patches, %d channel(s), %lld lines, %lld iterations, unshot left %.3g of emitted\n",
+                 static_cast<long long>(s.patches), s.channels, static_cast<long long>(s.linesCast),
+                 static_cast<long long>(s.iterations), s.unshotPowerLeft / s.emittedPower);
+    if (!csvPath.empty()) writeCsv(csvPath, solution, scene);
+    if (!pngPath.empty()) writePng(pngPath, solution, camera ? *camera : defaultCamera(scene, solution), width, height);
+    if (!jsonPath.empty()) writeJsonSummary(jsonPath, solution, options, sceneArg, wall.seconds());
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "multipath: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "multipath: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

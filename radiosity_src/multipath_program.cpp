@@ -1,0 +1,247 @@
+// The multipath radiosity solver as an annotated program: one state struct, one program
+// function made of control flow and blocks (DESIGN.md section 3). g++ ignores the pragmas and
+// this is the sequential solver; msspc turns it into the cluster solver in generated/.
+#include <algorithm>
+#include <atomic>
+#include <memory>
+
+#include "embree_scene.h"
+#include "first_shot.h"
+#include "line_casting.h"
+#include "power_exchange.h"
+#include "progress.h"
+#include "solver.h"
+#include "stopwatch.h"
+
+namespace radiosity {
+
+// Scalars fixed before the program starts.
+struct SolverSettings {
+  std::int64_t lines = 0;              // global lines cast and stored
+  std::int64_t linesPerBundle = 0;
+  std::int64_t bundleCount = 0;
+  std::int64_t firstShotRays = 0;
+  std::int64_t firstShotBundleCount = 0;
+  std::int64_t maxIterations = 0;
+  std::uint64_t seed = 0;
+  std::int32_t channels = 3;
+  std::int32_t unshotMode = 0;  // UnshotMode
+  std::int32_t shareBy = 0;     // ShareBy
+  std::int32_t iterate = 1;     // some surface reflects: indirect light exists
+  double tolerance = 0;
+};
+
+#pragma mssp state
+struct MultipathState {
+  SolverSettings settings;
+  std::uint64_t geometryId = 0;  // identifies `patches`, so the scene BVH is built once per geometry
+  std::vector<Patch> patches;
+  BoundingSphere sphere;
+  std::vector<double> reflectance;  // per patch and channel
+  std::vector<double> emission;     // per patch and channel, W/m^2
+  EmitterTable emitters;
+
+  std::vector<std::vector<Transfer>> bundles;  // row b: the transfers of the lines of bundle b
+  std::vector<double> crossings;               // per patch: stored lines leaving its front
+  std::vector<double> shareDivisor;            // per patch
+
+  std::vector<double> power;             // reflected power per patch and channel (W)
+  std::vector<double> unshot;            // to be shot in the next iteration
+  std::vector<double> received;          // received in this iteration
+  std::vector<double> sharePerCrossing;  // deferred form: power per crossing, this iteration
+  double emittedPower = 0;
+  double unshotLeft = 0;
+  double strandedPower = 0;
+  std::int64_t iterations = 0;
+
+  double firstShotSeconds = 0, castSeconds = 0, iterationSeconds = 0;
+};
+
+#pragma mssp cached(patches, geometryId)
+const EmbreeScene& sceneBvh(const MultipathState& s);
+
+const EmbreeScene& sceneBvh(const MultipathState& s) {
+  static std::unique_ptr<EmbreeScene> bvh;
+  static std::uint64_t builtFor = 0;
+  if (!bvh || builtFor != s.geometryId) {
+    bvh = std::make_unique<EmbreeScene>(s.patches);
+    builtFor = s.geometryId;
+  }
+  return *bvh;
+}
+
+// The size of the last bundle of `total` items cut into bundles of `size`.
+std::int64_t bundleLength(std::int64_t total, std::int64_t size, std::int64_t bundle) {
+  return std::min(size, total - bundle * size);
+}
+
+#pragma mssp program
+void solveMultipath(MultipathState& s) {
+  // Direct light: rays from the emitters.
+#pragma mssp parallel_for first_shot chunk(1) reduce(+: received, firstShotSeconds)
+  for (std::int64_t b = 0; b < s.settings.firstShotBundleCount; ++b) {
+    const Stopwatch watch;
+    shootFromEmitters(sceneBvh(s), s.patches, s.emission, s.reflectance, s.settings.channels, s.emitters,
+                      s.sphere, s.settings.seed, s.settings.firstShotRays, b * s.settings.linesPerBundle,
+                      bundleLength(s.settings.firstShotRays, s.settings.linesPerBundle, b), s.received);
+    s.firstShotSeconds += watch.seconds();
+  }
+
+#pragma mssp block accept_first_shot
+  s.unshotLeft = absorbReceived(s.received, s.power, s.unshot);
+
+  if (s.settings.iterate) {
+    // Global lines, cast once; their transfers are reused by every iteration.
+#pragma mssp parallel_for cast_lines chunk(1) reduce(+: crossings, castSeconds)
+    for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
+      const Stopwatch watch;
+      s.bundles[b] = castLines(sceneBvh(s), s.patches, s.sphere, s.settings.seed, b * s.settings.linesPerBundle,
+                               bundleLength(s.settings.lines, s.settings.linesPerBundle, b));
+      countCrossings(s.bundles[b], s.crossings);
+      s.castSeconds += watch.seconds();
+      showProgress("casting lines", b + 1, s.settings.bundleCount);
+    }
+
+#pragma mssp block share_divisors
+    s.shareDivisor = shareDivisors(static_cast<ShareBy>(s.settings.shareBy), s.crossings, s.patches,
+                                   static_cast<double>(s.settings.lines), s.sphere);
+
+    // Indirect light: iterate until the unshot power left is small.
+    while (s.unshotLeft > s.settings.tolerance * s.emittedPower && s.iterations < s.settings.maxIterations) {
+      if (s.settings.unshotMode == static_cast<std::int32_t>(UnshotMode::Deferred)) {
+#pragma mssp block deferred_shares
+        s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
+
+#pragma mssp parallel_for deferred_exchange chunk(1) reduce(+: received, iterationSeconds)
+        for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
+          const Stopwatch watch;
+          shootDeferred(s.bundles[b], s.sharePerCrossing, s.reflectance, s.settings.channels, s.received);
+          s.iterationSeconds += watch.seconds();
+        }
+
+#pragma mssp block deferred_absorb
+        {
+          s.unshotLeft = absorbReceived(s.received, s.power, s.unshot);
+          s.iterations += 1;
+        }
+      } else {
+#pragma mssp block immediate_iteration
+        {
+          const Stopwatch watch;
+          s.unshotLeft = shootImmediate(s.bundles, s.shareDivisor, s.reflectance, s.settings.channels, s.unshot,
+                                        s.power, s.strandedPower);
+          s.iterations += 1;
+          s.iterationSeconds += watch.seconds();
+        }
+      }
+    }
+  }
+}
+
+namespace {
+
+bool allGrey(const Scene& scene) {
+  return std::all_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) { return m.isGrey(); });
+}
+
+std::uint64_t newGeometryId() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
+}
+
+MultipathState initialState(const Scene& scene, const SolverOptions& options) {
+  MultipathState s;
+  s.patches = meshScene(scene, options.patchArea);
+  s.geometryId = newGeometryId();
+  s.sphere = boundingSphere(s.patches);
+  const size_t patchCount = s.patches.size();
+
+  SolverSettings& settings = s.settings;
+  settings.channels = allGrey(scene) ? 1 : 3;
+  const int channels = settings.channels;
+  s.reflectance.resize(patchCount * channels);
+  s.emission.resize(patchCount * channels);
+  bool anyReflects = false;
+  for (size_t p = 0; p < patchCount; ++p) {
+    const Material& m = scene.materials[s.patches[p].material];
+    anyReflects = anyReflects || m.reflects();
+    for (int c = 0; c < channels; ++c) {
+      s.reflectance[p * channels + c] = m.reflectance[c];
+      s.emission[p * channels + c] = m.emission[c];
+      s.emittedPower += m.emission[c] * s.patches[p].area;
+    }
+  }
+  if (s.emittedPower <= 0)
+    throw InputError(scene.source + ": no face emits light (give some material a Ke > 0): nothing to solve");
+
+  settings.lines = options.lines;
+  settings.linesPerBundle = options.linesPerBundle;
+  settings.firstShotRays = options.firstShotLines >= 0 ? options.firstShotLines : options.lines;
+  settings.firstShotBundleCount = (settings.firstShotRays + settings.linesPerBundle - 1) / settings.linesPerBundle;
+  settings.iterate = anyReflects ? 1 : 0;
+  settings.bundleCount = settings.iterate ? (settings.lines + settings.linesPerBundle - 1) / settings.linesPerBundle : 0;
+  settings.maxIterations = options.maxIterations;
+  settings.seed = options.seed;
+  settings.unshotMode = static_cast<std::int32_t>(options.unshot);
+  settings.shareBy = static_cast<std::int32_t>(options.shareBy);
+  settings.tolerance = options.tolerance;
+
+  s.emitters = tabulateEmitters(s.patches, s.emission, channels, settings.firstShotRays);
+  s.bundles.resize(settings.bundleCount);
+  s.crossings.assign(patchCount, 0);
+  for (auto* field : {&s.power, &s.unshot, &s.received, &s.sharePerCrossing}) field->assign(patchCount * channels, 0);
+  return s;
+}
+
+RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOptions& options) {
+  RunSummary summary;
+  summary.patches = static_cast<std::int64_t>(s.patches.size());
+  summary.channels = s.settings.channels;
+  summary.firstShotRays = s.settings.firstShotRays;
+  summary.linesCast = s.settings.iterate ? s.settings.lines : 0;
+  for (const auto& row : s.bundles) summary.transfersStored += static_cast<std::int64_t>(row.size());
+  summary.iterations = s.iterations;
+  summary.emittedPower = s.emittedPower;
+  summary.unshotPowerLeft = s.unshotLeft;
+  summary.strandedPower = s.strandedPower;
+  summary.firstShotSeconds = s.firstShotSeconds;
+  summary.castSeconds = s.castSeconds;
+  summary.iterationSeconds = s.iterationSeconds;
+
+  auto& effects = summary.effects;
+  effects.push_back("first shot: " + std::to_string(s.settings.firstShotRays) + " rays from " +
+                    std::to_string(s.emitters.patch.size()) + " emitting patches (direct light)");
+  if (s.settings.iterate) {
+    effects.push_back(std::string("multipath: ") + std::to_string(s.iterations) + " iterations, " +
+                      (options.unshot == UnshotMode::Deferred ? "deferred" : "immediate") +
+                      " unshot power (indirect light)");
+  } else {
+    effects.push_back("multipath skipped: every reflectance is zero, so there is no indirect light");
+  }
+  effects.push_back(s.settings.channels == 1 ? "one channel: every material is grey"
+                                             : "three channels: some material is coloured");
+  if (scene.droppedDegenerateFaces > 0)
+    effects.push_back(std::to_string(scene.droppedDegenerateFaces) + " zero-area faces dropped");
+  return summary;
+}
+
+}  // namespace
+
+Solution solve(const Scene& scene, const SolverOptions& options) {
+  MultipathState s = initialState(scene, options);
+  solveMultipath(s);
+
+  Solution solution;
+  solution.summary = summarize(s, scene, options);
+  const int channels = s.settings.channels;
+  solution.radiosity.resize(s.patches.size());
+  for (size_t p = 0; p < s.patches.size(); ++p)
+    for (int c = 0; c < 3; ++c) {
+      const size_t at = p * channels + (channels == 1 ? 0 : c);
+      solution.radiosity[p][c] = s.emission[at] + s.power[at] / s.patches[p].area;
+    }
+  solution.patches = std::move(s.patches);
+  return solution;
+}
+
+}  // namespace radiosity

@@ -1,0 +1,56 @@
+// The solver's public face: options in, per-patch radiosity and a run summary out.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "patch.h"
+#include "power_exchange.h"
+#include "scene.h"
+
+namespace radiosity {
+
+enum class UnshotMode : int {
+  Immediate = 0,  // the original algorithm: power received on a line is shot by later lines
+  Deferred = 1,   // section III-B: received power waits for the next iteration (parallelizes)
+};
+
+struct SolverOptions {
+  std::int64_t lines = 1000000;
+  std::int64_t firstShotLines = -1;  // -1: as many as `lines`
+  std::uint64_t seed = 1;
+  double patchArea = 0.05;
+  UnshotMode unshot = UnshotMode::Immediate;
+  ShareBy shareBy = ShareBy::ActualCrossings;
+  double tolerance = 1e-3;      // of the emitted power
+  std::int64_t maxIterations = 100000;
+  std::int64_t linesPerBundle = 16384;  // the unit of work of casting and of each iteration
+};
+
+// Counters and times of a run; `effects` says what ran and why, for the JSON summary.
+struct RunSummary {
+  std::int64_t patches = 0;
+  int channels = 3;
+  std::int64_t firstShotRays = 0;
+  std::int64_t linesCast = 0;
+  std::int64_t transfersStored = 0;
+  std::int64_t iterations = 0;
+  double emittedPower = 0;
+  double unshotPowerLeft = 0;
+  double strandedPower = 0;  // unshot power on patches no line crossed (cannot be shot)
+  double firstShotSeconds = 0, castSeconds = 0, iterationSeconds = 0;
+  std::vector<std::string> effects;
+};
+
+struct Solution {
+  std::vector<Patch> patches;
+  std::vector<std::array<double, 3>> radiosity;  // B = E + reflected, W/m^2, per patch
+  RunSummary summary;
+};
+
+// Throws InputError when the scene calls for nothing that can be solved (no emitter).
+Solution solve(const Scene& scene, const SolverOptions& options);
+
+}  // namespace radiosity
