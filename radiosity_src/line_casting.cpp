@@ -39,34 +39,37 @@ void mergeCoincident(std::vector<Crossing>& crossings, double tolerance) {
 
 }  // namespace
 
+void appendTransfers(const EmbreeScene& bvh, const std::vector<Patch>& patches, const Line& line,
+                     double tolerance, std::vector<Transfer>& transfers) {
+  thread_local std::vector<RayHit> hits;
+  thread_local std::vector<Crossing> crossings;
+  hits.clear();
+  bvh.allHits(line.origin, line.direction, line.length, hits);
+  crossings.clear();
+  for (const auto& hit : hits) {
+    const double facing = dot(patches[hit.patch].normal, line.direction);
+    if (facing != 0) crossings.push_back({hit.distance, hit.patch, facing > 0});
+  }
+  mergeCoincident(crossings, tolerance);
+  for (size_t i = 0; i < crossings.size(); ++i) {
+    const Crossing& c = crossings[i];
+    std::int32_t to = kNowhere;
+    if (c.leavesFront) {
+      if (i + 1 < crossings.size() && !crossings[i + 1].leavesFront) to = crossings[i + 1].patch;
+    } else if (i > 0 && crossings[i - 1].leavesFront) {
+      to = crossings[i - 1].patch;
+    }
+    transfers.push_back({c.patch, to});
+  }
+}
+
 std::vector<Transfer> castLines(const EmbreeScene& bvh, const std::vector<Patch>& patches,
                                 const BoundingSphere& sphere, std::uint64_t seed,
                                 std::int64_t firstLine, std::int64_t count) {
   std::vector<Transfer> transfers;
-  std::vector<RayHit> hits;
-  std::vector<Crossing> crossings;
   const double tolerance = 1e-6 * sphere.radius;
-  for (std::int64_t k = firstLine; k < firstLine + count; ++k) {
-    const Line line = globalLine(sphere, seed, static_cast<std::uint64_t>(k));
-    hits.clear();
-    bvh.allHits(line.origin, line.direction, line.length, hits);
-    crossings.clear();
-    for (const auto& hit : hits) {
-      const double facing = dot(patches[hit.patch].normal, line.direction);
-      if (facing != 0) crossings.push_back({hit.distance, hit.patch, facing > 0});
-    }
-    mergeCoincident(crossings, tolerance);
-    for (size_t i = 0; i < crossings.size(); ++i) {
-      const Crossing& c = crossings[i];
-      std::int32_t to = kNowhere;
-      if (c.leavesFront) {
-        if (i + 1 < crossings.size() && !crossings[i + 1].leavesFront) to = crossings[i + 1].patch;
-      } else if (i > 0 && crossings[i - 1].leavesFront) {
-        to = crossings[i - 1].patch;
-      }
-      transfers.push_back({c.patch, to});
-    }
-  }
+  for (std::int64_t k = firstLine; k < firstLine + count; ++k)
+    appendTransfers(bvh, patches, globalLine(sphere, seed, static_cast<std::uint64_t>(k)), tolerance, transfers);
   return transfers;
 }
 

@@ -18,8 +18,13 @@ struct Transfer {
 };
 constexpr std::int32_t kNowhere = -1;
 
+// Appends the transfers of one line. Coincident crossings (closer than `tolerance` along the line:
+// a line through a shared edge or vertex) count once.
+void appendTransfers(const EmbreeScene& bvh, const std::vector<Patch>& patches, const Line& line,
+                     double tolerance, std::vector<Transfer>& transfers);
+
 // Transfers of the lines [firstLine, firstLine + count) in line order, crossings along each
-// line in order. Coincident crossings (a line through a shared edge or vertex) count once.
+// line in order.
 std::vector<Transfer> castLines(const EmbreeScene& bvh, const std::vector<Patch>& patches,
                                 const BoundingSphere& sphere, std::uint64_t seed,
                                 std::int64_t firstLine, std::int64_t count);

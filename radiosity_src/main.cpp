@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <sstream>
 
 #include "output_files.h"
@@ -45,15 +44,12 @@ int main(int argc, char** argv) {
   app.add_option("--seed", options.seed, "seed of the counter-based random numbers")->capture_default_str();
   app.add_option("--patch-area", options.patchArea, "largest patch area, in scene units squared")
       ->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--unshot", options.unshot, "immediate (the original algorithm) or deferred (parallel form)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, UnshotMode>{{"immediate", UnshotMode::Immediate},
-                                                                          {"deferred", UnshotMode::Deferred}}))
-      ->capture_default_str();
-  app.add_option("--share-by", options.shareBy,
-                 "split unshot power by the actual or the expected number of lines crossing a patch")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, ShareBy>{{"actual", ShareBy::ActualCrossings},
-                                                                       {"expected", ShareBy::ExpectedCrossings}}))
-      ->capture_default_str();
+  std::string unshotArg = "immediate", shareByArg = "actual";
+  app.add_option("--unshot", unshotArg, "immediate (the original algorithm) or deferred (the parallel form)")
+      ->check(CLI::IsMember({"immediate", "deferred"}))->capture_default_str();
+  app.add_option("--share-by", shareByArg,
+                 "split a patch's unshot power by the actual or the expected number of lines crossing it")
+      ->check(CLI::IsMember({"actual", "expected"}))->capture_default_str();
   app.add_option("--tolerance", options.tolerance, "stop when the unshot power left is under this fraction of the emitted")
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--iterations", options.maxIterations, "stop after this many iterations at the latest")
@@ -65,14 +61,19 @@ int main(int argc, char** argv) {
   app.add_option("--image-size", imageSize, "WIDTHxHEIGHT of the PNG")->capture_default_str();
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    std::fprintf(stderr, "multipath: error: %s (see --help)\n", e.what());
+    return 2;
   }
 
   try {
     if (std::fmod(lines, 1) != 0 || (firstShotLines > 0 && std::fmod(firstShotLines, 1) != 0))
       throw InputError("--lines and --first-shot-lines take whole numbers (1e6 is fine)");
     options.lines = static_cast<std::int64_t>(lines);
+    options.unshot = unshotArg == "deferred" ? UnshotMode::Deferred : UnshotMode::Immediate;
+    options.shareBy = shareByArg == "expected" ? ShareBy::ExpectedCrossings : ShareBy::ActualCrossings;
     options.firstShotLines = static_cast<std::int64_t>(firstShotLines);
     int width = 0, height = 0;
     char x = 0;

@@ -1,5 +1,6 @@
 #include "power_exchange.h"
 
+#include <algorithm>
 #include <numeric>
 
 namespace radiosity {
@@ -54,13 +55,9 @@ double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, const s
       stranded += unshot[i];
       unshot[i] = 0;
     }
-  std::vector<double> toCome = divisors;
   for (const auto& transfers : bundles)
     for (const Transfer& t : transfers) {
-      double& remaining = toCome[t.from];
-      if (remaining <= 0) continue;  // the expected count ran out: the rest waits for the next pass
-      const double fraction = remaining > 1 ? 1 / remaining : 1;
-      remaining -= 1;
+      const double fraction = std::min(1.0, 1 / divisors[t.from]);
       const size_t from = size_t(t.from) * channels, to = size_t(t.to) * channels;
       for (int c = 0; c < channels; ++c) {
         const double share = unshot[from + c] * fraction;

@@ -1,0 +1,12 @@
+add_executable(radiosity_tests
+  closed_scene_test.cpp
+  determinism_test.cpp
+  effects_test.cpp
+  form_factor_test.cpp
+  scene_loading_test.cpp
+  stability_test.cpp
+)
+target_link_libraries(radiosity_tests PRIVATE radiosity_program GTest::gtest_main)
+gtest_discover_tests(radiosity_tests TEST_PREFIX radiosity. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_test(NAME radiosity.bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.sh $<TARGET_FILE:multipath>)

@@ -1,0 +1,98 @@
+// Closed scenes with exact answers: the six-patch unit cube, the white world, energy balance.
+#include <gtest/gtest.h>
+
+#include "test_scenes.h"
+
+namespace radiosity::testing {
+namespace {
+
+struct CubeRow {
+  double rho, floor, ceiling, side;
+};
+
+// Patch order of unitCube(): floor, ceiling, then the four sides.
+void expectCube(const CubeRow& row, UnshotMode mode, std::int64_t lines) {
+  SolverOptions options;
+  options.lines = lines;
+  options.patchArea = 10;  // one patch per face
+  options.unshot = mode;
+  options.tolerance = 1e-6;
+  const Solution solution = solve(unitCube(row.rho), options);
+  ASSERT_EQ(solution.patches.size(), 6u);
+  // Each face is left by about N/(2 pi R^2) lines (R = 0.866); the answer's relative error is of
+  // the order of a form factor's, sqrt((1 - F) / (F n)), times the gain 1/(1 - rho) of the bounces.
+  const double crossings = double(lines) / (2 * M_PI * 0.75 * 1.001 * 1.001);
+  const double relative = 5 * std::sqrt((1 - 0.2) / (0.2 * crossings)) / (1 - row.rho);
+  EXPECT_NEAR(solution.radiosity[0][0], row.floor, relative * row.floor);
+  EXPECT_NEAR(solution.radiosity[1][0], row.ceiling, relative * row.ceiling);
+  for (int side = 2; side < 6; ++side) EXPECT_NEAR(solution.radiosity[side][0], row.side, relative * row.side);
+}
+
+TEST(UnitCube, HalfReflectanceImmediate) { expectCube({0.5, 1.090909, 0.181746, 0.181836}, UnshotMode::Immediate, 1000000); }
+TEST(UnitCube, HalfReflectanceDeferred) { expectCube({0.5, 1.090909, 0.181746, 0.181836}, UnshotMode::Deferred, 1000000); }
+TEST(UnitCube, EightTenthsImmediate) { expectCube({0.8, 1.551724, 0.689551, 0.689681}, UnshotMode::Immediate, 1000000); }
+TEST(UnitCube, EightTenthsDeferred) { expectCube({0.8, 1.551724, 0.689551, 0.689681}, UnshotMode::Deferred, 1000000); }
+
+// A room with a box standing in it, every reflectance different, E = 1 - rho: B = 1 exactly.
+Scene whiteWorld() {
+  Scene scene;
+  scene.source = "white world";
+  const double rhos[] = {0.3, 0.5, 0.7, 0.9};
+  int materials[4];
+  for (int i = 0; i < 4; ++i) materials[i] = addMaterial(scene, "m" + std::to_string(i), rhos[i], 1 - rhos[i]);
+  addRoom(scene, {0, 0, 0}, {2, 1.5, 1}, materials[0], materials[1]);
+  addSolidBox(scene, {0.6, 0.05, 0.3}, {1.2, 0.7, 0.6}, materials[2]);
+  addSolidBox(scene, {1.4, 0.9, 0.2}, {1.8, 1.2, 0.8}, materials[3]);  // floating occluder
+  return scene;
+}
+
+TEST(WhiteWorld, EveryPatchHasRadiosityOne) {
+  for (UnshotMode mode : {UnshotMode::Immediate, UnshotMode::Deferred}) {
+    SolverOptions options;
+    options.lines = 1000000;
+    options.patchArea = 0.25;
+    options.unshot = mode;
+    options.tolerance = 1e-5;
+    const Solution solution = solve(whiteWorld(), options);
+    const BoundingSphere sphere = boundingSphere(solution.patches);
+    double weighted = 0, area = 0;
+    for (size_t p = 0; p < solution.patches.size(); ++p) {
+      const double a = solution.patches[p].area;
+      // Lines crossing the patch set its noise; the iterations add a factor up to 1/(1 - rho).
+      const double n = expectedCrossings(double(options.lines), a, sphere);
+      EXPECT_NEAR(solution.radiosity[p][0], 1.0, 6 / std::sqrt(n) / (1 - 0.9)) << "patch " << p;
+      weighted += a * solution.radiosity[p][0];
+      area += a;
+    }
+    EXPECT_NEAR(weighted / area, 1.0, 2e-3) << (mode == UnshotMode::Deferred ? "deferred" : "immediate");
+  }
+}
+
+// Closed, uniform rho: sum A B = emitted / (1 - rho). With shares split by the actual crossings
+// and nothing escaping, every watt shot lands, so the identity holds to rounding once the power
+// still to be reflected (rho/(1 - rho) of the unshot and stranded power) is added back.
+TEST(EnergyBalance, ClosedSceneKeepsEveryWatt) {
+  Scene scene;
+  scene.source = "closed room";
+  const double rho = 0.6;
+  const int wall = addMaterial(scene, "wall", rho, 0);
+  const int floor = addMaterial(scene, "floor", rho, 2);
+  addRoom(scene, {0, 0, 0}, {3, 2, 2.5}, floor, wall);
+  addSolidBox(scene, {1, 0.3, 1}, {2, 0.8, 1.6}, wall);
+  for (UnshotMode mode : {UnshotMode::Immediate, UnshotMode::Deferred}) {
+    SolverOptions options;
+    options.lines = 300000;
+    options.patchArea = 0.1;
+    options.unshot = mode;
+    const Solution solution = solve(scene, options);
+    const RunSummary& s = solution.summary;
+    const double emitted = 2 * 3 * 2.5;
+    ASSERT_NEAR(s.emittedPower, emitted, 1e-12);
+    const double stillToCome = rho * (s.unshotPowerLeft + s.strandedPower) / (1 - rho);
+    EXPECT_NEAR(totalReflectedPlusEmitted(solution) + stillToCome, emitted / (1 - rho), 1e-9 * emitted);
+    EXPECT_LT(s.unshotPowerLeft, options.tolerance * emitted);
+  }
+}
+
+}  // namespace
+}  // namespace radiosity::testing
