@@ -26,8 +26,9 @@ class Buffer {
 
   void write(const void* data, std::size_t size) {
     if (size == 0) return;
-    const auto* first = static_cast<const std::uint8_t*>(data);
-    bytes_.insert(bytes_.end(), first, first + size);
+    const std::size_t end = bytes_.size();
+    bytes_.resize(end + size);
+    std::memcpy(bytes_.data() + end, data, size);
   }
   void read(void* data, std::size_t size) {
     if (size > remaining())

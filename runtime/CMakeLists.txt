@@ -1,0 +1,29 @@
+# libmssp: the MPI speculation runtime that msspc's generated programs link.
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(mssp
+  src/config.cpp
+  src/field_generation.cpp
+  src/field_versions.cpp
+  src/idle_waiter.cpp
+  src/launch.cpp
+  src/master_engine.cpp
+  src/master_session.cpp
+  src/mpi_channel.cpp
+  src/process_world.cpp
+  src/protocol.cpp
+  src/scalar_value.cpp
+  src/slave_loop.cpp
+  src/stats_file.cpp
+  src/trace_recorder.cpp
+  src/value_predictor.cpp)
+add_library(mssp::mssp ALIAS mssp)
+target_include_directories(mssp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(mssp PUBLIC MPI::MPI_CXX PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+find_package(Threads REQUIRED)
+set_target_properties(mssp PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Internals the unit tests reach (predictors, BTB, reorder buffer, version cache).
+set(MSSP_INTERNAL_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/src CACHE INTERNAL "libmssp private headers")

@@ -1,0 +1,61 @@
+#include "config.h"
+
+#include <cstdlib>
+#include <stdexcept>
+
+namespace mssp {
+namespace {
+
+const char* variable(const char* name) {
+  const char* value = std::getenv(name);
+  return value && *value ? value : nullptr;
+}
+
+[[noreturn]] void bad(const char* name, const char* value, const char* expected) {
+  throw std::runtime_error(std::string("mssp: ") + name + "='" + value + "': expected " + expected);
+}
+
+long integer(const char* name, long fallback, long min, long max) {
+  const char* value = variable(name);
+  if (!value) return fallback;
+  char* end = nullptr;
+  const long parsed = std::strtol(value, &end, 10);
+  if (*end != '\0' || parsed < min || parsed > max)
+    bad(name, value, ("an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]").c_str());
+  return parsed;
+}
+
+bool choice(const char* name, const char* yes, const char* no, bool fallback) {
+  const char* value = variable(name);
+  if (!value) return fallback;
+  if (std::string(value) == yes) return true;
+  if (std::string(value) == no) return false;
+  bad(name, value, (std::string(yes) + " or " + no).c_str());
+}
+
+}  // namespace
+
+Config Config::from_environment() {
+  Config c;
+  c.speculation = choice("MSSP_SPECULATION", "on", "off", true);
+  c.predict_always = choice("MSSP_PREDICT", "always", "confident", false);
+  c.rob_size = static_cast<std::size_t>(integer("MSSP_ROB", 64, 1, 1 << 20));
+  c.slave_queue = static_cast<int>(integer("MSSP_SLAVE_QUEUE", 2, 1, 1024));
+  c.context_order = static_cast<int>(integer("MSSP_FCM_ORDER", 2, 1, 16));
+  if (const char* wait = variable("MSSP_WAIT")) {
+    const std::string w = wait;
+    if (w == "spin") c.wait = WaitMode::Spin;
+    else if (w == "sleep") c.wait = WaitMode::Sleep;
+    else bad("MSSP_WAIT", wait, "spin or sleep");
+  }
+  if (const char* timeout = variable("MSSP_SLAVE_TIMEOUT")) {
+    char* end = nullptr;
+    c.slave_timeout = std::strtod(timeout, &end);
+    if (*end != '\0' || !(c.slave_timeout > 0)) bad("MSSP_SLAVE_TIMEOUT", timeout, "a positive number of seconds");
+  }
+  if (const char* path = variable("MSSP_STATS")) c.stats_path = path;
+  if (const char* path = variable("MSSP_TRACE")) c.trace_path = path;
+  return c;
+}
+
+}  // namespace mssp

@@ -1,0 +1,26 @@
+// The runtime's settings, read once from the environment (see runtime/README.md).
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace mssp {
+
+enum class WaitMode { Auto, Spin, Sleep };
+
+struct Config {
+  bool speculation = true;       // MSSP_SPECULATION=off: no value or branch prediction
+  bool predict_always = false;   // MSSP_PREDICT=always: predict whatever the confidence
+  std::size_t rob_size = 64;     // MSSP_ROB
+  int slave_queue = 2;           // MSSP_SLAVE_QUEUE: instances in flight per slave
+  int context_order = 2;         // MSSP_FCM_ORDER: history length of fcm and dfcm
+  WaitMode wait = WaitMode::Auto;  // MSSP_WAIT=spin|sleep
+  double slave_timeout = 5.0;    // MSSP_SLAVE_TIMEOUT: seconds of silence before a slave is dead
+  std::string stats_path;        // MSSP_STATS
+  std::string trace_path;        // MSSP_TRACE
+
+  // Throws std::runtime_error naming the variable and the value it cannot use.
+  static Config from_environment();
+};
+
+}  // namespace mssp

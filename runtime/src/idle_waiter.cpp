@@ -1,0 +1,26 @@
+#include "idle_waiter.h"
+
+#include <sys/prctl.h>
+#include <time.h>
+
+namespace mssp {
+namespace {
+constexpr auto kSpinBudget = std::chrono::microseconds(200);
+constexpr long kLongestSleepUs = 100;
+}  // namespace
+
+void IdleWaiter::tighten_timer_slack() { prctl(PR_SET_TIMERSLACK, 1UL, 0, 0, 0); }
+
+void IdleWaiter::pause() {
+  const auto now = std::chrono::steady_clock::now();
+  if (!idle_since_valid_) {
+    idle_since_ = now;
+    idle_since_valid_ = true;
+  }
+  if (may_spin_ && now - idle_since_ < kSpinBudget) return;
+  const timespec duration{0, sleep_us_ * 1000};
+  nanosleep(&duration, nullptr);
+  if (sleep_us_ < kLongestSleepUs) sleep_us_ *= 2;
+}
+
+}  // namespace mssp

@@ -1,0 +1,118 @@
+// One run of the program function on the master: a superscalar core whose instructions are
+// block instances and whose functional units are the slaves.
+//   issue:    the step function's events enter the reorder buffer in program order;
+//   dispatch: an instance goes to a slave when each input is committed, or produced by an
+//             older in-flight instance and predictable (speculate()); otherwise it waits in
+//             its slot while younger ready instances go (reservation-station style);
+//   complete: results come back in any order;
+//   commit:   in order at the head; consumed predictions are checked there. A wrong value
+//             squashes the instance and its dependents, which go again with real values; a
+//             wrong branch drops everything younger and restarts the step function from the
+//             frame saved at the branch.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "branch_target_buffer.h"
+#include "field_versions.h"
+#include "idle_waiter.h"
+#include "master_session.h"
+#include "mssp/master.h"
+#include "reorder_buffer.h"
+#include "value_predictor.h"
+
+namespace mssp {
+
+class MasterEngine {
+ public:
+  MasterEngine(MasterSession& session, void* state, const void* initial_frame, std::size_t frame_size,
+               const detail::StepFunction& step);
+  Stats run();
+
+  // The events of Master.
+  void issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals);
+  bool branch(int site, std::initializer_list<int> fields_read, Condition condition);
+  bool wait_for(std::initializer_list<int> fields);
+
+ private:
+  struct PendingIssue {
+    bool active = false;
+    int block = 0;
+    std::int64_t next = 0, hi = 0, chunk = 1, occurrence = 0;
+    Buffer locals;
+  };
+  struct OutstandingRun {
+    std::int64_t run;
+    int block;
+    std::int64_t lo, hi;
+  };
+  struct Readiness {
+    bool ready = true;
+    std::vector<ConsumedPrediction> predictions;
+  };
+
+  bool can_step() const;
+  void call_step();
+  void begin_event(bool enters_buffer);
+  bool fields_committed(std::initializer_list<int> fields) const;
+
+  bool receive_messages();
+  void handle_message(Message& message);
+  bool feed_pending();
+  bool dispatch();
+  Readiness readiness(const Entry& entry);
+  bool older_writer_overlaps(const Entry& entry, int field, ElementRange range) const;
+  int choose_slave(const Entry& entry, const Readiness& readiness);
+  void send_run(Entry& entry, int slave, Readiness readiness);
+
+  bool commit_head();
+  bool predictions_hold(const Entry& entry);
+  void train_predictors(const Entry& entry);
+  void apply_writes(Entry& entry, std::int64_t version);
+  void squash_with_dependents(Entry& entry);
+  void recover_from_branch(Entry& branch, bool outcome);
+  void abandon(Entry& entry);  // a run thrown away: trace and count it
+  void trace_run(const Entry& entry, const char* outcome, double end);
+
+  ValuePredictor& predictor(int block, const Speculation& speculation);
+  std::int64_t prediction_distance(const Entry& entry) const;
+  void check_slaves();
+  std::string describe_runs_of(int slave) const;
+  std::vector<std::uint8_t> field_bytes(int field) const;
+
+  MasterSession& session_;
+  const Program& program_;
+  const Config& config_;
+  void* state_;
+  std::vector<std::uint8_t> frame_;
+  std::vector<std::uint8_t> step_start_frame_;
+  const detail::StepFunction& step_;
+  Master master_;
+
+  ReorderBuffer rob_;
+  FieldVersions versions_;
+  BranchTargetBuffer btb_;
+  std::map<std::pair<int, int>, std::unique_ptr<ValuePredictor>> predictors_;  // (block, field)
+  std::map<int, std::int64_t> last_trained_occurrence_;                        // block -> occurrence
+  std::map<int, bool> forced_outcomes_;                                        // site -> outcome
+  std::vector<std::vector<OutstandingRun>> outstanding_;                       // per slave
+  IdleWaiter waiter_;
+  Stats stats_;
+
+  PendingIssue pending_;
+  std::int64_t next_occurrence_ = 1;
+  std::int64_t next_run_ = 1;
+  std::int64_t commit_version_ = 0;
+  std::size_t next_slave_ = 0;  // round-robin start among equal candidates
+  bool ended_ = false;
+  bool step_blocked_ = false;  // a wait_for or branch was not ready: step again after a commit
+  bool in_step_ = false;
+  bool step_not_ready_ = false;
+  bool step_entered_buffer_ = false;
+  double last_fault_check_ = 0;
+};
+
+}  // namespace mssp

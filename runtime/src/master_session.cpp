@@ -1,0 +1,101 @@
+#include "master_session.h"
+
+#include <mpi.h>
+#include <signal.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+
+#include "idle_waiter.h"
+
+namespace mssp {
+namespace {
+std::unique_ptr<MasterSession> session;
+constexpr double kHandshakeSeconds = 60;
+}  // namespace
+
+MasterSession::MasterSession(const Program& p, Config c, const ProcessWorld& w)
+    : program(p), config(std::move(c)), world(w), clock_origin_(MPI_Wtime()) {}
+
+MasterSession* MasterSession::current() { return session.get(); }
+
+void MasterSession::start(const Program& program, const ProcessWorld& world) {
+  session = std::make_unique<MasterSession>(program, Config::from_environment(), world);
+  session->handshake();
+  std::atexit([] {
+    if (session) session->shutdown();
+  });
+}
+
+double MasterSession::now() const { return MPI_Wtime() - clock_origin_; }
+
+void MasterSession::fail(const std::string& message) {
+  std::fprintf(stderr, "mssp: %s\n", message.c_str());
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 3);
+  std::_Exit(3);
+}
+
+int MasterSession::slave_index(int rank) const {
+  if (rank < 1 || rank > static_cast<int>(slaves.size()))
+    throw ProtocolError("message from rank " + std::to_string(rank) + ", which is not a slave");
+  return rank - 1;
+}
+
+bool MasterSession::slave_alive(const SlaveProcess& slave) const {
+  if (slave.host != world.host) return true;  // another node: only silence tells
+  return kill(slave.pid, 0) == 0 || errno != ESRCH;
+}
+
+void MasterSession::handshake() {
+  const int expected = world.size - 1;
+  slaves.resize(expected, SlaveProcess{0, 0, "", 0});
+  for (int i = 0; i < expected; ++i) slaves[i].rank = i + 1;
+  const std::uint64_t mine = fingerprint(program);
+  IdleWaiter waiter(false);
+  int greeted = 0;
+  while (greeted < expected) {
+    auto message = channel.try_receive();
+    if (!message) {
+      if (now() > kHandshakeSeconds)
+        fail("only " + std::to_string(greeted) + " of " + std::to_string(expected) +
+             " slaves said hello within " + std::to_string(int(kHandshakeSeconds)) + " s");
+      waiter.pause();
+      continue;
+    }
+    try {
+      if (message->tag != kHello)
+        throw ProtocolError("expected a hello, got message tag " + std::to_string(message->tag));
+      SlaveProcess& slave = slaves.at(slave_index(message->source));
+      slave.pid = message->body.get<std::int32_t>();
+      const auto theirs = message->body.get<std::uint64_t>();
+      slave.host = get_string(message->body);
+      slave.last_heard = now();
+      if (theirs != mine)
+        fail("slave rank " + std::to_string(slave.rank) + " runs other program tables than the master ('" +
+             program.name + "'): build master and slave from the same translation");
+      ++greeted;
+    } catch (const ProtocolError& e) {
+      fail("during the handshake, rank " + std::to_string(message->source) + ": " + e.what());
+    }
+  }
+  for (const SlaveProcess& s : slaves) trace.note_slave(s.rank);
+}
+
+void MasterSession::shutdown() {
+  if (shut_down_) return;
+  shut_down_ = true;
+  for (const SlaveProcess& s : slaves) channel.send(s.rank, kShutdown, Buffer());
+  channel.flush();
+  if (!config.trace_path.empty()) {
+    try {
+      trace.write(config.trace_path);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+    }
+  }
+  finalize_process_world();
+}
+
+}  // namespace mssp

@@ -1,0 +1,52 @@
+#include "mpi_channel.h"
+
+#include <climits>
+#include <thread>
+
+namespace mssp {
+
+std::mutex& MpiChannel::mpi_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+std::optional<Message> MpiChannel::try_receive(int source) {
+  std::lock_guard<std::mutex> lock(mpi_mutex());
+  int flag = 0;
+  MPI_Status status;
+  MPI_Iprobe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+  if (!flag) return std::nullopt;
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  std::vector<std::uint8_t> bytes(count);
+  MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return Message{status.MPI_SOURCE, status.MPI_TAG, Buffer(std::move(bytes))};
+}
+
+void MpiChannel::send(int destination, Tag tag, Buffer body) {
+  if (body.size() > static_cast<std::size_t>(INT_MAX))
+    throw ProtocolError("message of " + std::to_string(body.size()) + " bytes exceeds MPI's int count");
+  outbox_.push_back(Outgoing{MPI_REQUEST_NULL, std::move(body)});
+  Outgoing& out = outbox_.back();
+  std::lock_guard<std::mutex> lock(mpi_mutex());
+  MPI_Isend(out.body.data(), static_cast<int>(out.body.size()), MPI_BYTE, destination, tag, MPI_COMM_WORLD,
+            &out.request);
+}
+
+void MpiChannel::progress() {
+  std::lock_guard<std::mutex> lock(mpi_mutex());
+  for (auto it = outbox_.begin(); it != outbox_.end();) {
+    int done = 0;
+    MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+    it = done ? outbox_.erase(it) : std::next(it);
+  }
+}
+
+void MpiChannel::flush() {
+  while (!outbox_.empty()) {
+    progress();
+    if (!outbox_.empty()) std::this_thread::yield();
+  }
+}
+
+}  // namespace mssp

@@ -1,0 +1,44 @@
+// Sending and receiving Buffers over MPI_COMM_WORLD, never blocking in an MPI call.
+// One mutex guards every MPI call, so a slave's heartbeat thread can send while the main
+// thread runs a block (MPI_THREAD_SERIALIZED).
+#pragma once
+
+#include <mpi.h>
+
+#include <list>
+#include <mutex>
+#include <optional>
+
+#include "mssp/buffer.h"
+#include "protocol.h"
+
+namespace mssp {
+
+struct Message {
+  int source;
+  int tag;
+  Buffer body;
+};
+
+class MpiChannel {
+ public:
+  // The message waiting from `source` (MPI_ANY_SOURCE for any), if one is.
+  std::optional<Message> try_receive(int source = MPI_ANY_SOURCE);
+  // Starts the send and keeps the body until it completes: a large field for a busy slave
+  // must not stop the master.
+  void send(int destination, Tag tag, Buffer body);
+  // Completes what it can of the sends started; flush() waits for all of them.
+  void progress();
+  void flush();
+
+  static std::mutex& mpi_mutex();
+
+ private:
+  struct Outgoing {
+    MPI_Request request;
+    Buffer body;
+  };
+  std::list<Outgoing> outbox_;
+};
+
+}  // namespace mssp

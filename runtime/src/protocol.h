@@ -1,0 +1,49 @@
+// The messages between master and slaves. Every body is a Buffer; every read is checked.
+//
+//   Hello     slave -> master  int32 pid, uint64 program fingerprint, string host
+//   Run       master -> slave  int64 run, int32 block, int64 lo, int64 hi, bytes locals,
+//                              uint32 n, n x Update {int32 field, uint8 UpdateKind, int64 a, b, data}
+//   Result    slave -> master  int64 run, double seconds, uint32 n,
+//                              n x Write {int32 field, uint8 WriteKind, int64 lo, hi, bytes data}
+//   Failure   slave -> master  int64 run, string what (the block threw)
+//   Heartbeat slave -> master  (empty) while a long block runs
+//   Shutdown  master -> slave  (empty)
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+
+#include "mssp/buffer.h"
+#include "mssp/program.h"
+
+namespace mssp {
+
+enum Tag : int { kHello = 101, kRun, kResult, kFailure, kHeartbeat, kShutdown };
+
+// Resize: the vector gets a elements. Whole: data is the field. Range: data holds elements [a, b).
+enum class UpdateKind : std::uint8_t { Resize, Whole, Range };
+// Whole: the field as written. Range: elements [lo, hi). Partial: a reduce(+) partial sum.
+enum class WriteKind : std::uint8_t { Whole, Range, Partial };
+
+void put_bytes(Buffer& b, const Buffer& bytes);
+Buffer get_bytes(Buffer& b);
+void put_string(Buffer& b, const std::string& s);
+std::string get_string(Buffer& b);
+
+// Same tables on both sides: names, shapes and accesses hashed.
+std::uint64_t fingerprint(const Program& program);
+
+// Checked lookups: a bad id in a message is a ProtocolError naming it.
+const FieldInfo& field_at(const Program& program, std::int64_t id);
+const BlockInfo& block_at(const Program& program, std::int64_t id);
+
+// Elements [first, second) of a field (a Whole field is the single element [0, 1)).
+using ElementRange = std::pair<std::int64_t, std::int64_t>;
+
+// The elements a partitioned access touches for iterations [lo, hi), clamped to [0, size);
+// [0, size) for a whole access.
+ElementRange access_range(const Access& access, std::int64_t lo, std::int64_t hi,
+                                                   std::int64_t size);
+
+}  // namespace mssp

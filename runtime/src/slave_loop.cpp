@@ -1,0 +1,200 @@
+#include "slave_loop.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "config.h"
+#include "field_generation.h"
+#include "idle_waiter.h"
+#include "mpi_channel.h"
+#include "protocol.h"
+
+namespace mssp {
+namespace {
+
+constexpr int kMaster = 0;
+constexpr auto kHeartbeatPeriod = std::chrono::milliseconds(1000);
+
+// While a block runs, tells the master every second that this slave is alive.
+class Heartbeat {
+ public:
+  Heartbeat() : thread_([this] { beat(); }) {}
+  ~Heartbeat() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  void set_busy(bool busy) { busy_ = busy; }
+
+ private:
+  void beat() {
+    MpiChannel channel;
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!wake_.wait_for(lock, kHeartbeatPeriod, [this] { return stopping_; })) {
+      if (!busy_) continue;
+      channel.send(kMaster, kHeartbeat, Buffer());
+      channel.flush();
+    }
+  }
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  std::atomic<bool> busy_{false};
+  std::thread thread_;
+};
+
+class Slave {
+ public:
+  Slave(const Program& program, MpiChannel& channel)
+      : program_(program), channel_(channel), state_(program.state.create(), program.state.destroy) {}
+
+  Buffer run(Buffer& message, Heartbeat& heartbeat) {
+    run_ = message.get<std::int64_t>();
+    const auto block_id = message.get<std::int32_t>();
+    const BlockInfo& block = block_at(program_, block_id);
+    const auto lo = message.get<std::int64_t>();
+    const auto hi = message.get<std::int64_t>();
+    Buffer locals = get_bytes(message);
+    apply_updates(message);
+    if (message.remaining() != 0) throw ProtocolError("run message has trailing bytes");
+    for (const Access& a : block.accesses) {
+      if (a.mode != Mode::Reduce) continue;
+      const FieldInfo& f = field_at(program_, a.field);
+      if (!f.zero) throw ProtocolError(std::string("reduce on field '") + f.name + "', which is not reducible");
+      f.zero(state_.get());  // the block adds into zero: its partial sum
+    }
+    heartbeat.set_busy(true);
+    const auto started = std::chrono::steady_clock::now();
+    block.run(state_.get(), locals, lo, hi);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    heartbeat.set_busy(false);
+    return result(block, lo, hi, seconds);
+  }
+
+  std::int64_t current_run() const { return run_; }
+
+ private:
+  void apply_updates(Buffer& message) {
+    const auto count = message.get<std::uint32_t>();
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const auto id = message.get<std::int32_t>();
+      const FieldInfo& f = field_at(program_, id);
+      const auto kind = message.get<UpdateKind>();
+      const auto a = message.get<std::int64_t>();
+      const auto b = message.get<std::int64_t>();
+      if (kind == UpdateKind::Resize) {
+        if (a < 0) throw ProtocolError("negative length for field '" + std::string(f.name) + "'");
+        f.resize(state_.get(), a);
+        bump_field_generation(id);
+        continue;
+      }
+      Buffer data = get_bytes(message);
+      if (kind == UpdateKind::Whole) {
+        f.load(state_.get(), data);
+      } else if (kind == UpdateKind::Range) {
+        if (a < 0 || a > b || b > f.size(state_.get()))
+          throw ProtocolError("elements [" + std::to_string(a) + ", " + std::to_string(b) + ") of field '" + f.name +
+                              "', which has " + std::to_string(f.size(state_.get())));
+        f.load_range(state_.get(), a, b, data);
+      } else {
+        throw ProtocolError("unknown update kind " + std::to_string(static_cast<int>(kind)));
+      }
+      if (data.remaining() != 0) throw ProtocolError("update of field '" + std::string(f.name) + "' too long");
+      bump_field_generation(id);
+    }
+  }
+
+  Buffer result(const BlockInfo& block, std::int64_t lo, std::int64_t hi, double seconds) {
+    Buffer writes;
+    std::uint32_t count = 0;
+    for (const Access& a : block.accesses) {
+      if (a.mode == Mode::Read) continue;
+      const FieldInfo& f = field_at(program_, a.field);
+      const std::int64_t size = f.size(state_.get());
+      Buffer data;
+      WriteKind kind;
+      ElementRange range{0, size};
+      if (a.mode == Mode::Reduce) {
+        kind = WriteKind::Partial;
+        f.save(state_.get(), data);
+      } else if (a.extent == Extent::Whole || f.shape == FieldShape::Whole) {
+        kind = WriteKind::Whole;
+        f.save(state_.get(), data);
+      } else {
+        kind = WriteKind::Range;
+        range = access_range(a, lo, hi, size);
+        f.save_range(state_.get(), range.first, range.second, data);
+      }
+      writes.put<std::int32_t>(a.field);
+      writes.put(kind);
+      writes.put(range.first);
+      writes.put(range.second);
+      put_bytes(writes, data);
+      bump_field_generation(a.field);
+      ++count;
+    }
+    Buffer message;
+    message.put(run_);
+    message.put(seconds);
+    message.put(count);
+    message.write(writes.data(), writes.size());
+    return message;
+  }
+
+  const Program& program_;
+  MpiChannel& channel_;
+  std::unique_ptr<void, void (*)(void*)> state_;
+  std::int64_t run_ = 0;
+};
+
+}  // namespace
+
+int serve_as_slave(const Program& program, const ProcessWorld& world) {
+  MpiChannel channel;
+  Buffer hello;
+  hello.put<std::int32_t>(static_cast<std::int32_t>(getpid()));
+  hello.put(fingerprint(program));
+  put_string(hello, world.host);
+  channel.send(kMaster, kHello, std::move(hello));
+
+  Slave slave(program, channel);
+  Heartbeat heartbeat;
+  IdleWaiter waiter(world.may_spin);
+  int status = 0;
+  for (;;) {
+    auto message = channel.try_receive(kMaster);
+    if (!message) {
+      channel.progress();
+      waiter.pause();
+      continue;
+    }
+    waiter.progressed();
+    if (message->tag == kShutdown) break;
+    try {
+      if (message->tag != kRun) throw ProtocolError("unexpected message tag " + std::to_string(message->tag));
+      channel.send(kMaster, kResult, slave.run(message->body, heartbeat));
+    } catch (const std::exception& e) {
+      heartbeat.set_busy(false);
+      Buffer failure;
+      failure.put(slave.current_run());
+      put_string(failure, e.what());
+      channel.send(kMaster, kFailure, std::move(failure));
+      std::fprintf(stderr, "mssp: slave rank %d: %s\n", world.rank, e.what());
+      status = 1;
+      break;
+    }
+  }
+  channel.flush();
+  return status;
+}
+
+}  // namespace mssp

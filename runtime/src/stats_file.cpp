@@ -1,0 +1,28 @@
+#include "stats_file.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace mssp {
+
+void write_stats(const std::string& path, const Stats& s, int slaves, bool speculation) {
+  const nlohmann::json json = {{"instances_issued", s.instances_issued},
+                               {"instances_committed", s.instances_committed},
+                               {"instances_squashed", s.instances_squashed},
+                               {"value_predictions", s.value_predictions},
+                               {"value_mispredictions", s.value_mispredictions},
+                               {"branch_predictions", s.branch_predictions},
+                               {"branch_mispredictions", s.branch_mispredictions},
+                               {"bytes_sent", s.bytes_sent},
+                               {"bytes_received", s.bytes_received},
+                               {"master_idle_seconds", s.master_idle_seconds},
+                               {"wall_seconds", s.wall_seconds},
+                               {"slaves", slaves},
+                               {"speculation", speculation}};
+  std::ofstream out(path);
+  out << json.dump(2) << "\n";
+  if (!out) throw std::runtime_error("mssp: cannot write the statistics to '" + path + "'");
+}
+
+}  // namespace mssp

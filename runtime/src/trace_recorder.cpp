@@ -1,0 +1,40 @@
+#include "trace_recorder.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace mssp {
+
+void TraceRecorder::write(const std::string& path) const {
+  nlohmann::json events = nlohmann::json::array();
+  events.push_back({{"name", "process_name"}, {"ph", "M"}, {"pid", 0}, {"args", {{"name", "mssp slaves"}}}});
+  for (int rank : slave_ranks_)
+    events.push_back({{"name", "thread_name"},
+                      {"ph", "M"},
+                      {"pid", 0},
+                      {"tid", rank},
+                      {"args", {{"name", "slave rank " + std::to_string(rank)}}}});
+  for (const TraceSlice& s : slices_) {
+    events.push_back({{"name", s.name},
+                      {"cat", s.outcome},
+                      {"ph", "X"},
+                      {"pid", 0},
+                      {"tid", s.slave_rank},
+                      {"ts", s.start_seconds * 1e6},
+                      {"dur", (s.end_seconds - s.start_seconds) * 1e6},
+                      {"args",
+                       {{"outcome", s.outcome},
+                        {"predicted", s.predicted},
+                        {"sequence", s.sequence},
+                        {"issued_us", s.issued_seconds * 1e6},
+                        {"slave_run_us", s.slave_seconds * 1e6},
+                        {"bytes_sent", s.bytes_sent},
+                        {"bytes_received", s.bytes_received}}}});
+  }
+  std::ofstream out(path);
+  out << nlohmann::json{{"traceEvents", events}, {"displayTimeUnit", "ms"}}.dump(1) << "\n";
+  if (!out) throw std::runtime_error("mssp: cannot write the trace to '" + path + "'");
+}
+
+}  // namespace mssp
