@@ -128,8 +128,9 @@ void solveMultipath(MultipathState& s) {
 #pragma mssp block immediate_iteration
         {
           const Stopwatch watch;
-          s.unshotLeft = shootImmediate(s.bundles, s.shareDivisor, s.reflectance, s.settings.channels, s.unshot,
-                                        s.power, s.strandedPower);
+          s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
+          s.unshotLeft = shootImmediate(s.bundles, s.sharePerCrossing, s.shareDivisor, s.reflectance,
+                                        s.settings.channels, s.unshot, s.power);
           s.iterations += 1;
           s.iterationSeconds += watch.seconds();
         }

@@ -47,27 +47,24 @@ double absorbReceived(std::vector<double>& received, std::vector<double>& power,
   return left;
 }
 
-double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, const std::vector<double>& divisors,
-                      const std::vector<double>& reflectance, int channels, std::vector<double>& unshot,
-                      std::vector<double>& power, double& stranded) {
-  for (size_t i = 0; i < unshot.size(); ++i)
-    if (divisors[i / channels] == 0) {
-      stranded += unshot[i];
-      unshot[i] = 0;
-    }
+double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, const std::vector<double>& sharePerCrossing,
+                      const std::vector<double>& divisors, const std::vector<double>& reflectance, int channels,
+                      std::vector<double>& unshot, std::vector<double>& power) {
+  std::vector<double> fresh(unshot.size(), 0.0);
   for (const auto& transfers : bundles)
     for (const Transfer& t : transfers) {
-      const double fraction = std::min(1.0, 1 / divisors[t.from]);
+      const double freshFraction = std::min(1.0, 1 / divisors[t.from]);
       const size_t from = size_t(t.from) * channels, to = size_t(t.to) * channels;
       for (int c = 0; c < channels; ++c) {
-        const double share = unshot[from + c] * fraction;
-        unshot[from + c] -= share;
+        const double freshShare = fresh[from + c] * freshFraction;
+        fresh[from + c] -= freshShare;
         if (t.to == kNowhere) continue;
-        const double reflected = reflectance[to + c] * share;
-        unshot[to + c] += reflected;
+        const double reflected = reflectance[to + c] * (sharePerCrossing[from + c] + freshShare);
+        fresh[to + c] += reflected;
         power[to + c] += reflected;
       }
     }
+  unshot = std::move(fresh);
   return std::accumulate(unshot.begin(), unshot.end(), 0.0);
 }
 

@@ -33,13 +33,14 @@ void shootDeferred(const std::vector<Transfer>& transfers, const std::vector<dou
 // to the patches' reflected power. Returns the unshot power left (all channels).
 double absorbReceived(std::vector<double>& received, std::vector<double>& power, std::vector<double>& unshot);
 
-// Immediate form, one iteration over all bundles in line order: each crossing of a patch shoots
-// the fraction 1/divisor of the patch's current unshot power, and what a patch receives is shot
-// again by the lines that cross it later (a fixed fraction per crossing, so no single line ever
-// carries a patch's whole late arrivals). Unshot power on patches that cannot shoot is moved to
-// `stranded`. Returns the unshot power left.
-double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, const std::vector<double>& divisors,
-                      const std::vector<double>& reflectance, int channels, std::vector<double>& unshot,
-                      std::vector<double>& power, double& stranded);
+// Immediate form, one iteration over all bundles in line order. The unshot power at the start
+// of the iteration is shot as in the deferred form (sharePerCrossing); what a patch receives
+// during the iteration is shot again by the lines that cross it later, each crossing taking
+// the fraction 1/divisor of it, so late arrivals are spread over many lines rather than loaded
+// onto the last few. What is still fresh at the end becomes the next iteration's unshot power,
+// which is returned (all channels).
+double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, const std::vector<double>& sharePerCrossing,
+                      const std::vector<double>& divisors, const std::vector<double>& reflectance, int channels,
+                      std::vector<double>& unshot, std::vector<double>& power);
 
 }  // namespace radiosity
