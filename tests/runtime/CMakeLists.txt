@@ -7,3 +7,43 @@ foreach(part master slave combined)
   target_link_libraries(walk_${part} PRIVATE mssp::mssp)
   target_compile_options(walk_${part} PRIVATE -Wno-unknown-pragmas)
 endforeach()
+
+# Unit tests: predictors, BTB, reorder buffer, version cache, codecs. No MPI run needed.
+add_executable(runtime_unit_tests
+  unit/branch_target_buffer_test.cpp
+  unit/codec_test.cpp
+  unit/field_versions_test.cpp
+  unit/reorder_buffer_test.cpp
+  unit/value_predictor_test.cpp)
+target_include_directories(runtime_unit_tests PRIVATE ${MSSP_INTERNAL_INCLUDE})
+target_link_libraries(runtime_unit_tests PRIVATE mssp::mssp GTest::gtest_main)
+gtest_discover_tests(runtime_unit_tests TEST_PREFIX "runtime_unit.")
+
+# MPI integration tests: the walk program under mpirun (as root, more ranks than cores).
+find_package(MPI REQUIRED COMPONENTS CXX)
+set(MPIRUN "${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe")
+set(MPI_TEST_ENVIRONMENT OMPI_MCA_btl=self,vader,tcp OMPI_MCA_btl_vader_single_copy_mechanism=none)
+set(BIN $<TARGET_FILE_DIR:walk_master>)
+separate_arguments(MPIRUN_LIST UNIX_COMMAND "${MPIRUN}")
+
+function(add_mpi_test name timeout)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT "${MPI_TEST_ENVIRONMENT}")
+endfunction()
+
+# Forced mispredictions: still exactly the sequential result, with squashes.
+add_mpi_test(runtime_mpi_forced_mispredictions 60
+  ${MPIRUN_LIST} -x MSSP_PREDICT=always -np 1 ${BIN}/walk_master --expect-squashes : -np 3 ${BIN}/walk_slave)
+# The while loop's exit is predicted taken: the misprediction is recovered.
+add_mpi_test(runtime_mpi_loop_exit_recovered 60
+  ${MPIRUN_LIST} -np 1 ${BIN}/walk_master --limit 7 --expect-branch-misses : -np 2 ${BIN}/walk_slave)
+add_mpi_test(runtime_mpi_same_bits_any_slave_count 180
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_bits_for_any_slave_count.sh "${MPIRUN}" ${BIN})
+add_mpi_test(runtime_mpi_killed_slave 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/killed_slave.sh "${MPIRUN}" ${BIN})
+add_mpi_test(runtime_mpi_trace_and_stats 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/trace_and_stats.sh "${MPIRUN}" ${BIN})
+# Bad launches: one clear line, non-zero exit.
+add_mpi_test(runtime_mpi_no_slaves 30 ${MPIRUN_LIST} -np 1 ${BIN}/walk_master)
+set_tests_properties(runtime_mpi_no_slaves PROPERTIES PASS_REGULAR_EXPRESSION "mssp: .walk. has no slaves")
+add_mpi_test(runtime_mpi_bad_setting 30
+  ${MPIRUN_LIST} -x MSSP_ROB=zero -np 1 ${BIN}/walk_master : -np 1 ${BIN}/walk_slave)
+set_tests_properties(runtime_mpi_bad_setting PROPERTIES PASS_REGULAR_EXPRESSION "MSSP_ROB='zero': expected an integer")

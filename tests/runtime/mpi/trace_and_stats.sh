@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# MSSP_STATS and MSSP_TRACE write JSON with the promised keys; the trace has one complete
+# slice per committed instance. Usage: trace_and_stats.sh MPIRUN BIN_DIR
+set -euo pipefail
+mpirun=$1
+bin=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+MSSP_PREDICT=always MSSP_STATS="$work/stats.json" MSSP_TRACE="$work/trace.json" \
+  $mpirun -np 1 "$bin/walk_master" --limit 10 --cells 16 : -np 2 "$bin/walk_slave"
+python3 - "$work/stats.json" "$work/trace.json" <<'PY'
+import json, sys
+stats = json.load(open(sys.argv[1]))
+keys = ["instances_issued", "instances_committed", "instances_squashed", "value_predictions",
+        "value_mispredictions", "branch_predictions", "branch_mispredictions", "bytes_sent",
+        "bytes_received", "master_idle_seconds", "wall_seconds"]
+missing = [k for k in keys if k not in stats]
+assert not missing, f"stats lack {missing}"
+# 10 iterations x (advance + 2 relax chunks of 8 cells)
+assert stats["instances_committed"] == 30, stats
+assert stats["instances_issued"] == stats["instances_committed"] + stats["instances_squashed"], stats
+assert stats["bytes_sent"] > 0 and stats["bytes_received"] > 0, stats
+trace = json.load(open(sys.argv[2]))
+slices = [e for e in trace["traceEvents"] if e.get("ph") == "X"]
+committed = [s for s in slices if s["args"]["outcome"] == "committed"]
+squashed = [s for s in slices if s["args"]["outcome"] == "squashed"]
+assert len(committed) == 30, len(committed)
+assert len(squashed) == stats["instances_squashed"], (len(squashed), stats["instances_squashed"])
+assert all(s["dur"] >= 0 and s["tid"] in (1, 2) for s in slices)
+print("stats and trace ok:", {k: stats[k] for k in keys[:7]})
+PY

@@ -1,0 +1,115 @@
+// Buffers, codecs, reductions and the tables built by mssp::field<>.
+#include <gtest/gtest.h>
+
+#include "mssp/mssp.h"
+#include "protocol.h"
+#include "scalar_value.h"
+
+namespace mssp {
+namespace {
+
+struct Point {
+  double x, y;
+};
+struct Sample {
+  std::int32_t count = 0;
+  float weight = 0;
+  std::array<double, 3> power{};
+  std::vector<Point> points;
+  std::vector<std::vector<int>> rows;
+};
+
+TEST(Buffer, ReadingPastTheEndIsAProtocolError) {
+  Buffer b;
+  b.put<std::int32_t>(5);
+  EXPECT_EQ(b.get<std::int32_t>(), 5);
+  EXPECT_THROW(b.get<std::int32_t>(), ProtocolError);
+}
+
+TEST(Codec, VectorsOfRowsRoundTrip) {
+  const std::vector<std::vector<int>> rows = {{1, 2}, {}, {3}};
+  Buffer b;
+  Codec<std::vector<std::vector<int>>>::save(b, rows);
+  std::vector<std::vector<int>> back;
+  Codec<std::vector<std::vector<int>>>::load(b, back);
+  EXPECT_EQ(back, rows);
+  EXPECT_EQ(b.remaining(), 0u);
+}
+
+TEST(Codec, ACorruptLengthIsAnErrorNotAnAllocation) {
+  Buffer b;
+  b.put<std::uint64_t>(1ull << 40);
+  std::vector<double> v;
+  EXPECT_THROW(Codec<std::vector<double>>::load(b, v), ProtocolError);
+}
+
+TEST(Codec, ElementRangesTouchOnlyTheirElements) {
+  std::vector<int> from = {1, 2, 3, 4, 5}, into = {0, 0, 0, 0, 0};
+  Buffer b;
+  Codec<std::vector<int>>::save_elements(b, from, 1, 3);
+  Codec<std::vector<int>>::load_elements(b, into, 1, 3);
+  EXPECT_EQ(into, (std::vector<int>{0, 2, 3, 0, 0}));
+  Buffer again;
+  Codec<std::vector<int>>::save_elements(again, from, 3, 5);
+  std::vector<int> small(2);
+  EXPECT_THROW(Codec<std::vector<int>>::load_elements(again, small, 3, 5), ProtocolError);
+}
+
+TEST(Reduce, VectorsAddElementWiseAndMustAgreeInLength) {
+  std::vector<double> total = {1, 2}, partial = {0.5, 0.25};
+  Reduce<std::vector<double>>::add(total, partial);
+  EXPECT_EQ(total, (std::vector<double>{1.5, 2.25}));
+  std::vector<double> short_partial = {1};
+  EXPECT_THROW(Reduce<std::vector<double>>::add(total, short_partial), ProtocolError);
+  Reduce<std::vector<double>>::zero(total);
+  EXPECT_EQ(total, (std::vector<double>{0, 0}));
+}
+
+TEST(FieldTables, ShapesScalarsAndReducibilityAreDeduced) {
+  const FieldInfo count = field<&Sample::count>("count");
+  const FieldInfo points = field<&Sample::points>("points");
+  const FieldInfo rows = field<&Sample::rows>("rows");
+  const FieldInfo power = field<&Sample::power>("power");
+  EXPECT_EQ(count.shape, FieldShape::Whole);
+  EXPECT_EQ(count.scalar, ScalarKind::Signed);
+  EXPECT_EQ(points.shape, FieldShape::Elements);
+  EXPECT_EQ(points.scalar, ScalarKind::None);
+  EXPECT_EQ(rows.shape, FieldShape::Rows);
+  EXPECT_NE(power.add, nullptr);
+  EXPECT_EQ(points.add, nullptr);  // a struct without a Reduce specialisation
+
+  Sample a, b;
+  a.rows = {{1}, {2, 3}, {4}};
+  b.rows.resize(3);
+  Buffer row;
+  rows.save_range(&a, 1, 2, row);
+  rows.load_range(&b, 1, 2, row);
+  EXPECT_EQ(b.rows, (std::vector<std::vector<int>>{{}, {2, 3}, {}}));
+}
+
+TEST(ScalarValue, NarrowTypesRoundTripThroughSixtyFourBits) {
+  const FieldInfo count = field<&Sample::count>("count");
+  const FieldInfo weight = field<&Sample::weight>("weight");
+  Sample s;
+  s.count = -3;
+  s.weight = 0.75f;
+  Buffer c, w;
+  count.save(&s, c);
+  weight.save(&s, w);
+  const std::uint64_t cv = scalar_from_bytes(count, c.bytes());
+  EXPECT_EQ(static_cast<std::int64_t>(cv), -3);
+  EXPECT_EQ(scalar_to_bytes(count, cv), c.bytes());
+  EXPECT_EQ(scalar_to_bytes(weight, scalar_from_bytes(weight, w.bytes())), w.bytes());
+}
+
+TEST(Protocol, BadIdsAndRangesAreNamed) {
+  Program program{"p", state_type<Sample>(), {field<&Sample::points>("points")}, {}, {}};
+  EXPECT_THROW(field_at(program, 1), ProtocolError);
+  EXPECT_THROW(block_at(program, 0), ProtocolError);
+  const Access shifted{0, Mode::Read, Extent::Partitioned, -1, 1};
+  EXPECT_EQ(access_range(shifted, 0, 4, 10), (ElementRange{0, 5}));
+  EXPECT_EQ(access_range(shifted, 8, 10, 10), (ElementRange{7, 10}));
+}
+
+}  // namespace
+}  // namespace mssp
