@@ -1,0 +1,5 @@
+add_executable(line_casting_bench line_casting_bench.cpp)
+target_link_libraries(line_casting_bench PRIVATE radiosity benchmark::benchmark)
+
+add_executable(share_study share_study.cpp)
+target_link_libraries(share_study PRIVATE radiosity_program)
