@@ -15,6 +15,7 @@ struct Config {
   int slave_queue = 2;           // MSSP_SLAVE_QUEUE: instances in flight per slave
   int context_order = 2;         // MSSP_FCM_ORDER: history length of fcm and dfcm
   WaitMode wait = WaitMode::Auto;  // MSSP_WAIT=spin|sleep
+  bool version_cache = true;     // MSSP_CACHE=off: send every field an instance reads, every time
   double slave_timeout = 5.0;    // MSSP_SLAVE_TIMEOUT: seconds of silence before a slave is dead
   std::string stats_path;        // MSSP_STATS
   std::string trace_path;        // MSSP_TRACE

@@ -310,9 +310,16 @@ int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
   return best;
 }
 
+bool MasterEngine::slave_free() const {
+  return std::any_of(outstanding_.begin(), outstanding_.end(), [this](const std::vector<OutstandingRun>& runs) {
+    return runs.size() < static_cast<std::size_t>(config_.slave_queue);
+  });
+}
+
 bool MasterEngine::dispatch() {
   bool sent = false;
   for (Entry& entry : rob_) {
+    if (!slave_free()) break;
     if (entry.kind != EntryKind::Instance || entry.status != InstanceStatus::Waiting) continue;
     Readiness r = readiness(entry);
     if (!r.ready) continue;
@@ -356,7 +363,10 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
       continue;
     }
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
-    for (const ElementRange& stale : versions_.stale(slave, a.field, range)) {
+    const std::vector<ElementRange> to_send =
+        config_.version_cache ? versions_.stale(slave, a.field, range) : std::vector<ElementRange>{range};
+    for (const ElementRange& stale : to_send) {
+      if (stale.first >= stale.second) continue;
       Buffer data;
       if (f.shape == FieldShape::Whole) {
         add_update(a.field, UpdateKind::Whole, 0, 1);

@@ -63,6 +63,7 @@ class MasterEngine {
   void handle_message(Message& message);
   bool feed_pending();
   bool dispatch();
+  bool slave_free() const;
   Readiness readiness(const Entry& entry);
   bool older_writer_overlaps(const Entry& entry, int field, ElementRange range) const;
   int choose_slave(const Entry& entry, const Readiness& readiness);

@@ -11,6 +11,7 @@ endforeach()
 # Unit tests: predictors, BTB, reorder buffer, version cache, codecs. No MPI run needed.
 add_executable(runtime_unit_tests
   unit/branch_target_buffer_test.cpp
+  unit/cached_test.cpp
   unit/codec_test.cpp
   unit/field_versions_test.cpp
   unit/reorder_buffer_test.cpp
@@ -39,6 +40,10 @@ add_mpi_test(runtime_mpi_loop_exit_recovered 60
   ${MPIRUN_LIST} -np 1 ${BIN}/walk_master --limit 7 --expect-branch-misses : -np 2 ${BIN}/walk_slave)
 add_mpi_test(runtime_mpi_same_bits_any_slave_count 180
   ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_bits_for_any_slave_count.sh "${MPIRUN}" ${BIN})
+# The master resets the counter between two runs of the program function: the slaves' copies
+# of fields the master changed itself must not be trusted.
+add_mpi_test(runtime_mpi_two_runs 60
+  ${MPIRUN_LIST} -np 1 ${BIN}/walk_master --runs 2 --limit 9 : -np 2 ${BIN}/walk_slave)
 add_mpi_test(runtime_mpi_killed_slave 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/killed_slave.sh "${MPIRUN}" ${BIN})
 add_mpi_test(runtime_mpi_trace_and_stats 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/trace_and_stats.sh "${MPIRUN}" ${BIN})
 # Bad launches: one clear line, non-zero exit.

@@ -16,15 +16,15 @@ keys = ["instances_issued", "instances_committed", "instances_squashed", "value_
         "bytes_received", "master_idle_seconds", "wall_seconds"]
 missing = [k for k in keys if k not in stats]
 assert not missing, f"stats lack {missing}"
-# 10 iterations x (advance + 2 relax chunks of 8 cells)
-assert stats["instances_committed"] == 30, stats
+# 10 iterations x (advance + 2 relax chunks of 8 cells) + 4 settle iterations
+assert stats["instances_committed"] == 34, stats
 assert stats["instances_issued"] == stats["instances_committed"] + stats["instances_squashed"], stats
 assert stats["bytes_sent"] > 0 and stats["bytes_received"] > 0, stats
 trace = json.load(open(sys.argv[2]))
 slices = [e for e in trace["traceEvents"] if e.get("ph") == "X"]
 committed = [s for s in slices if s["args"]["outcome"] == "committed"]
 squashed = [s for s in slices if s["args"]["outcome"] == "squashed"]
-assert len(committed) == 30, len(committed)
+assert len(committed) == 34, len(committed)
 assert len(squashed) == stats["instances_squashed"], (len(squashed), stats["instances_squashed"])
 assert all(s["dur"] >= 0 and s["tid"] in (1, 2) for s in slices)
 print("stats and trace ok:", {k: stats[k] for k in keys[:7]})

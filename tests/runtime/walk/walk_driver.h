@@ -1,6 +1,8 @@
 // The master's main of the walk test program: the original main (set up, run, report) plus
 // checks against the sequential original, so a wrong runtime makes the run fail.
-//   walk_master [--limit N] [--cells N] [--expect-squashes] [--expect-branch-misses]
+//   walk_master [--limit N] [--cells N] [--runs R] [--expect-squashes] [--expect-branch-misses]
+// --runs R calls the program function R times, the master resetting the counter in between
+// (state the runtime did not write, which the slaves' caches must not keep).
 #pragma once
 
 #include <cinttypes>
@@ -30,6 +32,7 @@ inline int drive(int argc, char** argv) {
   Walk s;
   s.limit = 20;
   std::int64_t cells = 40;
+  int runs = 1;
   bool expect_squashes = false, expect_branch_misses = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -37,6 +40,8 @@ inline int drive(int argc, char** argv) {
       s.limit = std::atoll(argv[++i]);
     } else if (arg == "--cells" && i + 1 < argc) {
       cells = std::atoll(argv[++i]);
+    } else if (arg == "--runs" && i + 1 < argc) {
+      runs = std::atoi(argv[++i]);
     } else if (arg == "--expect-squashes") {
       expect_squashes = true;
     } else if (arg == "--expect-branch-misses") {
@@ -48,8 +53,16 @@ inline int drive(int argc, char** argv) {
   }
   s.cells.assign(cells, 1.0);
   Walk sequential = s;
-  ::walk(sequential);
-  const mssp::Stats stats = walk_generated::walk(s);
+  mssp::Stats stats;
+  for (int run = 0; run < runs; ++run) {
+    sequential.counter = s.counter = 0;
+    ::walk(sequential);
+    const mssp::Stats this_run = walk_generated::walk(s);
+    stats.instances_committed += this_run.instances_committed;
+    stats.instances_squashed += this_run.instances_squashed;
+    stats.value_mispredictions += this_run.value_mispredictions;
+    stats.branch_mispredictions += this_run.branch_mispredictions;
+  }
 
   int failures = 0;
   auto check = [&failures](bool ok, const char* what) {

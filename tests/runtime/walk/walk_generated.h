@@ -15,7 +15,7 @@
 namespace walk_generated {
 
 enum FieldId : int { kLimit, kCounter, kBias, kCells, kTotal };
-enum BlockId : int { kAdvance, kRelax };
+enum BlockId : int { kAdvance, kRelax, kSettle };
 
 // Test hooks (not generated): a slow block so a slave can be killed while it runs.
 inline void test_hooks() {
@@ -44,6 +44,10 @@ inline void relax_slave(void* state, mssp::Buffer& locals, std::int64_t lo, std:
   }
 }
 
+inline void settle_slave(void* state, mssp::Buffer&, std::int64_t lo, std::int64_t hi) {
+  for (std::int64_t k = lo; k < hi; ++k) settle_total(*static_cast<Walk*>(state), k);
+}
+
 inline const mssp::Program& program() {
   static const mssp::Program tables = {
       "walk",
@@ -57,7 +61,7 @@ inline const mssp::Program& program() {
         {{kBias, mssp::Mode::Read}, {kCounter, mssp::Mode::Read}, {kBias, mssp::Mode::Write},
          {kCounter, mssp::Mode::Write}},
         {{kBias, mssp::Predictor::Stride}, {kCounter, mssp::Predictor::Stride}},
-        "walk_sequential.h:38:1",
+        "walk_sequential.h:37:1",
         &advance_slave},
        {"relax",
         mssp::BlockKind::ParallelFor,
@@ -67,9 +71,18 @@ inline const mssp::Program& program() {
          {kCells, mssp::Mode::Write, mssp::Extent::Partitioned},
          {kTotal, mssp::Mode::Reduce}},
         {{kBias, mssp::Predictor::Stride}},
-        "walk_sequential.h:40:1",
-        &relax_slave}},
-      {"walk_sequential.h:37:3 (while)"}};
+        "walk_sequential.h:39:1",
+        &relax_slave},
+       {"settle",
+        mssp::BlockKind::SequentialFor,
+        1,
+        {{kTotal, mssp::Mode::Read},
+         {kCells, mssp::Mode::Read, mssp::Extent::Partitioned},
+         {kTotal, mssp::Mode::Write}},
+        {},
+        "walk_sequential.h:46:1",
+        &settle_slave}},
+      {"walk_sequential.h:36:3 (while)", "walk_sequential.h:47:3 (for)"}};
   return tables;
 }
 
@@ -78,11 +91,17 @@ struct Frame {
   int pc;
   std::int64_t round;
   std::int64_t n;
+  std::int64_t k;
 };
 
 inline bool loop_condition(const void* state, const void*) {
   const auto& s = *static_cast<const Walk*>(state);
   return s.counter < s.limit;
+}
+
+inline bool settle_continues(const void*, const void* frame) {
+  const auto& f = *static_cast<const Frame*>(frame);
+  return f.k < 4 && f.k < f.n;
 }
 
 inline bool step(mssp::Master& m, Walk& s, Frame& f) {
@@ -104,6 +123,18 @@ inline bool step(mssp::Master& m, Walk& s, Frame& f) {
       m.issue(kRelax, 0, f.n, mssp::pack(f.round));
       ++f.round;
       f.pc = 1;
+      return true;
+    case 4:
+      f.k = 0;
+      f.pc = 5;
+      return true;
+    case 5:
+      f.pc = m.branch(1, {}, &settle_continues) ? 6 : 7;
+      return true;
+    case 6:
+      m.issue(kSettle, f.k, f.k + 1, mssp::pack());
+      ++f.k;
+      f.pc = 5;
       return true;
     default:
       return false;

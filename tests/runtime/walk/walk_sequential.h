@@ -26,6 +26,9 @@ inline double relaxed_cell(double cell, double bias, std::int64_t j, std::int64_
   return 0.5 * cell + std::sin(bias + 0.01 * static_cast<double>(j) + static_cast<double>(round));
 }
 
+// Each iteration reads what the previous one wrote: no speculation can help.
+inline void settle_total(Walk& s, std::int64_t k) { s.total = 0.5 * s.total + s.cells[k]; }
+
 #pragma mssp program
 inline void walk(Walk& s) {
   std::int64_t round = 0;
@@ -40,4 +43,6 @@ inline void walk(Walk& s) {
     }
     ++round;
   }
+#pragma mssp sequential_for settle
+  for (std::int64_t k = 0; k < 4 && k < n; ++k) settle_total(s, k);
 }
