@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# kill -9 of a slave in the middle of a block: the master must exit non-zero within 10 s
-# with a message naming the slave and the block. Usage: killed_slave.sh MPIRUN BIN_DIR
+# A slave killed (KILL) or frozen (STOP) in the middle of a block: the master must exit
+# non-zero within 10 s with a message naming the slave and the block.
+# Usage: lost_slave.sh MPIRUN BIN_DIR KILL|STOP
 set -uo pipefail
 mpirun=$1
 bin=$2
+signal=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -17,7 +19,7 @@ done
 [ -s "$work/slave.pid" ] || { echo "FAIL: no slave ever ran a block"; kill "$job"; exit 1; }
 victim=$(cat "$work/slave.pid")
 killed_at=$(date +%s.%N)
-kill -9 "$victim"
+kill -"$signal" "$victim"
 wait "$job"
 status=$?
 elapsed=$(echo "$(date +%s.%N) - $killed_at" | bc)
@@ -25,6 +27,6 @@ cat "$work/out"
 echo "exit status $status after $elapsed s"
 [ "$status" -ne 0 ] || { echo "FAIL: the run exited 0"; exit 1; }
 (( $(echo "$elapsed < 10" | bc) )) || { echo "FAIL: took $elapsed s"; exit 1; }
-grep -Eq "mssp: slave rank [0-9]+ \(pid $victim .*(died|stopped answering) while running block '(advance|relax)'" "$work/out" \
+grep -Eq "mssp: slave rank [0-9]+ \(pid $victim .*(died|stopped answering for [0-9.]+ s) while running block '(advance|relax)'" "$work/out" \
   || { echo "FAIL: no message naming the slave and the block"; exit 1; }
 echo "ok"
