@@ -62,18 +62,25 @@ Stats MasterEngine::run() {
   }
   versions_.reset(sizes, ++commit_version_);
 
+  bool changed = true;  // dispatch decisions change only with messages, commits and issues
   for (;;) {
-    bool progressed = receive_messages();
-    progressed |= commit_head();
-    progressed |= feed_pending();
-    progressed |= dispatch();
+    changed |= receive_messages();
+    changed |= commit_head();
+    changed |= feed_pending();
+    if (changed) dispatch();
     if (can_step()) {
-      call_step();
+      try {
+        call_step();
+      } catch (const std::exception& e) {
+        session_.fail(std::string("the program's step function failed: ") + e.what());
+      }
+      changed = true;
       continue;
     }
     if (ended_ && !pending_.active && rob_.empty()) break;
-    if (progressed) {
+    if (changed) {
       waiter_.progressed();
+      changed = false;
       continue;
     }
     session_.channel.progress();
@@ -257,26 +264,31 @@ ValuePredictor& MasterEngine::predictor(int block, const Speculation& speculatio
 }
 
 MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
-  Readiness r;
   const BlockInfo& block = program_.blocks[entry.block];
   if (block.kind == BlockKind::SequentialFor) {
     for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it)
       if (it->kind == EntryKind::Instance && it->block == entry.block) return {false, {}};
   }
+  // First every input produced in flight must be predictable; only then are guesses made.
+  std::vector<const Speculation*> to_predict;
   for (const Access& a : block.accesses) {
     if (a.mode != Mode::Read) continue;
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
     if (!older_writer_overlaps(entry, a.field, range)) continue;
     const auto speculation = std::find_if(block.speculate.begin(), block.speculate.end(),
                                           [&a](const Speculation& s) { return s.field == a.field; });
-    const FieldInfo& field = program_.fields[a.field];
-    if (!config_.speculation || speculation == block.speculate.end() || field.scalar == ScalarKind::None)
+    if (!config_.speculation || speculation == block.speculate.end() ||
+        program_.fields[a.field].scalar == ScalarKind::None)
       return {false, {}};
-    ValuePredictor& p = predictor(entry.block, *speculation);
-    if (!config_.predict_always && !p.confident()) return {false, {}};
-    const auto guess = p.predict_ahead(prediction_distance(entry));
+    if (!config_.predict_always && !predictor(entry.block, *speculation).confident()) return {false, {}};
+    to_predict.push_back(&*speculation);
+  }
+  Readiness r;
+  const std::int64_t distance = to_predict.empty() ? 0 : prediction_distance(entry);
+  for (const Speculation* speculation : to_predict) {
+    const auto guess = predictor(entry.block, *speculation).predict_ahead(distance);
     if (!guess) return {false, {}};
-    r.predictions.push_back({a.field, scalar_to_bytes(field, *guess)});
+    r.predictions.push_back({speculation->field, scalar_to_bytes(program_.fields[speculation->field], *guess)});
   }
   return r;
 }
