@@ -1,0 +1,27 @@
+# msspc: the library that does the work (msspc_lib) and the thin command-line tool.
+find_package(Clang REQUIRED CONFIG HINTS /usr/lib/llvm-14/lib/cmake/clang)
+
+set(MSSPC_CLANG_RESOURCE_DIR "${LLVM_LIBRARY_DIR}/clang/${LLVM_PACKAGE_VERSION}")
+
+add_library(msspc_lib STATIC
+  lib/PragmaHandler.cpp
+  lib/Attachment.cpp
+  lib/ProgramContext.cpp
+  lib/StateAnalysis.cpp
+  lib/BlockAccess.cpp
+  lib/ProgramLowering.cpp
+  lib/SourceEdits.cpp
+  lib/TranslateAction.cpp
+  lib/Emitter.cpp
+  lib/BlockDump.cpp)
+target_include_directories(msspc_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(msspc_lib SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
+target_compile_definitions(msspc_lib PRIVATE MSSPC_CLANG_RESOURCE_DIR="${MSSPC_CLANG_RESOURCE_DIR}")
+# Debian builds LLVM without exceptions but with RTTI; match it in the Clang-facing code.
+target_compile_options(msspc_lib PRIVATE -fno-exceptions)
+target_link_libraries(msspc_lib PUBLIC clang-cpp LLVM)
+
+add_executable(msspc tool/msspc.cpp)
+target_link_libraries(msspc PRIVATE msspc_lib)
+
+install(TARGETS msspc RUNTIME DESTINATION bin)

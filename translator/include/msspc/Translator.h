@@ -1,0 +1,37 @@
+// msspc as a library: parse and analyze an annotated program, then emit its master and
+// slave or describe its blocks. The CLI (tool/msspc.cpp) is a thin layer over these.
+#pragma once
+
+#include "msspc/ProgramModel.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace msspc {
+
+struct TranslateOptions {
+  std::string source;                       // the annotated file
+  std::string root;                         // output names paths relative to it; default: source's folder
+  std::string build_dir;                    // a folder with compile_commands.json (-p)
+  std::vector<std::string> compiler_flags;  // used when build_dir is empty (after --)
+};
+
+/// Parses `options.source` with Clang and analyzes it. Diagnostics go to stderr in clang's
+/// format; on any error (the source does not compile, or breaks a rule of the pragma
+/// language) the result is empty.
+std::optional<ProgramModel> analyzeProgram(const TranslateOptions& options);
+
+struct GeneratedFiles {
+  std::string master;  // <stem>_master.cpp; with -DMSSP_COMBINED it is the combined program
+  std::string slave;   // <stem>_slave.cpp
+};
+
+/// The translated programs, calling the runtime API of runtime/include/mssp/.
+GeneratedFiles emitProgram(const ProgramModel& model);
+
+/// The analysis as JSON (--dump-blocks): state fields, blocks with their accesses,
+/// dependencies between blocks, speculated inputs and the branches the master predicts.
+std::string dumpBlocks(const ProgramModel& model);
+
+}  // namespace msspc

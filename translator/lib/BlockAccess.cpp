@@ -1,0 +1,560 @@
+// The read and write sets of a block, inferred from the AST: which state fields it reads
+// and writes, by element or row when a parallel_for indexes them with its induction
+// variable, which reduce(+) fields it adds to, and which locals it reads. Calls are
+// followed into the user's functions that take the state, and judged by their signatures
+// where msspc cannot see their bodies.
+#include "Analysis.h"
+
+#include "clang/AST/ParentMapContext.h"
+#include "clang/AST/RecursiveASTVisitor.h"
+
+#include <algorithm>
+#include <optional>
+
+namespace msspc {
+
+bool matchCountedLoop(const clang::ForStmt* loop, CountedLoop& out) {
+  auto* init = llvm::dyn_cast_or_null<clang::DeclStmt>(loop->getInit());
+  if (!init || !init->isSingleDecl()) return false;
+  auto* variable = llvm::dyn_cast<clang::VarDecl>(init->getSingleDecl());
+  if (!variable || !variable->getType()->isIntegerType() || !variable->getInit()) return false;
+  auto names = [variable](const clang::Expr* e) {
+    auto* reference = llvm::dyn_cast_or_null<clang::DeclRefExpr>(e ? e->IgnoreParenImpCasts() : nullptr);
+    return reference && reference->getDecl() == variable;
+  };
+  auto* condition = llvm::dyn_cast_or_null<clang::BinaryOperator>(loop->getCond());
+  if (!condition || !names(condition->getLHS()) ||
+      (condition->getOpcode() != clang::BO_LT && condition->getOpcode() != clang::BO_LE))
+    return false;
+  const clang::Expr* increment = loop->getInc();
+  bool steps_by_one = false;
+  if (auto* unary = llvm::dyn_cast_or_null<clang::UnaryOperator>(increment))
+    steps_by_one = unary->isIncrementOp() && names(unary->getSubExpr());
+  if (auto* compound = llvm::dyn_cast_or_null<clang::CompoundAssignOperator>(increment)) {
+    auto step = compound->getRHS()->getIntegerConstantExpr(variable->getASTContext());
+    steps_by_one = compound->getOpcode() == clang::BO_AddAssign && names(compound->getLHS()) && step && *step == 1;
+  }
+  if (!steps_by_one) return false;
+  out.variable = variable;
+  out.first = variable->getInit();
+  out.bound = condition->getRHS();
+  out.inclusive = condition->getOpcode() == clang::BO_LE;
+  return true;
+}
+
+namespace {
+
+/// How an lvalue expression is used by what contains it.
+enum class Use { Read, Write, Add, PassedMutable };
+
+class UseClassifier {
+ public:
+  explicit UseClassifier(clang::ASTContext& ast) : ast_(ast) {}
+
+  clang::DynTypedNode parent(const clang::DynTypedNode& node) const {
+    auto parents = ast_.getParents(node);
+    return parents.empty() ? clang::DynTypedNode() : parents[0];
+  }
+  const clang::Stmt* parentStatement(const clang::Stmt* statement) const {
+    return parent(clang::DynTypedNode::create(*statement)).get<clang::Stmt>();
+  }
+
+  /// Climbs over parentheses and casts that keep an lvalue an lvalue.
+  const clang::Expr* climbTransparent(const clang::Expr* expression) const {
+    for (;;) {
+      const clang::Stmt* up = parentStatement(expression);
+      if (auto* paren = llvm::dyn_cast_or_null<clang::ParenExpr>(up)) { expression = paren; continue; }
+      auto* cast = llvm::dyn_cast_or_null<clang::ImplicitCastExpr>(up);
+      if (cast && (cast->getCastKind() == clang::CK_NoOp ||
+                   cast->getCastKind() == clang::CK_UncheckedDerivedToBase ||
+                   cast->getCastKind() == clang::CK_DerivedToBase)) {
+        expression = cast;
+        continue;
+      }
+      return expression;
+    }
+  }
+
+  Use classify(const clang::Expr* expression, const ProgramContext& context) const {
+    expression = climbTransparent(expression);
+    clang::DynTypedNode up = parent(clang::DynTypedNode::create(*expression));
+    if (auto* variable = up.get<clang::VarDecl>()) {
+      if (variable->isImplicit() && variable->getType()->isReferenceType()) return rangeForUse(variable);
+      return bindsMutableReference(variable->getType()) ? Use::Write : Use::Read;
+    }
+    const clang::Stmt* statement = up.get<clang::Stmt>();
+    if (!statement) return Use::Read;
+    if (auto* binary = llvm::dyn_cast<clang::BinaryOperator>(statement)) {
+      if (!binary->isAssignmentOp() || binary->getLHS()->IgnoreParens() != expression->IgnoreParens())
+        return Use::Read;
+      return binary->getOpcode() == clang::BO_AddAssign ? Use::Add : Use::Write;
+    }
+    if (auto* unary = llvm::dyn_cast<clang::UnaryOperator>(statement)) {
+      if (unary->isIncrementDecrementOp()) return Use::Write;
+      if (unary->getOpcode() == clang::UO_AddrOf) return Use::Write;
+      return Use::Read;
+    }
+    if (auto* member = llvm::dyn_cast<clang::MemberExpr>(statement)) {
+      auto* method = llvm::dyn_cast<clang::CXXMethodDecl>(member->getMemberDecl());
+      return method && !method->isConst() && !method->isStatic() ? Use::Write : Use::Read;
+    }
+    if (auto* call = llvm::dyn_cast<clang::CXXOperatorCallExpr>(statement)) {
+      const clang::FunctionDecl* callee = call->getDirectCallee();
+      auto* method = llvm::dyn_cast_or_null<clang::CXXMethodDecl>(callee);
+      if (method && call->getNumArgs() > 0 && call->getArg(0)->IgnoreParens() == expression->IgnoreParens()) {
+        if (call->getOperator() == clang::OO_PlusEqual) return Use::Add;
+        return method->isConst() ? Use::Read : Use::Write;
+      }
+      return argumentUse(call, expression, method ? 1 : 0, context);
+    }
+    if (auto* call = llvm::dyn_cast<clang::CallExpr>(statement)) return argumentUse(call, expression, 0, context);
+    if (auto* construct = llvm::dyn_cast<clang::CXXConstructExpr>(statement)) {
+      const clang::CXXConstructorDecl* constructor = construct->getConstructor();
+      for (unsigned i = 0; i < construct->getNumArgs() && i < constructor->getNumParams(); ++i)
+        if (construct->getArg(i)->IgnoreParens() == expression->IgnoreParens())
+          return bindsMutableReference(constructor->getParamDecl(i)->getType()) ? Use::PassedMutable
+                                                                                : Use::Read;
+      return Use::Read;
+    }
+    return Use::Read;
+  }
+
+ private:
+  static bool bindsMutableReference(clang::QualType type) {
+    return type->isReferenceType() && !type->getPointeeType().isConstQualified();
+  }
+
+  /// `for (auto& x : s.f)`: the implicit __range variable binds s.f; the loop variable says
+  /// whether the elements are written.
+  Use rangeForUse(const clang::VarDecl* range) const {
+    const clang::Stmt* declaration = parent(clang::DynTypedNode::create(*range)).get<clang::Stmt>();
+    auto* loop = declaration ? llvm::dyn_cast_or_null<clang::CXXForRangeStmt>(parentStatement(declaration)) : nullptr;
+    if (!loop) return Use::Write;
+    return bindsMutableReference(loop->getLoopVariable()->getType()) ? Use::Write : Use::Read;
+  }
+
+  Use argumentUse(const clang::CallExpr* call, const clang::Expr* expression, unsigned skip,
+                  const ProgramContext&) const {
+    const clang::FunctionDecl* callee = call->getDirectCallee();
+    for (unsigned i = skip; i < call->getNumArgs(); ++i) {
+      if (call->getArg(i)->IgnoreParens() != expression->IgnoreParens()) continue;
+      if (!callee) return Use::PassedMutable;  // a call through a pointer: assume the worst
+      unsigned parameter = i - skip;
+      if (parameter >= callee->getNumParams()) return Use::Read;  // variadic: by value
+      // Judged by the signature: what a function takes by mutable reference, it may write.
+      return bindsMutableReference(callee->getParamDecl(parameter)->getType()) ? Use::PassedMutable
+                                                                               : Use::Read;
+    }
+    return Use::Read;
+  }
+
+  clang::ASTContext& ast_;
+};
+
+const char* kindWord(BlockKind kind) {
+  switch (kind) {
+    case BlockKind::Block: return "block";
+    case BlockKind::ParallelFor: return "parallel_for";
+    case BlockKind::SequentialFor: return "sequential_for";
+  }
+  return "block";
+}
+
+class BlockAnalyzer {
+ public:
+  BlockAnalyzer(ProgramContext& context, BlockModel& block, const Directive& directive,
+                const clang::VarDecl* induction)
+      : context_(context), block_(block), directive_(directive), induction_(induction),
+        uses_(context.ast) {
+    for (const NameRef& name : directive.reduce) reduced_.insert(context.fieldIndex(name.name));
+  }
+
+  void analyzeRegion(const clang::Stmt* region) {
+    aliases_.insert(context_.state_parameter);
+    walk(region, /*top_level=*/true);
+  }
+
+  void finish() {
+    for (auto& [field, access] : accesses_) block_.accesses.push_back(access);
+    block_.locals.assign(locals_.begin(), locals_.end());
+    block_.uses_state = uses_state_;
+  }
+
+ private:
+  class Walker : public clang::RecursiveASTVisitor<Walker> {
+   public:
+    Walker(BlockAnalyzer& analyzer, bool top_level) : analyzer_(analyzer), top_level_(top_level) {}
+    bool shouldVisitLambdaBody() const { return true; }
+    bool VisitDeclRefExpr(clang::DeclRefExpr* reference) {
+      analyzer_.reference(reference, top_level_);
+      return true;
+    }
+    bool VisitCallExpr(clang::CallExpr* call) {
+      analyzer_.call(call);
+      return true;
+    }
+    bool VisitCXXConstructExpr(clang::CXXConstructExpr* construct) {
+      analyzer_.enter(construct->getConstructor(), construct->getBeginLoc());
+      return true;
+    }
+
+   private:
+    BlockAnalyzer& analyzer_;
+    bool top_level_;
+  };
+
+  void walk(const clang::Stmt* region, bool top_level) {
+    Walker walker(*this, top_level);
+    walker.TraverseStmt(const_cast<clang::Stmt*>(region));
+  }
+
+  void reference(const clang::DeclRefExpr* reference, bool top_level) {
+    const clang::ValueDecl* declaration = reference->getDecl();
+    if (aliases_.count(declaration)) {
+      if (top_level) uses_state_ = true;
+      stateUse(reference);
+      return;
+    }
+    auto* variable = llvm::dyn_cast<clang::VarDecl>(declaration);
+    if (!variable) return;
+    if (variable == induction_) {
+      if (uses_.classify(reference, context_) != Use::Read)
+        context_.reporter.error(reference->getLocation(),
+                                "parallel_for '" + block_.name + "' modifies its induction variable '" +
+                                    variable->getNameAsString() + "'; the runtime cuts the iteration "
+                                    "range into chunks, so the loop must step by one");
+      return;
+    }
+    auto slot = context_.frame_slots.find(variable);
+    if (slot == context_.frame_slots.end()) return;
+    locals_.insert(slot->second);
+    if (uses_.classify(reference, context_) != Use::Read)
+      context_.reporter.error(reference->getLocation(),
+                              std::string(kindWord(block_.kind)) + " '" + block_.name + "' writes local '" +
+                                  variable->getNameAsString() + "' of the program function; blocks may "
+                                  "read locals (their values travel with the instance) but never write "
+                                  "them: make it a state field, or declare it inside the block");
+  }
+
+  /// A use of the state: `s.f...` names one field, anything else the whole state.
+  void stateUse(const clang::DeclRefExpr* reference) {
+    const clang::Expr* base = uses_.climbTransparent(reference);
+    auto* member = llvm::dyn_cast_or_null<clang::MemberExpr>(uses_.parentStatement(base));
+    int field = -1;
+    if (member && member->getBase()->IgnoreParenImpCasts() == reference)
+      field = context_.fieldIndex(llvm::dyn_cast<clang::FieldDecl>(member->getMemberDecl()));
+    if (field < 0) {
+      wholeStateUse(reference, base);
+      return;
+    }
+    // s.f, then an optional subscript s.f[index], then members and subscripts of that.
+    const clang::Expr* path = uses_.climbTransparent(member);
+    std::optional<int64_t> offset;
+    bool indexed = false;
+    if (const clang::Expr* index = subscriptIndex(path)) {
+      indexed = true;
+      offset = inductionOffset(index);
+      path = uses_.climbTransparent(llvm::cast<clang::Expr>(uses_.parentStatement(path)));
+    }
+    for (;;) {
+      const clang::Stmt* up = uses_.parentStatement(path);
+      auto* sub_member = llvm::dyn_cast_or_null<clang::MemberExpr>(up);
+      if (sub_member && llvm::isa<clang::FieldDecl>(sub_member->getMemberDecl())) {
+        path = uses_.climbTransparent(sub_member);
+        continue;
+      }
+      if (subscriptIndex(path)) {
+        path = uses_.climbTransparent(llvm::cast<clang::Expr>(up));
+        continue;
+      }
+      break;
+    }
+    record(field, uses_.classify(path, context_), indexed, offset, path->getExprLoc());
+  }
+
+  /// The index when `expression` is the base of a subscript (built-in or operator[]).
+  const clang::Expr* subscriptIndex(const clang::Expr* expression) const {
+    const clang::Stmt* up = uses_.parentStatement(expression);
+    if (auto* subscript = llvm::dyn_cast_or_null<clang::ArraySubscriptExpr>(up))
+      if (subscript->getBase()->IgnoreParenImpCasts() == expression->IgnoreParenImpCasts())
+        return subscript->getIdx();
+    if (auto* call = llvm::dyn_cast_or_null<clang::CXXOperatorCallExpr>(up))
+      if (call->getOperator() == clang::OO_Subscript && call->getNumArgs() == 2 &&
+          call->getArg(0)->IgnoreParenImpCasts() == expression->IgnoreParenImpCasts())
+        return call->getArg(1);
+    return nullptr;
+  }
+
+  /// i + c, c + i, i - c for the parallel_for's induction variable i and a constant c.
+  std::optional<int64_t> inductionOffset(const clang::Expr* index) const {
+    if (!induction_) return std::nullopt;
+    index = index->IgnoreParenImpCasts();
+    auto names = [this](const clang::Expr* e) {
+      auto* reference = llvm::dyn_cast<clang::DeclRefExpr>(e->IgnoreParenImpCasts());
+      return reference && reference->getDecl() == induction_;
+    };
+    if (names(index)) return 0;
+    auto* binary = llvm::dyn_cast<clang::BinaryOperator>(index);
+    if (!binary || (binary->getOpcode() != clang::BO_Add && binary->getOpcode() != clang::BO_Sub))
+      return std::nullopt;
+    auto constant = [this](const clang::Expr* e) { return e->getIntegerConstantExpr(context_.ast); };
+    if (names(binary->getLHS()))
+      if (auto c = constant(binary->getRHS()))
+        return binary->getOpcode() == clang::BO_Add ? c->getExtValue() : -c->getExtValue();
+    if (binary->getOpcode() == clang::BO_Add && names(binary->getRHS()))
+      if (auto c = constant(binary->getLHS())) return c->getExtValue();
+    return std::nullopt;
+  }
+
+  void wholeStateUse(const clang::DeclRefExpr* reference, const clang::Expr* base) {
+    const clang::Stmt* up = uses_.parentStatement(base);
+    auto* call = llvm::dyn_cast_or_null<clang::CallExpr>(up);
+    const clang::FunctionDecl* callee = call ? call->getDirectCallee() : nullptr;
+    if (callee && !llvm::isa<clang::CXXOperatorCallExpr>(call)) {
+      for (unsigned i = 0; i < call->getNumArgs() && i < callee->getNumParams(); ++i) {
+        if (call->getArg(i)->IgnoreParenImpCasts() != reference) continue;
+        const clang::FunctionDecl* definition = callee->getDefinition();
+        const clang::ParmVarDecl* parameter = callee->getParamDecl(i);
+        if (definition && context_.inUserCode(definition->getLocation()) &&
+            parameter->getType()->isReferenceType()) {
+          // Follow the state into the callee: its accesses are whole-field accesses.
+          followState(definition, i, call);
+          return;
+        }
+        bool mutable_reference = parameter->getType()->isReferenceType() &&
+                                 !parameter->getType()->getPointeeType().isConstQualified() &&
+                                 !context_.isPureFunction(callee);
+        everyField(mutable_reference ? Use::PassedMutable : Use::Read, reference->getLocation());
+        return;
+      }
+    }
+    everyField(uses_.classify(base, context_), reference->getLocation());
+  }
+
+  void followState(const clang::FunctionDecl* definition, unsigned parameter_index, const clang::CallExpr* call) {
+    const clang::ParmVarDecl* parameter = definition->getParamDecl(parameter_index);
+    if (!followed_.insert(parameter).second) return;
+    aliases_.insert(parameter);
+    call_sites_.push_back(call);
+    walk(definition->getBody(), /*top_level=*/false);
+    call_sites_.pop_back();
+  }
+
+  void everyField(Use use, clang::SourceLocation where) {
+    for (size_t field = 0; field < context_.fields.size(); ++field)
+      record(static_cast<int>(field), use, false, std::nullopt, where);
+  }
+
+  void record(int field, Use use, bool indexed, std::optional<int64_t> offset, clang::SourceLocation where) {
+    FieldAccess& access = accesses_[field];
+    access.field = field;
+    const StateField& model = context_.model.state.fields[field];
+    bool vector_field = model.shape != FieldShape::Whole;
+    bool partitioned = indexed && offset.has_value() && vector_field;
+    if (reduced_.count(field)) {
+      if (use == Use::Add || use == Use::PassedMutable) {
+        access.write = WriteAccess::Reduce;
+        return;
+      }
+      error(where, "parallel_for '" + block_.name + "' " + (use == Use::Read ? "reads" : "assigns") +
+                       " reduce(+) field '" + model.name + "'; inside the loop a reduced field may only be "
+                       "added to ('" + model.name + " += x' or '" + model.name + "[k] += x'), because each "
+                       "chunk starts from zero and the partial sums are added at commit");
+      return;
+    }
+    // Every write reads what it writes too: a slave sends back what the block changed,
+    // so it must hold the current value of what the block may leave unchanged.
+    if (partitioned) {
+      if (!access.read_partitioned) access.offset_min = access.offset_max = *offset;
+      access.read_partitioned = true;
+      access.offset_min = std::min(access.offset_min, *offset);
+      access.offset_max = std::max(access.offset_max, *offset);
+    } else {
+      access.read_whole = true;
+    }
+    if (use == Use::Read) return;
+    if (block_.kind != BlockKind::ParallelFor) {
+      access.write = WriteAccess::Whole;
+      return;
+    }
+    if (partitioned && *offset == 0) {
+      if (access.write == WriteAccess::None) access.write = WriteAccess::Partitioned;
+      return;
+    }
+    std::string index = induction_ ? induction_->getNameAsString() : "i";
+    error(where, "parallel_for '" + block_.name + "' writes state field '" + model.name + "' " +
+                     (partitioned ? "at an element other than [" + index + "]"
+                      : indexed   ? "at an index that is not its induction variable '" + index + "'"
+                                  : "as a whole") +
+                     "; iterations run at once on different nodes, so a write must go to " + model.name +
+                     "[" + index + "] (or a member or row of it), or the field must be listed in "
+                     "reduce(+: " + model.name + ")");
+  }
+
+  void error(clang::SourceLocation where, const std::string& message) {
+    context_.reporter.error(where, message);
+    for (auto it = call_sites_.rbegin(); it != call_sites_.rend(); ++it)
+      context_.reporter.note((*it)->getBeginLoc(), "reached from this call");
+  }
+
+  void call(const clang::CallExpr* call) {
+    if (const clang::FunctionDecl* callee = call->getDirectCallee()) enter(callee, call->getBeginLoc());
+  }
+
+  /// Follows a call into the user's code to find recursion reachable from the block.
+  void enter(const clang::FunctionDecl* callee, clang::SourceLocation where) {
+    if (!callee) return;
+    const clang::FunctionDecl* definition = callee->getDefinition();
+    if (!definition || !definition->hasBody() || !context_.inUserCode(definition->getLocation())) return;
+    if (std::find(chain_.begin(), chain_.end(), definition) != chain_.end()) {
+      if (!recursion_reported_) {
+        std::string cycle;
+        bool in_cycle = false;
+        for (const clang::FunctionDecl* function : chain_) {
+          if (function == definition) in_cycle = true;
+          if (in_cycle) cycle += function->getNameAsString() + " -> ";
+        }
+        cycle += definition->getNameAsString();
+        context_.reporter.error(where, std::string(kindWord(block_.kind)) + " '" + block_.name +
+                                           "' reaches recursion (" + cycle + "); the master restarts work "
+                                           "from stable points and blocks run to completion on a slave, so "
+                                           "code reachable from a block may not recurse: rewrite it as a loop");
+        context_.reporter.note(directive_.loc, "block declared here");
+        recursion_reported_ = true;
+      }
+      return;
+    }
+    if (explored_.count(definition)) return;
+    explored_.insert(definition);
+    chain_.push_back(definition);
+    RecursionWalker walker(*this);
+    walker.TraverseStmt(definition->getBody());
+    chain_.pop_back();
+  }
+
+  class RecursionWalker : public clang::RecursiveASTVisitor<RecursionWalker> {
+   public:
+    explicit RecursionWalker(BlockAnalyzer& analyzer) : analyzer_(analyzer) {}
+    bool VisitCallExpr(clang::CallExpr* call) {
+      analyzer_.call(call);
+      return true;
+    }
+    bool VisitCXXConstructExpr(clang::CXXConstructExpr* construct) {
+      analyzer_.enter(construct->getConstructor(), construct->getBeginLoc());
+      return true;
+    }
+
+   private:
+    BlockAnalyzer& analyzer_;
+  };
+
+  ProgramContext& context_;
+  BlockModel& block_;
+  const Directive& directive_;
+  const clang::VarDecl* induction_;
+  UseClassifier uses_;
+  std::set<int> reduced_;
+  std::set<const clang::ValueDecl*> aliases_;
+  std::set<const clang::ParmVarDecl*> followed_;
+  std::vector<const clang::CallExpr*> call_sites_;
+  std::map<int, FieldAccess> accesses_;
+  std::set<int> locals_;
+  bool uses_state_ = false;
+  std::vector<const clang::FunctionDecl*> chain_;
+  std::set<const clang::FunctionDecl*> explored_;
+  bool recursion_reported_ = false;
+};
+
+}  // namespace
+
+bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockModel& block) {
+  const Directive& directive = *context.block_directives.at(statement);
+  const clang::Stmt* region = statement;
+  const clang::VarDecl* induction = nullptr;
+  if (block.kind == BlockKind::ParallelFor) {
+    CountedLoop loop;
+    auto* for_loop = llvm::cast<clang::ForStmt>(statement);
+    if (!matchCountedLoop(for_loop, loop)) {
+      context.reporter.error(statement->getBeginLoc(),
+                             "parallel_for '" + block.name + "' must be a counted loop 'for (int i = A; "
+                             "i < B; ++i)' (or 'i <= B', 'i++', 'i += 1'), so that its iterations can be "
+                             "cut into chunks");
+      return false;
+    }
+    induction = loop.variable;
+    region = for_loop->getBody();
+    block.induction_variable = loop.variable->getNameAsString();
+    block.induction_type = loop.variable->getType().getUnqualifiedType().getAsString(context.ast.getPrintingPolicy());
+  } else if (block.kind == BlockKind::SequentialFor) {
+    region = llvm::isa<clang::ForStmt>(statement) ? llvm::cast<clang::ForStmt>(statement)->getBody()
+                                                 : llvm::cast<clang::WhileStmt>(statement)->getBody();
+  }
+  block.body = context.sourceText(region->getSourceRange());
+  block.body_place = context.places.place(region->getBeginLoc());
+  {
+    const clang::SourceManager& sources = context.sources();
+    clang::SourceLocation begin = sources.getExpansionLoc(region->getBeginLoc());
+    llvm::StringRef buffer = sources.getBufferData(sources.getFileID(begin));
+    unsigned offset = sources.getFileOffset(begin);
+    while (offset > 0 && buffer[offset - 1] != '\n') --offset;
+    while (offset < buffer.size() && buffer[offset] == ' ') ++offset, ++block.body_indent;
+  }
+
+  for (const NameRef& name : directive.reduce) {
+    int field = context.fieldIndex(name.name);
+    if (field < 0) {
+      context.reporter.error(name.loc, "reduce() names '" + name.name + "', which is not a field of the state struct '" +
+                                           context.model.state.type + "'");
+    } else if (!context.model.state.fields[field].reducible) {
+      context.reporter.error(name.loc, "reduce(+) field '" + name.name + "' has type " +
+                                           context.model.state.fields[field].type +
+                                           "; reduce(+) adds arithmetic scalars, arrays and vectors of them "
+                                           "element by element");
+    }
+  }
+  for (const SpeculateClause& clause : directive.speculate) {
+    int field = context.fieldIndex(clause.field.name);
+    if (field < 0) {
+      context.reporter.error(clause.field.loc, "speculate() names '" + clause.field.name +
+                                                   "', which is not a field of the state struct '" +
+                                                   context.model.state.type + "'; name a state field the block reads");
+    } else if (!context.model.state.fields[field].arithmetic_scalar) {
+      context.reporter.error(clause.field.loc, "speculate() names '" + clause.field.name + "' of type " +
+                                                   context.model.state.fields[field].type +
+                                                   "; only arithmetic scalar fields can be predicted");
+    } else {
+      block.speculate.push_back({field, clause.predictor});
+    }
+  }
+  if (context.reporter.failed()) return false;
+
+  BlockAnalyzer analyzer(context, block, directive, induction);
+  analyzer.analyzeRegion(region);
+  analyzer.finish();
+  if (context.reporter.failed()) return false;
+
+  for (const Speculation& speculation : block.speculate) {
+    auto access = std::find_if(block.accesses.begin(), block.accesses.end(),
+                               [&](const FieldAccess& a) { return a.field == speculation.field; });
+    if (access == block.accesses.end() || !access->reads()) {
+      const SpeculateClause& clause = *std::find_if(
+          directive.speculate.begin(), directive.speculate.end(), [&](const SpeculateClause& c) {
+            return c.field.name == context.model.state.fields[speculation.field].name;
+          });
+      context.reporter.error(clause.field.loc, "speculate() names '" + clause.field.name + "', which " +
+                                                   std::string(kindWord(block.kind)) + " '" + block.name +
+                                                   "' never reads; speculate() lists inputs of the block");
+    }
+  }
+  for (const NameRef& name : directive.reduce) {
+    int field = context.fieldIndex(name.name);
+    auto access = std::find_if(block.accesses.begin(), block.accesses.end(),
+                               [&](const FieldAccess& a) { return a.field == field; });
+    if (access == block.accesses.end())
+      context.reporter.error(name.loc, "reduce() names '" + name.name + "', which parallel_for '" + block.name +
+                                           "' never adds to; remove it from reduce()");
+  }
+  return !context.reporter.failed();
+}
+
+}  // namespace msspc

@@ -1,0 +1,276 @@
+// `#pragma mssp`: lexes the directive line, checks it against the grammar of the pragma
+// language (translator/README.md) and records where the statement it annotates begins.
+#include "Directive.h"
+#include "Reporter.h"
+
+#include "clang/Lex/Lexer.h"
+#include "clang/Lex/Preprocessor.h"
+
+#include <limits>
+
+namespace msspc {
+
+const char* directiveSpelling(Directive::Kind kind) {
+  switch (kind) {
+    case Directive::State: return "state";
+    case Directive::Program: return "program";
+    case Directive::Block: return "block";
+    case Directive::ParallelFor: return "parallel_for";
+    case Directive::SequentialFor: return "sequential_for";
+    case Directive::Cached: return "cached";
+    case Directive::Pure: return "pure";
+  }
+  return "?";
+}
+
+namespace {
+
+/// A recursive-descent reader over the tokens of one directive line.
+class DirectiveParser {
+ public:
+  DirectiveParser(std::vector<clang::Token> tokens, clang::SourceLocation end,
+                  const clang::Preprocessor& pp, Reporter& reporter)
+      : tokens_(std::move(tokens)), end_(end), pp_(pp), reporter_(reporter) {}
+
+  bool parse(Directive& out) {
+    if (atEnd()) {
+      reporter_.error(end_, "empty mssp directive; write one of: state, program, block, "
+                            "parallel_for, sequential_for, cached, pure");
+      return false;
+    }
+    out.loc = here();
+    std::string word = spelling();
+    if (!isIdentifier()) return unknownDirective(word);
+    advance();
+    if (word == "state") out.kind = Directive::State;
+    else if (word == "program") out.kind = Directive::Program;
+    else if (word == "block") out.kind = Directive::Block;
+    else if (word == "parallel_for") out.kind = Directive::ParallelFor;
+    else if (word == "sequential_for") out.kind = Directive::SequentialFor;
+    else if (word == "cached") out.kind = Directive::Cached;
+    else if (word == "pure") out.kind = Directive::Pure;
+    else return unknownDirective(word);
+
+    bool named = out.kind == Directive::Block || out.kind == Directive::ParallelFor ||
+                 out.kind == Directive::SequentialFor;
+    if (named) {
+      if (atEnd() || !isIdentifier()) {
+        reporter_.error(atEnd() ? end_ : here(),
+                        std::string("'") + word + "' needs a name: write '#pragma mssp " +
+                            word + " NAME'");
+        return false;
+      }
+      out.name = {spelling(), here()};
+      advance();
+    }
+    if (out.kind == Directive::Cached) {
+      if (!expectPunct(clang::tok::l_paren, "'(' after 'cached'; write cached(FIELD, ...)"))
+        return false;
+      if (!parseNameList(out.cached_fields, "a state field name")) return false;
+    }
+    return parseClauses(out, word);
+  }
+
+ private:
+  bool parseClauses(Directive& out, const std::string& directive) {
+    bool seen_chunk = false, seen_reduce = false, seen_speculate = false;
+    while (!atEnd()) {
+      std::string clause = spelling();
+      clang::SourceLocation clause_loc = here();
+      bool allowed_speculate = out.kind == Directive::Block || out.kind == Directive::ParallelFor;
+      bool allowed_loop = out.kind == Directive::ParallelFor;
+      if (!isIdentifier() || (clause != "chunk" && clause != "reduce" && clause != "speculate")) {
+        reporter_.error(clause_loc, "unknown clause '" + clause + "' on '" + directive +
+                                        "'; " + allowedClauses(out.kind));
+        return false;
+      }
+      if ((clause == "speculate" && !allowed_speculate) ||
+          (clause != "speculate" && !allowed_loop)) {
+        reporter_.error(clause_loc, "clause '" + clause + "' is not allowed on '" + directive +
+                                        "'; " + allowedClauses(out.kind));
+        return false;
+      }
+      bool& seen = clause == "chunk" ? seen_chunk : clause == "reduce" ? seen_reduce
+                                                                        : seen_speculate;
+      if (seen) {
+        reporter_.error(clause_loc, "clause '" + clause + "' appears twice; merge its lists");
+        return false;
+      }
+      seen = true;
+      advance();
+      if (!expectPunct(clang::tok::l_paren, "'(' after '" + clause + "'")) return false;
+      bool ok = clause == "chunk"    ? parseChunk(out)
+                : clause == "reduce" ? parseReduce(out)
+                                     : parseSpeculate(out);
+      if (!ok) return false;
+    }
+    return true;
+  }
+
+  static std::string allowedClauses(Directive::Kind kind) {
+    switch (kind) {
+      case Directive::Block: return "a block takes only speculate(FIELD: PREDICTOR, ...)";
+      case Directive::ParallelFor:
+        return "a parallel_for takes chunk(N), reduce(+: FIELD, ...) and "
+               "speculate(FIELD: PREDICTOR, ...)";
+      default:
+        return std::string("'") + directiveSpelling(kind) + "' takes no clauses";
+    }
+  }
+
+  bool parseChunk(Directive& out) {
+    if (atEnd() || current().isNot(clang::tok::numeric_constant)) {
+      reporter_.error(atEnd() ? end_ : here(), "chunk() needs a positive integer literal, "
+                                               "the number of iterations per block instance");
+      return false;
+    }
+    clang::SourceLocation loc = here();
+    std::string digits = spelling();
+    int64_t value = 0;
+    bool digits_only = !digits.empty();
+    for (char c : digits) {
+      int64_t digit = c - '0';
+      if (digit < 0 || digit > 9 || value > (std::numeric_limits<int64_t>::max() - digit) / 10) {
+        digits_only = false;
+        break;
+      }
+      value = value * 10 + digit;
+    }
+    if (!digits_only || value == 0) {
+      reporter_.error(loc, "chunk(" + digits + ") is not a positive decimal integer; write "
+                           "the number of iterations per block instance, e.g. chunk(64)");
+      return false;
+    }
+    out.chunk = value;
+    advance();
+    return expectPunct(clang::tok::r_paren, "')' after the chunk size");
+  }
+
+  bool parseReduce(Directive& out) {
+    if (atEnd() || current().isNot(clang::tok::plus)) {
+      reporter_.error(atEnd() ? end_ : here(),
+                      "reduce() supports only '+': write reduce(+: FIELD, ...)");
+      return false;
+    }
+    advance();
+    if (!expectPunct(clang::tok::colon, "':' after 'reduce(+'; write reduce(+: FIELD, ...)"))
+      return false;
+    return parseNameList(out.reduce, "a state field name");
+  }
+
+  bool parseSpeculate(Directive& out) {
+    for (;;) {
+      if (atEnd() || !isIdentifier()) {
+        reporter_.error(atEnd() ? end_ : here(),
+                        "speculate() expects FIELD: PREDICTOR, e.g. speculate(residual: last)");
+        return false;
+      }
+      SpeculateClause clause;
+      clause.field = {spelling(), here()};
+      advance();
+      if (!expectPunct(clang::tok::colon, "':' after the field name; write FIELD: PREDICTOR"))
+        return false;
+      if (atEnd() || !isIdentifier()) {
+        reporter_.error(atEnd() ? end_ : here(), "expected a predictor: last, stride, fcm or dfcm");
+        return false;
+      }
+      std::string predictor = spelling();
+      if (predictor == "last") clause.predictor = Predictor::Last;
+      else if (predictor == "stride") clause.predictor = Predictor::Stride;
+      else if (predictor == "fcm") clause.predictor = Predictor::Fcm;
+      else if (predictor == "dfcm") clause.predictor = Predictor::Dfcm;
+      else {
+        reporter_.error(here(), "unknown predictor '" + predictor +
+                                    "'; the predictors are last, stride, fcm and dfcm");
+        return false;
+      }
+      advance();
+      out.speculate.push_back(clause);
+      if (!atEnd() && current().is(clang::tok::comma)) { advance(); continue; }
+      return expectPunct(clang::tok::r_paren, "')' or ',' in speculate()");
+    }
+  }
+
+  bool parseNameList(std::vector<NameRef>& names, const char* what) {
+    for (;;) {
+      if (atEnd() || !isIdentifier()) {
+        reporter_.error(atEnd() ? end_ : here(), std::string("expected ") + what);
+        return false;
+      }
+      names.push_back({spelling(), here()});
+      advance();
+      if (!atEnd() && current().is(clang::tok::comma)) { advance(); continue; }
+      return expectPunct(clang::tok::r_paren, "')' or ',' after the field name");
+    }
+  }
+
+  bool unknownDirective(const std::string& word) {
+    reporter_.error(here(), "unknown mssp directive '" + word +
+                                "'; the directives are state, program, block, parallel_for, "
+                                "sequential_for, cached and pure");
+    return false;
+  }
+
+  bool expectPunct(clang::tok::TokenKind kind, const std::string& what) {
+    if (atEnd() || current().isNot(kind)) {
+      reporter_.error(atEnd() ? end_ : here(), "expected " + what);
+      return false;
+    }
+    advance();
+    return true;
+  }
+
+  bool atEnd() const { return position_ >= tokens_.size(); }
+  const clang::Token& current() const { return tokens_[position_]; }
+  void advance() { ++position_; }
+  clang::SourceLocation here() const { return current().getLocation(); }
+  bool isIdentifier() const { return current().getIdentifierInfo() != nullptr; }
+  std::string spelling() const { return pp_.getSpelling(current()); }
+
+  std::vector<clang::Token> tokens_;
+  clang::SourceLocation end_;
+  size_t position_ = 0;
+  const clang::Preprocessor& pp_;
+  Reporter& reporter_;
+};
+
+class MsspPragmaHandler : public clang::PragmaHandler {
+ public:
+  MsspPragmaHandler(std::vector<Directive>& directives, Reporter& reporter)
+      : clang::PragmaHandler("mssp"), directives_(directives), reporter_(reporter) {}
+
+  void HandlePragma(clang::Preprocessor& pp, clang::PragmaIntroducer introducer,
+                    clang::Token& mssp_token) override {
+    std::vector<clang::Token> tokens;
+    clang::Token token;
+    pp.LexUnexpandedToken(token);
+    while (token.isNot(clang::tok::eod)) {
+      tokens.push_back(token);
+      pp.LexUnexpandedToken(token);
+    }
+    clang::SourceLocation last = tokens.empty() ? mssp_token.getLocation()
+                                                : tokens.back().getLocation();
+    DirectiveParser parser(std::move(tokens), token.getLocation(), pp, reporter_);
+    Directive directive;
+    if (!parser.parse(directive)) return;
+    directive.hash = introducer.Loc;
+    const clang::SourceManager& sources = pp.getSourceManager();
+    if (auto next = clang::Lexer::findNextToken(sources.getExpansionLoc(last), sources,
+                                                pp.getLangOpts()))
+      if (next->isNot(clang::tok::eof)) directive.target = next->getLocation();
+    directives_.push_back(std::move(directive));
+  }
+
+ private:
+  std::vector<Directive>& directives_;
+  Reporter& reporter_;
+};
+
+}  // namespace
+
+void installPragmaHandler(clang::Preprocessor& preprocessor,
+                          std::vector<Directive>& directives, Reporter& reporter) {
+  preprocessor.AddPragmaHandler(new MsspPragmaHandler(directives, reporter));
+}
+
+}  // namespace msspc

@@ -1,0 +1,524 @@
+// The program function becomes the master's restartable state machine: its locals become
+// members of a trivially copyable Frame, its control flow explicit pc states, its blocks
+// Issue events. Every statement outside a block must be control flow over locals.
+#include "Analysis.h"
+
+#include "clang/AST/RecursiveASTVisitor.h"
+
+namespace msspc {
+namespace {
+
+class Lowering {
+ public:
+  explicit Lowering(ProgramContext& context) : context_(context), model_(context.model) {}
+
+  bool run() {
+    current_ = newState();
+    lowerStatement(context_.program->getBody());
+    MasterOp done;
+    done.kind = MasterOp::Done;
+    transfer(done);
+    simplifyMachine();
+    markPredictedBranches();
+    return !context_.reporter.failed();
+  }
+
+ private:
+  struct Loop {
+    int break_target;
+    int continue_target;
+  };
+
+  int newState() {
+    int pc = static_cast<int>(model_.machine.size());
+    model_.machine.push_back({pc, {}});
+    return pc;
+  }
+
+  /// Appends to the current state; a second event starts a new state, because a step call
+  /// runs at most one event (the runtime restarts a state from its beginning).
+  void add(MasterOp op) {
+    if (current_ < 0) current_ = newState();  // code after break, continue or return
+    if (op.isEvent()) {
+      for (const MasterOp& existing : model_.machine[current_].ops)
+        if (existing.isEvent()) {
+          int next = newState();
+          jump(next);
+          current_ = next;
+          break;
+        }
+    }
+    model_.machine[current_].ops.push_back(std::move(op));
+  }
+
+  void transfer(MasterOp op) {
+    add(std::move(op));
+    current_ = -1;
+  }
+
+  void jump(int target) {
+    MasterOp op;
+    op.kind = MasterOp::Jump;
+    op.target = target;
+    model_.machine[current_].ops.push_back(op);
+  }
+
+  void jumpTo(int target) {
+    MasterOp op;
+    op.kind = MasterOp::Jump;
+    op.target = target;
+    transfer(op);
+  }
+
+  void lowerStatement(const clang::Stmt* statement) {
+    if (!statement) return;
+    auto annotated = context_.block_directives.find(statement);
+    if (annotated != context_.block_directives.end()) {
+      lowerBlock(statement, *annotated->second);
+      return;
+    }
+    if (auto* compound = llvm::dyn_cast<clang::CompoundStmt>(statement)) {
+      for (const clang::Stmt* child : compound->body()) lowerStatement(child);
+    } else if (llvm::isa<clang::NullStmt>(statement)) {
+    } else if (auto* declaration = llvm::dyn_cast<clang::DeclStmt>(statement)) {
+      lowerDeclaration(declaration);
+    } else if (auto* expression = llvm::dyn_cast<clang::Expr>(statement)) {
+      lowerLocalUpdate(expression);
+    } else if (auto* branch = llvm::dyn_cast<clang::IfStmt>(statement)) {
+      lowerIf(branch);
+    } else if (auto* loop = llvm::dyn_cast<clang::WhileStmt>(statement)) {
+      lowerLoop(nullptr, loop->getCond(), nullptr, loop->getBody(), "while", loop->getConditionVariable());
+    } else if (auto* loop = llvm::dyn_cast<clang::ForStmt>(statement)) {
+      lowerLoop(loop->getInit(), loop->getCond(), loop->getInc(), loop->getBody(), "for",
+                loop->getConditionVariable());
+    } else if (auto* loop = llvm::dyn_cast<clang::DoStmt>(statement)) {
+      lowerDo(loop);
+    } else if (llvm::isa<clang::BreakStmt>(statement) || llvm::isa<clang::ContinueStmt>(statement)) {
+      const Loop& loop = loops_.back();  // clang guarantees an enclosing loop (no switch here)
+      jumpTo(llvm::isa<clang::BreakStmt>(statement) ? loop.break_target : loop.continue_target);
+    } else if (auto* exit = llvm::dyn_cast<clang::ReturnStmt>(statement)) {
+      if (exit->getRetValue()) {
+        outsideBlock(statement, "a return with a value");
+        return;
+      }
+      MasterOp done;
+      done.kind = MasterOp::Done;
+      done.place = context_.places.place(statement->getBeginLoc());
+      transfer(done);
+    } else {
+      outsideBlock(statement, "this statement");
+    }
+  }
+
+  void outsideBlock(const clang::Stmt* statement, const std::string& what) {
+    context_.reporter.error(statement->getBeginLoc(),
+                            what + " is outside any block in the program function; the program function "
+                            "holds only control flow (if, for, while, do over locals and state scalars), "
+                            "locals and blocks: put it in a '#pragma mssp block', or move it out of the "
+                            "program function");
+  }
+
+  /// A local of the program function: a member of the Frame, checkpointed on branches.
+  void registerLocal(const clang::VarDecl* variable) {
+    clang::QualType type = variable->getType();
+    if (variable->isStaticLocal() || type->isReferenceType() || type->isPointerType() ||
+        !type.isTriviallyCopyableType(context_.ast) || type->isArrayType()) {
+      context_.reporter.error(variable->getLocation(),
+                              "local '" + variable->getNameAsString() + "' of the program function has type " +
+                                  type.getAsString(context_.ast.getPrintingPolicy()) +
+                                  "; locals are checkpointed by the master and travel to slaves, so they "
+                                  "must be trivially copyable values (no pointers, references, arrays or "
+                                  "static storage): keep larger data in the state");
+      return;
+    }
+    if (type->getContainedAutoType()) type = type.getCanonicalType();
+    FrameVariable frame;
+    frame.name = variable->getNameAsString();
+    frame.frame_name = frame.name;
+    for (int suffix = 2; usedFrameName(frame.frame_name); ++suffix)
+      frame.frame_name = frame.name + "_" + std::to_string(suffix);
+    frame.type = type.getUnqualifiedType().getAsString(context_.ast.getPrintingPolicy());
+    context_.frame_slots[variable] = static_cast<int>(model_.frame.size());
+    model_.frame.push_back(frame);
+  }
+
+  bool usedFrameName(const std::string& name) const {
+    if (name == "pc") return true;
+    for (const FrameVariable& variable : model_.frame)
+      if (variable.frame_name == name) return true;
+    return false;
+  }
+
+  void lowerDeclaration(const clang::DeclStmt* declaration) {
+    for (const clang::Decl* declared : declaration->decls()) {
+      auto* variable = llvm::dyn_cast<clang::VarDecl>(declared);
+      if (!variable) continue;  // a local type or alias: nothing to run
+      registerLocal(variable);
+      if (context_.reporter.failed() || !variable->getInit()) continue;
+      const clang::Expr* init = variable->getInit();
+      if (!checkMasterExpression(init)) continue;
+      readState(init);
+      MasterOp assign;
+      assign.kind = MasterOp::Assign;
+      assign.place = context_.places.place(variable->getLocation());
+      assign.text = "mssp_frame." + model_.frame[context_.frame_slots.at(variable)].frame_name + " = " +
+                    context_.frameText(init) + ";";
+      add(assign);
+    }
+  }
+
+  /// The master reads state fields only once their producers have committed.
+  void readState(const clang::Expr* expression) {
+    std::vector<int> fields = fieldsReadBy(context_, expression);
+    if (fields.empty()) return;
+    MasterOp wait;
+    wait.kind = MasterOp::WaitFor;
+    wait.fields = fields;
+    wait.place = context_.places.place(expression->getBeginLoc());
+    add(wait);
+  }
+
+  bool isLocal(const clang::Expr* expression) const {
+    auto* reference = llvm::dyn_cast<clang::DeclRefExpr>(expression->IgnoreParenImpCasts());
+    auto* variable = reference ? llvm::dyn_cast<clang::VarDecl>(reference->getDecl()) : nullptr;
+    return variable && context_.frame_slots.count(variable);
+  }
+
+  /// `i += 2;`, `++round;`, `x = s.total;`: control-flow bookkeeping on locals.
+  void lowerLocalUpdate(const clang::Expr* expression) {
+    const clang::Expr* target = nullptr;
+    if (auto* binary = llvm::dyn_cast<clang::BinaryOperator>(expression->IgnoreParens()))
+      if (binary->isAssignmentOp()) target = binary->getLHS();
+    if (auto* unary = llvm::dyn_cast<clang::UnaryOperator>(expression->IgnoreParens()))
+      if (unary->isIncrementDecrementOp()) target = unary->getSubExpr();
+    if (!target || !isLocal(target)) {
+      outsideBlock(expression, "this expression");
+      return;
+    }
+    if (!checkMasterExpression(expression)) return;
+    readState(expression);
+    MasterOp assign;
+    assign.kind = MasterOp::Assign;
+    assign.place = context_.places.place(expression->getBeginLoc());
+    assign.text = context_.frameText(expression) + ";";
+    add(assign);
+  }
+
+  /// The master may evaluate a condition or initialiser again after a restart: it may call
+  /// only pure functions and write only locals.
+  bool checkMasterExpression(const clang::Expr* expression) {
+    class Checker : public clang::RecursiveASTVisitor<Checker> {
+     public:
+      explicit Checker(Lowering& lowering) : lowering_(lowering) {}
+      bool VisitCallExpr(clang::CallExpr* call) {
+        const clang::FunctionDecl* callee = call->getDirectCallee();
+        if (callee && lowering_.context_.isPureFunction(callee)) return true;
+        lowering_.context_.reporter.error(
+            call->getBeginLoc(), "the program function's control flow calls '" +
+                                     (callee ? callee->getNameAsString() : std::string("a function pointer")) +
+                                     "', which msspc cannot prove pure; the master may evaluate this "
+                                     "expression again after a misprediction: mark the function "
+                                     "'#pragma mssp pure' if it writes nothing, or call it in a block");
+        ok = false;
+        return true;
+      }
+      bool VisitBinaryOperator(clang::BinaryOperator* binary) {
+        if (binary->isAssignmentOp() && !lowering_.isLocal(binary->getLHS())) bad(binary);
+        return true;
+      }
+      bool VisitUnaryOperator(clang::UnaryOperator* unary) {
+        if (unary->isIncrementDecrementOp() && !lowering_.isLocal(unary->getSubExpr())) bad(unary);
+        return true;
+      }
+      bool ok = true;
+
+     private:
+      void bad(const clang::Expr* expression) {
+        lowering_.context_.reporter.error(expression->getBeginLoc(),
+                                          "the program function's control flow writes something other "
+                                          "than a local; state is written only by blocks: move the write "
+                                          "into a '#pragma mssp block'");
+        ok = false;
+      }
+      Lowering& lowering_;
+    };
+    Checker checker(*this);
+    checker.TraverseStmt(const_cast<clang::Expr*>(expression));
+    return checker.ok;
+  }
+
+  /// Ends the current state with a transfer on `condition`: a runtime branch when it reads
+  /// state (the BTB may predict it), a plain test when it reads only locals.
+  void branchOn(const clang::Expr* condition, const char* statement, int when_true, int when_false) {
+    if (!checkMasterExpression(condition)) {
+      jumpTo(when_false);
+      return;
+    }
+    MasterOp op;
+    op.place = context_.places.place(condition->getBeginLoc());
+    op.text = context_.frameText(condition);
+    op.fields = fieldsReadBy(context_, condition);
+    op.target = when_true;
+    op.otherwise = when_false;
+    if (op.fields.empty()) {
+      op.kind = MasterOp::Test;
+    } else {
+      op.kind = MasterOp::Branch;
+      op.site = static_cast<int>(model_.branches.size());
+      BranchSite site;
+      site.site = op.site;
+      site.place = op.place;
+      site.statement = statement;
+      site.fields = op.fields;
+      model_.branches.push_back(site);
+    }
+    transfer(op);
+  }
+
+  void lowerIf(const clang::IfStmt* branch) {
+    if (branch->getInit() || branch->getConditionVariable() || branch->isConstexpr()) {
+      outsideBlock(branch, "an if with an initialiser, a declaration or constexpr");
+      return;
+    }
+    int then_pc = newState();
+    int join = newState();
+    int else_pc = branch->getElse() ? newState() : join;
+    branchOn(branch->getCond(), "if", then_pc, else_pc);
+    current_ = then_pc;
+    lowerStatement(branch->getThen());
+    jumpTo(join);
+    if (branch->getElse()) {
+      current_ = else_pc;
+      lowerStatement(branch->getElse());
+      jumpTo(join);
+    }
+    current_ = join;
+  }
+
+  void lowerLoop(const clang::Stmt* init, const clang::Expr* condition, const clang::Expr* increment,
+                 const clang::Stmt* body, const char* statement, const clang::VarDecl* condition_variable) {
+    if (condition_variable) {
+      outsideBlock(body, std::string("a ") + statement + " condition that declares a variable");
+      return;
+    }
+    lowerStatement(init);
+    int head = newState();
+    int body_pc = newState();
+    int next = newState();
+    int exit = newState();
+    jumpTo(head);
+    current_ = head;
+    if (condition) branchOn(condition, statement, body_pc, exit);
+    else jumpTo(body_pc);
+    current_ = body_pc;
+    loops_.push_back({exit, next});
+    lowerStatement(body);
+    loops_.pop_back();
+    jumpTo(next);
+    current_ = next;
+    if (increment) lowerLocalUpdate(increment);
+    jumpTo(head);
+    current_ = exit;
+  }
+
+  void lowerDo(const clang::DoStmt* loop) {
+    int body_pc = newState();
+    int next = newState();
+    int exit = newState();
+    jumpTo(body_pc);
+    current_ = body_pc;
+    loops_.push_back({exit, next});
+    lowerStatement(loop->getBody());
+    loops_.pop_back();
+    jumpTo(next);
+    current_ = next;
+    branchOn(loop->getCond(), "do", body_pc, exit);
+    current_ = exit;
+  }
+
+  void rejectNestedBlocks(const clang::Stmt* statement, const BlockModel& block) {
+    for (const clang::Stmt* child : statement->children()) {
+      if (!child) continue;
+      auto nested = context_.block_directives.find(child);
+      if (nested != context_.block_directives.end()) {
+        const char* outer = block.kind == BlockKind::SequentialFor ? "sequential_for" : block.kind == BlockKind::ParallelFor ? "parallel_for" : "block";
+        context_.reporter.error(nested->second->loc,
+                                std::string("'") + directiveSpelling(nested->second->kind) + " " +
+                                    nested->second->name.name + "' is inside " + outer + " '" + block.name +
+                                    "'; a " + outer + "'s body is plain code run on one slave, so it cannot "
+                                    "hold blocks: make the outer loop plain control flow of the program "
+                                    "function, or merge the inner block into the outer one");
+        context_.reporter.note(context_.block_directives.at(block_statement_)->loc, std::string(outer) + " '" + block.name + "' is here");
+      }
+      rejectNestedBlocks(child, block);
+    }
+  }
+
+  void lowerBlock(const clang::Stmt* statement, const Directive& directive) {
+    BlockModel block;
+    block.id = static_cast<int>(model_.blocks.size());
+    block.name = directive.name.name;
+    block.kind = directive.kind == Directive::ParallelFor     ? BlockKind::ParallelFor
+                 : directive.kind == Directive::SequentialFor ? BlockKind::SequentialFor
+                                                              : BlockKind::Block;
+    block.place = context_.places.place(directive.hash);
+    block.chunk = directive.chunk;
+    for (const BlockModel& other : model_.blocks)
+      if (other.name == block.name) {
+        context_.reporter.error(directive.name.loc, "a second block named '" + block.name +
+                                                        "'; block names identify blocks in the runtime's "
+                                                        "tables and traces: rename one");
+        return;
+      }
+    block_statement_ = statement;
+    rejectNestedBlocks(statement, block);
+    if (context_.reporter.failed()) return;
+
+    if (block.kind == BlockKind::SequentialFor) {
+      lowerSequentialFor(statement, block);
+      return;
+    }
+    if (!analyzeBlock(context_, statement, block)) return;
+    MasterOp issue;
+    issue.kind = MasterOp::Issue;
+    issue.block = block.id;
+    issue.place = block.place;
+    if (block.kind == BlockKind::ParallelFor) {
+      CountedLoop loop;
+      matchCountedLoop(llvm::cast<clang::ForStmt>(statement), loop);
+      if (!checkMasterExpression(loop.first) || !checkMasterExpression(loop.bound)) return;
+      readState(loop.first);
+      readState(loop.bound);
+      issue.lo = context_.frameText(loop.first);
+      issue.hi = context_.frameText(loop.bound);
+      if (loop.inclusive) issue.hi = "(" + issue.hi + ") + 1";
+    }
+    model_.blocks.push_back(std::move(block));
+    add(issue);
+  }
+
+  /// Each iteration is one instance, issued after the previous one has committed: the loop
+  /// head waits for the fields the body writes before it tests the condition.
+  void lowerSequentialFor(const clang::Stmt* statement, BlockModel& block) {
+    const clang::Stmt* init = nullptr;
+    const clang::Expr* condition = nullptr;
+    const clang::Expr* increment = nullptr;
+    const char* word = "while";
+    if (auto* loop = llvm::dyn_cast<clang::ForStmt>(statement)) {
+      init = loop->getInit();
+      condition = loop->getCond();
+      increment = loop->getInc();
+      word = "for";
+      if (loop->getConditionVariable()) {
+        outsideBlock(statement, "a sequential_for condition that declares a variable");
+        return;
+      }
+    } else if (llvm::cast<clang::WhileStmt>(statement)->getConditionVariable()) {
+      outsideBlock(statement, "a sequential_for condition that declares a variable");
+      return;
+    } else {
+      condition = llvm::cast<clang::WhileStmt>(statement)->getCond();
+    }
+    lowerStatement(init);  // the loop variable is a local the instances read
+    if (!analyzeBlock(context_, statement, block)) return;
+    int head = newState();
+    int body_pc = newState();
+    int exit = newState();
+    jumpTo(head);
+    current_ = head;
+    std::vector<int> written;
+    for (const FieldAccess& access : block.accesses)
+      if (access.write != WriteAccess::None) written.push_back(access.field);
+    if (!written.empty()) {
+      MasterOp wait;
+      wait.kind = MasterOp::WaitFor;
+      wait.fields = written;
+      wait.place = block.place;
+      add(wait);
+    }
+    if (condition) branchOn(condition, word, body_pc, exit);
+    else jumpTo(body_pc);
+    current_ = body_pc;
+    MasterOp issue;
+    issue.kind = MasterOp::Issue;
+    issue.block = block.id;
+    issue.place = block.place;
+    model_.blocks.push_back(std::move(block));
+    add(issue);
+    if (increment) lowerLocalUpdate(increment);
+    jumpTo(head);
+    current_ = exit;
+  }
+
+  /// Threads jumps through states that only jump, drops states nothing reaches and
+  /// numbers the rest in source order, the entry first (a new Frame starts at pc 0).
+  void simplifyMachine() {
+    std::vector<PcState>& machine = model_.machine;
+    auto resolve = [&](int pc) {
+      for (size_t hops = 0; hops < machine.size(); ++hops) {
+        const std::vector<MasterOp>& ops = machine[pc].ops;
+        if (ops.size() != 1 || ops[0].kind != MasterOp::Jump) break;
+        pc = ops[0].target;
+      }
+      return pc;
+    };
+    for (PcState& state : machine)
+      for (MasterOp& op : state.ops) {
+        if (op.target >= 0) op.target = resolve(op.target);
+        if (op.otherwise >= 0) op.otherwise = resolve(op.otherwise);
+      }
+    int entry = resolve(0);
+    std::vector<bool> reached(machine.size(), false);
+    std::vector<int> pending = {entry};
+    while (!pending.empty()) {
+      int pc = pending.back();
+      pending.pop_back();
+      if (reached[pc]) continue;
+      reached[pc] = true;
+      for (const MasterOp& op : machine[pc].ops) {
+        if (op.target >= 0) pending.push_back(op.target);
+        if (op.otherwise >= 0) pending.push_back(op.otherwise);
+      }
+    }
+    std::vector<int> number(machine.size(), -1);
+    int next = 0;
+    number[entry] = next++;
+    for (size_t pc = 0; pc < machine.size(); ++pc)
+      if (reached[pc] && number[pc] < 0) number[pc] = next++;
+    std::vector<PcState> simplified(next);
+    for (size_t pc = 0; pc < machine.size(); ++pc) {
+      if (number[pc] < 0) continue;
+      PcState state = machine[pc];
+      state.pc = number[pc];
+      for (MasterOp& op : state.ops) {
+        if (op.target >= 0) op.target = number[op.target];
+        if (op.otherwise >= 0) op.otherwise = number[op.otherwise];
+      }
+      simplified[state.pc] = std::move(state);
+    }
+    machine = std::move(simplified);
+  }
+
+  void markPredictedBranches() {
+    for (BranchSite& site : model_.branches)
+      for (const BlockModel& block : model_.blocks)
+        for (const FieldAccess& access : block.accesses)
+          for (int field : site.fields)
+            if (access.field == field && access.write != WriteAccess::None) site.predicted = true;
+  }
+
+  ProgramContext& context_;
+  ProgramModel& model_;
+  int current_ = -1;
+  std::vector<Loop> loops_;
+  const clang::Stmt* block_statement_ = nullptr;
+};
+
+}  // namespace
+
+bool lowerProgram(ProgramContext& context) {
+  Lowering lowering(context);
+  return lowering.run();
+}
+
+}  // namespace msspc

@@ -1,0 +1,89 @@
+// msspc PROGRAM.cpp -o OUTDIR [-p BUILD_DIR] [--root DIR] [--dump-blocks] [-- COMPILER_FLAGS]
+// The thin command line over msspc_lib: parse the options, analyze, write or print.
+#include "msspc/Translator.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <sys/stat.h>
+
+namespace {
+
+const char* const kUsage =
+    "usage: msspc PROGRAM.cpp -o OUTDIR [-p BUILD_DIR] [--root DIR] [--dump-blocks] [-- COMPILER_FLAGS...]\n"
+    "\n"
+    "Translates a C++17 program annotated with '#pragma mssp' into a master and a slave program\n"
+    "that call the MPI speculation runtime libmssp (see translator/README.md).\n"
+    "\n"
+    "  -o OUTDIR       write OUTDIR/<stem>_master.cpp and OUTDIR/<stem>_slave.cpp\n"
+    "  -p BUILD_DIR    read the compiler flags from BUILD_DIR/compile_commands.json\n"
+    "  --root DIR      paths in generated comments are relative to DIR (default: PROGRAM's folder)\n"
+    "  --dump-blocks   print the analysis (fields, blocks, accesses, dependencies, branches) as JSON\n"
+    "  -- FLAGS        compiler flags to parse PROGRAM with, e.g. -- -std=c++17 -Iinclude\n"
+    "  --help          this text\n"
+    "\n"
+    "On any error msspc prints it in clang's format, writes nothing and exits with status 1.\n";
+
+int usageError(const std::string& message) {
+  std::cerr << "msspc: error: " << message << "\n" << "run 'msspc --help' for the usage\n";
+  return 2;
+}
+
+bool writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) {
+    std::cerr << "msspc: error: cannot write " << path << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  msspc::TranslateOptions options;
+  std::string output_dir;
+  bool dump_blocks = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (arg == "--") {
+      for (++i; i < argc; ++i) options.compiler_flags.push_back(argv[i]);
+    } else if (arg == "-o" || arg == "-p" || arg == "--root") {
+      const char* given = value();
+      if (!given) return usageError("option " + arg + " needs a value");
+      (arg == "-o" ? output_dir : arg == "-p" ? options.build_dir : options.root) = given;
+    } else if (arg == "--dump-blocks") {
+      dump_blocks = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      return usageError("unknown option '" + arg + "'");
+    } else if (options.source.empty()) {
+      options.source = arg;
+    } else {
+      return usageError("more than one program given ('" + options.source + "' and '" + arg +
+                        "'); pass the other files of the program to the build, not to msspc");
+    }
+  }
+  if (options.source.empty()) return usageError("no program given");
+  if (output_dir.empty() && !dump_blocks) return usageError("no output folder given (-o OUTDIR)");
+  struct stat info;
+  if (stat(options.source.c_str(), &info) != 0)
+    return usageError("cannot read '" + options.source + "'");
+
+  std::optional<msspc::ProgramModel> model = msspc::analyzeProgram(options);
+  if (!model) return 1;
+  if (dump_blocks) std::cout << msspc::dumpBlocks(*model);
+  if (output_dir.empty()) return 0;
+  if (stat(output_dir.c_str(), &info) != 0 || !S_ISDIR(info.st_mode))
+    return usageError("output folder '" + output_dir + "' does not exist");
+  msspc::GeneratedFiles files = msspc::emitProgram(*model);
+  std::string base = output_dir + "/" + model->stem;
+  if (!writeFile(base + "_master.cpp", files.master) || !writeFile(base + "_slave.cpp", files.slave)) return 1;
+  return 0;
+}
