@@ -40,7 +40,7 @@ class DirectiveParser {
     }
     out.loc = here();
     std::string word = spelling();
-    if (!isIdentifier()) return unknownDirective(word);
+    if (!isIdentifier()) return unknownDirective(word, out.loc);
     advance();
     if (word == "state") out.kind = Directive::State;
     else if (word == "program") out.kind = Directive::Program;
@@ -49,7 +49,7 @@ class DirectiveParser {
     else if (word == "sequential_for") out.kind = Directive::SequentialFor;
     else if (word == "cached") out.kind = Directive::Cached;
     else if (word == "pure") out.kind = Directive::Pure;
-    else return unknownDirective(word);
+    else return unknownDirective(word, out.loc);
 
     bool named = out.kind == Directive::Block || out.kind == Directive::ParallelFor ||
                  out.kind == Directive::SequentialFor;
@@ -204,8 +204,8 @@ class DirectiveParser {
     }
   }
 
-  bool unknownDirective(const std::string& word) {
-    reporter_.error(here(), "unknown mssp directive '" + word +
+  bool unknownDirective(const std::string& word, clang::SourceLocation where) {
+    reporter_.error(where, "unknown mssp directive '" + word +
                                 "'; the directives are state, program, block, parallel_for, "
                                 "sequential_for, cached and pure");
     return false;

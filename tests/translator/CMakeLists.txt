@@ -1,0 +1,32 @@
+# msspc's tests: diagnostics (FileCheck on stderr, at [[@LINE]] locations), golden
+# translations (expected files, updated with MSSPC_UPDATE_GOLDEN=1) that must compile.
+set(MSSPC_FILECHECK /usr/lib/llvm-14/bin/FileCheck)
+
+file(GLOB diagnostic_inputs ${CMAKE_CURRENT_SOURCE_DIR}/diagnostics/*.cpp)
+foreach(input ${diagnostic_inputs})
+  get_filename_component(name ${input} NAME_WE)
+  add_test(NAME translator_diagnostic_${name}
+           COMMAND ${CMAKE_COMMAND} -DMSSPC=$<TARGET_FILE:msspc> -DINPUT=${input}
+                   -DFILECHECK=${MSSPC_FILECHECK} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/diagnostics/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnostic.cmake)
+  set_tests_properties(translator_diagnostic_${name} PROPERTIES TIMEOUT 60)
+endforeach()
+
+file(GLOB golden_cases LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/golden/*)
+foreach(case ${golden_cases})
+  if(NOT IS_DIRECTORY ${case})
+    continue()
+  endif()
+  get_filename_component(name ${case} NAME)
+  add_test(NAME translator_golden_${name}
+           COMMAND ${CMAKE_COMMAND} -DMSSPC=$<TARGET_FILE:msspc> -DCASE=${case} -DNAME=${name}
+                   -DCXX=${CMAKE_CXX_COMPILER} -DRUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/golden/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake)
+  set_tests_properties(translator_golden_${name} PROPERTIES TIMEOUT 180)
+endforeach()
+
+add_test(NAME translator_cli_help COMMAND msspc --help)
+set_tests_properties(translator_cli_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: msspc PROGRAM.cpp -o OUTDIR")
+add_test(NAME translator_cli_no_output COMMAND msspc ${CMAKE_CURRENT_SOURCE_DIR}/golden/block_basic/block_basic.cpp)
+set_tests_properties(translator_cli_no_output PROPERTIES WILL_FAIL TRUE)
