@@ -3,7 +3,11 @@
 //   mpirun -np K+1 bench_block_cost --count N --work-us U --geometry D
 //                                          N independent instances of U us of computation
 //                                          that each read a field of D doubles
-// Prints one JSON line with the measured figures.
+//   --work-iterations I instead of --work-us: the same computation in every run
+// Prints one JSON line with the measured figures (master_cpu_fraction: the master's CPU time
+// over the wall time, what its waiting takes from the slaves).
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -30,7 +34,7 @@ std::int64_t calibrate(double us) {
 
 int main(int argc, char** argv) {
   mssp::start_combined(argc, argv, block_cost::program());
-  std::int64_t chain = 0, count = 0, geometry = 0;
+  std::int64_t chain = 0, count = 0, geometry = 0, work_iterations = -1;
   double work_us = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i];
@@ -38,17 +42,24 @@ int main(int argc, char** argv) {
     else if (arg == "--count") count = std::atoll(argv[i + 1]);
     else if (arg == "--work-us") work_us = std::atof(argv[i + 1]);
     else if (arg == "--geometry") geometry = std::atoll(argv[i + 1]);
+    else if (arg == "--work-iterations") work_iterations = std::atoll(argv[i + 1]);
     else {
       std::fprintf(stderr, "bench_block_cost: unknown argument '%s'\n", argv[i]);
       return 2;
     }
   }
   block_cost::Bench s;
-  s.work = calibrate(work_us);
+  s.work = work_iterations >= 0 ? work_iterations : calibrate(work_us);
   s.token = chain;
   s.geometry.assign(geometry, 1.0);
   s.out.assign(count, 0.0);
+  rusage before, after;
+  getrusage(RUSAGE_SELF, &before);
   const mssp::Stats stats = mssp::run_program<block_cost::Bench, block_cost::Frame>(s, &block_cost::step);
+  getrusage(RUSAGE_SELF, &after);
+  auto cpu = [](const rusage& r) {
+    return r.ru_utime.tv_sec + r.ru_stime.tv_sec + 1e-6 * (r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+  };
   if (s.token != 2 * chain) {
     std::fprintf(stderr, "bench_block_cost: chain ended at %lld, expected %lld\n", (long long)s.token,
                  (long long)(2 * chain));
@@ -56,11 +67,11 @@ int main(int argc, char** argv) {
   }
   const double instances = static_cast<double>(stats.instances_committed);
   std::printf(
-      "{\"chain\": %lld, \"count\": %lld, \"work_us\": %g, \"geometry\": %lld, \"seconds\": %.6f, "
-      "\"us_per_instance\": %.3f, \"bytes_sent_per_instance\": %.1f, \"master_idle_fraction\": %.3f, "
+      "{\"chain\": %lld, \"count\": %lld, \"work_iterations\": %lld, \"geometry\": %lld, \"seconds\": %.6f, "
+      "\"us_per_instance\": %.3f, \"bytes_sent_per_instance\": %.1f, \"master_cpu_fraction\": %.3f, "
       "\"squashed\": %lld}\n",
-      (long long)chain, (long long)count, work_us, (long long)geometry, stats.wall_seconds,
+      (long long)chain, (long long)count, (long long)s.work, (long long)geometry, stats.wall_seconds,
       1e6 * stats.wall_seconds / instances, stats.bytes_sent / instances,
-      stats.master_idle_seconds / stats.wall_seconds, (long long)stats.instances_squashed);
+      (cpu(after) - cpu(before)) / stats.wall_seconds, (long long)stats.instances_squashed);
   return 0;
 }

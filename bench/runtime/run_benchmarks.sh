@@ -29,10 +29,14 @@ done
 sleep_chain=$(run "$shm MSSP_WAIT=sleep" 2 --chain 5000 | field us_per_instance)
 echo "| empty instance, dependent chain, forced sleep | 2 | shm | sleep | $sleep_chain us |"
 
-one=$(run "$shm" 2 --count 2000 --work-us 1000 | field seconds)
-two=$(run "$shm" 3 --count 2000 --work-us 1000 | field seconds)
+# Throughput: the same computation (calibrated once) with 1 and with 2 slaves.
+iterations=$(run "$shm" 2 --count 10 --work-us 1000 | field work_iterations)
+one=$(run "$shm" 2 --count 1000 --work-iterations "$iterations" | field seconds)
+two_json=$(run "$shm" 3 --count 1000 --work-iterations "$iterations")
+two=$(field seconds <<<"$two_json")
+master_cpu=$(field master_cpu_fraction <<<"$two_json")
 ratio=$(python3 -c "print(f'{$one / $two:.2f}')")
-echo "| 2000 x 1 ms instances: 1 slave $one s, 2 slaves $two s | 2 / 3 | shm | auto | speed-up $ratio |"
+echo "| 1000 x 1 ms instances: 1 slave $one s, 2 slaves $two s (master CPU $master_cpu of wall) | 2 / 3 | shm | auto | speed-up $ratio |"
 
 cached=$(run "$shm" 3 --count 400 --geometry 100000 | field bytes_sent_per_instance)
 uncached=$(run "$shm MSSP_CACHE=off" 3 --count 400 --geometry 100000 | field bytes_sent_per_instance)

@@ -1,7 +1,6 @@
 #include "process_world.h"
 
 #include <mpi.h>
-#include <sched.h>
 #include <unistd.h>
 
 #include <thread>
@@ -13,10 +12,10 @@ namespace {
 ProcessWorld world;
 bool initialized = false;
 
-int usable_cores() {
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return CPU_COUNT(&set);
-  return static_cast<int>(std::thread::hardware_concurrency());
+// The node's cores, not this process's affinity mask: mpirun binds each rank to one core.
+int node_cores() {
+  const long online = sysconf(_SC_NPROCESSORS_ONLN);
+  return online > 0 ? static_cast<int>(online) : static_cast<int>(std::thread::hardware_concurrency());
 }
 }  // namespace
 
@@ -32,7 +31,7 @@ const ProcessWorld& init_process_world(int argc, char** argv, bool spin_forced, 
   int ranks_on_node = 1;
   MPI_Comm_size(node, &ranks_on_node);
   MPI_Comm_free(&node);
-  world.may_spin = spin_forced || (!sleep_forced && ranks_on_node <= usable_cores());
+  world.may_spin = spin_forced || (!sleep_forced && ranks_on_node <= node_cores());
   char host[256] = {};
   gethostname(host, sizeof host - 1);
   world.host = host;
