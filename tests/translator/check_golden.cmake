@@ -34,7 +34,7 @@ foreach(variant master slave combined)
     set(file ${NAME}_master.cpp)
     set(defines -DMSSP_COMBINED)
   endif()
-  execute_process(COMMAND ${CXX} -std=c++17 -Wall -Wextra -Werror -fsyntax-only ${defines}
+  execute_process(COMMAND ${CXX} -std=c++17 -Wall -Wextra -Wno-unknown-pragmas -Werror -fsyntax-only ${defines}
                           -I${RUNTIME_INCLUDE} -I${CASE} ${WORK}/${file}
                   RESULT_VARIABLE compiled ERROR_VARIABLE compiler_output)
   if(NOT compiled EQUAL 0)

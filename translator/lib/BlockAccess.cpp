@@ -6,6 +6,7 @@
 #include "Analysis.h"
 
 #include "clang/AST/ParentMapContext.h"
+#include "clang/Lex/Lexer.h"
 #include "clang/AST/RecursiveASTVisitor.h"
 
 #include <algorithm>
@@ -490,6 +491,9 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
                                                  : llvm::cast<clang::WhileStmt>(statement)->getBody();
   }
   block.body = context.sourceText(region->getSourceRange());
+  // A statement such as `x = 1;` ends before its semicolon in the AST.
+  if (auto after = clang::Lexer::findNextToken(region->getEndLoc(), context.sources(), context.ast.getLangOpts()))
+    if (after->is(clang::tok::semi) && !llvm::isa<clang::CompoundStmt>(region)) block.body += ";";
   block.body_place = context.places.place(region->getBeginLoc());
   {
     const clang::SourceManager& sources = context.sources();

@@ -39,7 +39,8 @@ class Lowering {
   /// runs at most one event (the runtime restarts a state from its beginning).
   void add(MasterOp op) {
     if (current_ < 0) current_ = newState();  // code after break, continue or return
-    if (op.isEvent()) {
+    // Done too: the call that ends the program raises no event of its own.
+    if (op.isEvent() || op.kind == MasterOp::Done) {
       for (const MasterOp& existing : model_.machine[current_].ops)
         if (existing.isEvent()) {
           int next = newState();
@@ -451,7 +452,7 @@ class Lowering {
   }
 
   /// Threads jumps through states that only jump, drops states nothing reaches and
-  /// numbers the rest in source order, the entry first (a new Frame starts at pc 0).
+  /// numbers the rest from the entry (a new Frame starts at pc 0).
   void simplifyMachine() {
     std::vector<PcState>& machine = model_.machine;
     auto resolve = [&](int pc) {
@@ -468,23 +469,22 @@ class Lowering {
         if (op.otherwise >= 0) op.otherwise = resolve(op.otherwise);
       }
     int entry = resolve(0);
-    std::vector<bool> reached(machine.size(), false);
+    // Depth first from the entry, the taken side of a branch first: the states read in
+    // the order the program runs them.
+    std::vector<int> number(machine.size(), -1);
+    int next = 0;
     std::vector<int> pending = {entry};
     while (!pending.empty()) {
       int pc = pending.back();
       pending.pop_back();
-      if (reached[pc]) continue;
-      reached[pc] = true;
-      for (const MasterOp& op : machine[pc].ops) {
-        if (op.target >= 0) pending.push_back(op.target);
-        if (op.otherwise >= 0) pending.push_back(op.otherwise);
+      if (number[pc] >= 0) continue;
+      number[pc] = next++;
+      const std::vector<MasterOp>& ops = machine[pc].ops;
+      for (auto op = ops.rbegin(); op != ops.rend(); ++op) {
+        if (op->otherwise >= 0) pending.push_back(op->otherwise);
+        if (op->target >= 0) pending.push_back(op->target);
       }
     }
-    std::vector<int> number(machine.size(), -1);
-    int next = 0;
-    number[entry] = next++;
-    for (size_t pc = 0; pc < machine.size(); ++pc)
-      if (reached[pc] && number[pc] < 0) number[pc] = next++;
     std::vector<PcState> simplified(next);
     for (size_t pc = 0; pc < machine.size(); ++pc) {
       if (number[pc] < 0) continue;
