@@ -46,8 +46,9 @@ Config Config::from_environment() {
   if (const char* wait = variable("MSSP_WAIT")) {
     const std::string w = wait;
     if (w == "spin") c.wait = WaitMode::Spin;
+    else if (w == "yield") c.wait = WaitMode::Yield;
     else if (w == "sleep") c.wait = WaitMode::Sleep;
-    else bad("MSSP_WAIT", wait, "spin or sleep");
+    else bad("MSSP_WAIT", wait, "spin, yield or sleep");
   }
   if (const char* timeout = variable("MSSP_SLAVE_TIMEOUT")) {
     char* end = nullptr;

@@ -6,7 +6,7 @@
 
 namespace mssp {
 
-enum class WaitMode { Auto, Spin, Sleep };
+enum class WaitMode { Auto, Spin, Yield, Sleep };
 
 struct Config {
   bool speculation = true;       // MSSP_SPECULATION=off: no value or branch prediction
@@ -14,7 +14,7 @@ struct Config {
   std::size_t rob_size = 64;     // MSSP_ROB
   int slave_queue = 2;           // MSSP_SLAVE_QUEUE: instances in flight per slave
   int context_order = 2;         // MSSP_FCM_ORDER: history length of fcm and dfcm
-  WaitMode wait = WaitMode::Auto;  // MSSP_WAIT=spin|sleep
+  WaitMode wait = WaitMode::Auto;  // MSSP_WAIT=spin|yield|sleep
   bool version_cache = true;     // MSSP_CACHE=off: send every field an instance reads, every time
   double slave_timeout = 5.0;    // MSSP_SLAVE_TIMEOUT: seconds of silence before a slave is dead
   std::string stats_path;        // MSSP_STATS

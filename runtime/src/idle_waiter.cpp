@@ -1,5 +1,6 @@
 #include "idle_waiter.h"
 
+#include <sched.h>
 #include <sys/prctl.h>
 #include <time.h>
 
@@ -17,7 +18,10 @@ void IdleWaiter::pause() {
     idle_since_ = now;
     idle_since_valid_ = true;
   }
-  if (may_spin_ && now - idle_since_ < kSpinBudget) return;
+  if (policy_ != IdlePolicy::Sleep && now - idle_since_ < kSpinBudget) {
+    if (policy_ == IdlePolicy::Yield) sched_yield();
+    return;
+  }
   const timespec duration{0, sleep_us_ * 1000};
   nanosleep(&duration, nullptr);
   if (sleep_us_ < kLongestSleepUs) sleep_us_ *= 2;

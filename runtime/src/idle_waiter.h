@@ -1,17 +1,19 @@
 // How a rank waits for its next message without stealing a core from the others.
 // Open MPI's blocking calls spin; instead the caller tests (MPI_Iprobe) and calls pause()
-// between tests. With spinning allowed (ranks do not outnumber cores) pause() returns at
-// once for a short while, keeping latency at the transport's; after that, and always when
-// spinning is not allowed, it sleeps, from 1 us up to 100 us.
+// between tests. For a short while after it becomes idle pause() keeps latency low: Spin
+// returns at once (ranks do not outnumber cores), Yield gives the core to any runnable
+// process (sched_yield); after that, and always for Sleep, it sleeps from 1 us up to 100 us.
 #pragma once
 
 #include <chrono>
 
 namespace mssp {
 
+enum class IdlePolicy { Spin, Yield, Sleep };
+
 class IdleWaiter {
  public:
-  explicit IdleWaiter(bool may_spin) : may_spin_(may_spin) {}
+  explicit IdleWaiter(IdlePolicy policy) : policy_(policy) {}
   void pause();
   void progressed() { idle_since_valid_ = false; sleep_us_ = 1; }
 
@@ -19,7 +21,7 @@ class IdleWaiter {
   static void tighten_timer_slack();
 
  private:
-  bool may_spin_;
+  IdlePolicy policy_;
   bool idle_since_valid_ = false;
   std::chrono::steady_clock::time_point idle_since_;
   long sleep_us_ = 1;

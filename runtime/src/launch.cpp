@@ -29,8 +29,7 @@ const ProcessWorld& start_world(int argc, char** argv) {
   } catch (const std::exception& e) {
     error = e.what();
   }
-  const ProcessWorld& world =
-      init_process_world(argc, argv, config.wait == WaitMode::Spin, config.wait == WaitMode::Sleep);
+  const ProcessWorld& world = init_process_world(argc, argv, config.wait);
   if (!error.empty()) abort_job(error.substr(error.find(' ') + 1));
   return world;
 }

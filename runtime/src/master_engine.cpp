@@ -50,7 +50,7 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       versions_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
       btb_(session.program.branch_sites.size()),
       outstanding_(session.slaves.size()),
-      waiter_(session.world.may_spin) {}
+      waiter_(session.world.idle_policy) {}
 
 Stats MasterEngine::run() {
   const double started = session_.now();

@@ -53,7 +53,7 @@ void MasterSession::handshake() {
   slaves.resize(expected, SlaveProcess{0, 0, "", 0});
   for (int i = 0; i < expected; ++i) slaves[i].rank = i + 1;
   const std::uint64_t mine = fingerprint(program);
-  IdleWaiter waiter(false);
+  IdleWaiter waiter(IdlePolicy::Sleep);
   int greeted = 0;
   while (greeted < expected) {
     auto message = channel.try_receive();

@@ -5,12 +5,14 @@
 
 #include <thread>
 
-#include "idle_waiter.h"
 
 namespace mssp {
 namespace {
 ProcessWorld world;
 bool initialized = false;
+// Measured on 2 cores, 3 ranks: a dependent empty instance costs ~20 us with Yield, ~130 us
+// with Sleep, at the same throughput for 1 ms instances (bench/runtime).
+constexpr IdlePolicy kOversubscribedPolicy = IdlePolicy::Yield;
 
 // The node's cores, not this process's affinity mask: mpirun binds each rank to one core.
 int node_cores() {
@@ -19,7 +21,7 @@ int node_cores() {
 }
 }  // namespace
 
-const ProcessWorld& init_process_world(int argc, char** argv, bool spin_forced, bool sleep_forced) {
+const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
   if (initialized) return world;
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
@@ -31,7 +33,20 @@ const ProcessWorld& init_process_world(int argc, char** argv, bool spin_forced, 
   int ranks_on_node = 1;
   MPI_Comm_size(node, &ranks_on_node);
   MPI_Comm_free(&node);
-  world.may_spin = spin_forced || (!sleep_forced && ranks_on_node <= node_cores());
+  switch (wait) {
+    case WaitMode::Auto:
+      world.idle_policy = ranks_on_node <= node_cores() ? IdlePolicy::Spin : kOversubscribedPolicy;
+      break;
+    case WaitMode::Spin:
+      world.idle_policy = IdlePolicy::Spin;
+      break;
+    case WaitMode::Yield:
+      world.idle_policy = IdlePolicy::Yield;
+      break;
+    case WaitMode::Sleep:
+      world.idle_policy = IdlePolicy::Sleep;
+      break;
+  }
   char host[256] = {};
   gethostname(host, sizeof host - 1);
   world.host = host;

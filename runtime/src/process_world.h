@@ -3,18 +3,20 @@
 
 #include <string>
 
+#include "config.h"
+#include "idle_waiter.h"
+
 namespace mssp {
 
 struct ProcessWorld {
   int rank = 0;
   int size = 1;
-  bool may_spin = false;  // ranks on this node do not outnumber its cores
+  IdlePolicy idle_policy = IdlePolicy::Sleep;  // Spin only if ranks on this node fit its cores
   std::string host;
 };
 
-// MPI_Init_thread (serialized) and the spin decision; later calls return the same world.
-const ProcessWorld& init_process_world(int argc, char** argv, bool spin_allowed_by_config,
-                                       bool sleep_forced_by_config);
+// MPI_Init_thread (serialized) and the waiting policy; later calls return the same world.
+const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait);
 void finalize_process_world();
 
 }  // namespace mssp

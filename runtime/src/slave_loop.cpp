@@ -168,7 +168,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
 
   Slave slave(program, channel);
   Heartbeat heartbeat;
-  IdleWaiter waiter(world.may_spin);
+  IdleWaiter waiter(world.idle_policy);
   int status = 0;
   for (;;) {
     auto message = channel.try_receive(kMaster);

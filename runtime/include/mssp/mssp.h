@@ -9,8 +9,8 @@
 //
 // Environment: MSSP_STATS=FILE (JSON counters), MSSP_TRACE=FILE (Chrome/Perfetto trace),
 // MSSP_SPECULATION=off, MSSP_PREDICT=always, MSSP_ROB=N (reorder buffer entries),
-// MSSP_SLAVE_QUEUE=N (instances in flight per slave), MSSP_WAIT=spin|sleep (default: spin
-// only when ranks do not outnumber cores), MSSP_SLAVE_TIMEOUT=SECONDS, MSSP_CACHE=off (no
+// MSSP_SLAVE_QUEUE=N (instances in flight per slave), MSSP_WAIT=spin|yield|sleep (default:
+// spin when ranks do not outnumber cores, else yield), MSSP_SLAVE_TIMEOUT=SECONDS, MSSP_CACHE=off (no
 // version cache: for measuring it), MSSP_FCM_ORDER=K. See runtime/README.md.
 #pragma once
 
