@@ -24,4 +24,9 @@ target_link_libraries(msspc_lib PUBLIC clang-cpp LLVM)
 add_executable(msspc tool/msspc.cpp)
 target_link_libraries(msspc PRIVATE msspc_lib)
 
-install(TARGETS msspc RUNTIME DESTINATION bin)
+
+
+# In the source tree, mssp_add_program uses these; an installed tree defines them in
+# msspConfig.cmake.
+add_executable(mssp::msspc ALIAS msspc)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/MsspAddProgram.cmake)

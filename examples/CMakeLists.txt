@@ -1,0 +1,28 @@
+# Example programs translated by msspc: each is built as the plain sequential program and,
+# through mssp_add_program, as master, slave and combined program. The tests run them
+# under mpirun with 1, 2 and 4 slaves in both launch styles and require exactly the output
+# of the sequential build.
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+set(example_arguments_heat 1500)
+set(example_arguments_nbody 96 8)
+set(example_arguments_mandelbrot 96 48)
+
+foreach(example heat nbody mandelbrot)
+  add_executable(${example}_sequential ${example}/${example}.cpp)
+  target_compile_options(${example}_sequential PRIVATE -Wno-unknown-pragmas)
+  mssp_add_program(${example} ${example}/${example}.cpp)
+  foreach(slaves 1 2 4)
+    foreach(launch mpmd combined)
+      set(test translator_example_${example}_${launch}_${slaves}_slaves)
+      add_test(NAME ${test}
+               COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DLAUNCH=${launch} -DSLAVES=${slaves}
+                       -DSEQUENTIAL=$<TARGET_FILE:${example}_sequential> -DMASTER=$<TARGET_FILE:${example}_master>
+                       -DSLAVE=$<TARGET_FILE:${example}_slave> -DCOMBINED=$<TARGET_FILE:${example}>
+                       "-DARGUMENTS=${example_arguments_${example}}"
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_example.cmake)
+      set_tests_properties(${test} PROPERTIES TIMEOUT 120
+                           ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+    endforeach()
+  endforeach()
+endforeach()

@@ -1,0 +1,22 @@
+# Runs one translated example under mpirun (LAUNCH mpmd: master and SLAVES slaves as
+# separate programs; combined: SLAVES + 1 ranks of one program) and requires its standard
+# output to equal the sequential build's, byte for byte.
+execute_process(COMMAND ${SEQUENTIAL} ${ARGUMENTS} RESULT_VARIABLE status OUTPUT_VARIABLE expected)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "the sequential program failed (${status})")
+endif()
+set(mpirun ${MPIEXEC} --allow-run-as-root --oversubscribe)
+if(LAUNCH STREQUAL "mpmd")
+  set(command ${mpirun} -np 1 ${MASTER} ${ARGUMENTS} : -np ${SLAVES} ${SLAVE})
+else()
+  math(EXPR ranks "${SLAVES} + 1")
+  set(command ${mpirun} -np ${ranks} ${COMBINED} ${ARGUMENTS})
+endif()
+execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE actual ERROR_VARIABLE errors)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "the translated program failed (${status}):\n${errors}\n${actual}")
+endif()
+if(NOT actual STREQUAL expected)
+  message(FATAL_ERROR "the translated program printed\n${actual}\nthe sequential program printed\n${expected}")
+endif()
+message(STATUS "same output as the sequential program:\n${actual}")
