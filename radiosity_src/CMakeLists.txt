@@ -10,6 +10,7 @@ add_library(radiosity STATIC
   embree_scene.cpp
   first_shot.cpp
   global_lines.cpp
+  hierarchical_exchange.cpp
   line_casting.cpp
   mesh.cpp
   output_files.cpp
@@ -17,6 +18,10 @@ add_library(radiosity STATIC
   power_exchange.cpp
   progress.cpp
   scene.cpp
+  subscene_hierarchy.cpp
+  subscene_lines.cpp
+  transmittance.cpp
+  virtual_walls.cpp
 )
 target_include_directories(radiosity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(radiosity PRIVATE RADIOSITY_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

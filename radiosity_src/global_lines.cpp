@@ -23,9 +23,10 @@ BoundingSphere boundingSphere(const std::vector<Patch>& patches) {
   return sphere;
 }
 
-Line globalLine(const BoundingSphere& sphere, std::uint64_t seed, std::uint64_t index) {
+namespace {
+
+Line lineFromUniforms(const BoundingSphere& sphere, const std::array<double, 4>& u) {
   constexpr double kTwoPi = 6.283185307179586;
-  const auto u = uniform4(seed, RandomStream::GlobalLines, index);
   const double z = 1 - 2 * u[0];
   const double ring = std::sqrt(std::max(0.0, 1 - z * z));
   const Vec3 direction{ring * std::cos(kTwoPi * u[1]), ring * std::sin(kTwoPi * u[1]), z};
@@ -35,6 +36,16 @@ Line globalLine(const BoundingSphere& sphere, std::uint64_t seed, std::uint64_t 
   const double angle = kTwoPi * u[3];
   const Vec3 onDisk = sphere.centre + b1 * (r * std::cos(angle)) + b2 * (r * std::sin(angle));
   return {onDisk - direction * sphere.radius, direction, 2 * sphere.radius};
+}
+
+}  // namespace
+
+Line globalLine(const BoundingSphere& sphere, std::uint64_t seed, std::uint64_t index) {
+  return lineFromUniforms(sphere, uniform4(seed, RandomStream::GlobalLines, index));
+}
+
+Line subsceneLine(const BoundingSphere& sphere, std::uint64_t seed, std::int32_t subscene, std::uint64_t index) {
+  return lineFromUniforms(sphere, uniform4(seed, subsceneStream(subscene), index));
 }
 
 }  // namespace radiosity

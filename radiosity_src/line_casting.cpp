@@ -4,17 +4,7 @@
 #include <cmath>
 
 namespace radiosity {
-namespace {
 
-struct Crossing {
-  double distance;
-  std::int32_t patch;
-  bool leavesFront;  // the patch's front faces along the line's direction
-};
-
-// Sorted crossings with coincident ones merged. Within a cluster of crossings closer than
-// `tolerance`, one of each facing survives, the arriving one first: a line through an edge of
-// one surface counts once, and two surfaces in contact (back to back) exchange nothing.
 void mergeCoincident(std::vector<Crossing>& crossings, double tolerance) {
   std::sort(crossings.begin(), crossings.end(),
             [](const Crossing& a, const Crossing& b) { return a.distance < b.distance; });
@@ -36,8 +26,6 @@ void mergeCoincident(std::vector<Crossing>& crossings, double tolerance) {
   }
   crossings.resize(out);
 }
-
-}  // namespace
 
 void appendTransfers(const EmbreeScene& bvh, const std::vector<Patch>& patches, const Line& line,
                      double tolerance, std::vector<Transfer>& transfers) {

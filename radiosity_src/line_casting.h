@@ -18,6 +18,18 @@ struct Transfer {
 };
 constexpr std::int32_t kNowhere = -1;
 
+// One place where a line crosses a patch, at `distance` along it.
+struct Crossing {
+  double distance;
+  std::int32_t patch;
+  bool leavesFront;  // the patch's front faces along the line's direction
+};
+
+// Sorts crossings by distance and merges coincident ones (closer than `tolerance`): within a
+// cluster, one of each facing survives, the arriving one first, so a line through an edge of
+// one surface counts once and two surfaces in contact (back to back) exchange nothing.
+void mergeCoincident(std::vector<Crossing>& crossings, double tolerance);
+
 // Appends the transfers of one line. Coincident crossings (closer than `tolerance` along the line:
 // a line through a shared edge or vertex) count once.
 void appendTransfers(const EmbreeScene& bvh, const std::vector<Patch>& patches, const Line& line,

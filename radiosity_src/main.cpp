@@ -27,6 +27,23 @@ Camera parseCamera(const std::string& text) {
   return camera;
 }
 
+// --hierarchy off | auto | N (1 to 16 levels).
+HierarchyRequest::Mode parseHierarchyMode(const std::string& text, int& levels) {
+  if (text == "off") return HierarchyRequest::Mode::Off;
+  if (text == "auto") return HierarchyRequest::Mode::Auto;
+  size_t used = 0;
+  int n = 0;
+  try {
+    n = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || used == 0 || n < 1 || n > 16)
+    throw InputError("--hierarchy: expected off, auto or a number of levels from 1 to 16, got '" + text + "'");
+  levels = n;
+  return HierarchyRequest::Mode::Levels;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,6 +71,15 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--iterations", options.maxIterations, "stop after this many iterations at the latest")
       ->check(CLI::NonNegativeNumber);
+  std::string hierarchyArg = "off";
+  app.add_option("--hierarchy", hierarchyArg,
+                 "off (flat multipath), auto (the scene decides) or N: levels of subscenes, the whole scene included")
+      ->capture_default_str();
+  app.add_option("--vp-grid", options.hierarchy.vpGrid, "each virtual wall is cut into N x N virtual patches")
+      ->capture_default_str()->check(CLI::Range(1, 64));
+  app.add_option("--ar-grid", options.hierarchy.arGrid,
+                 "the hemisphere over each virtual patch is cut into N x N angular regions")
+      ->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--out-csv", csvPath, "per-patch radiosity (CSV)");
   app.add_option("--out-png", pngPath, "image of the solution from the scene's camera (PNG)");
   app.add_option("--out-json", jsonPath, "run summary (JSON)");
@@ -75,6 +101,7 @@ int main(int argc, char** argv) {
     options.unshot = unshotArg == "deferred" ? UnshotMode::Deferred : UnshotMode::Immediate;
     options.shareBy = shareByArg == "expected" ? ShareBy::ExpectedCrossings : ShareBy::ActualCrossings;
     options.firstShotLines = static_cast<std::int64_t>(firstShotLines);
+    options.hierarchy.mode = parseHierarchyMode(hierarchyArg, options.hierarchy.levels);
     int width = 0, height = 0;
     char x = 0;
     std::istringstream size(imageSize);

@@ -7,11 +7,15 @@
 
 #include "embree_scene.h"
 #include "first_shot.h"
+#include "hierarchical_exchange.h"
 #include "line_casting.h"
 #include "power_exchange.h"
 #include "progress.h"
 #include "solver.h"
 #include "stopwatch.h"
+#include "subscene_hierarchy.h"
+#include "subscene_lines.h"
+#include "transmittance.h"
 
 namespace radiosity {
 
@@ -28,6 +32,7 @@ struct SolverSettings {
   std::int32_t unshotMode = 0;  // UnshotMode
   std::int32_t shareBy = 0;     // ShareBy
   std::int32_t iterate = 1;     // some surface reflects: indirect light exists
+  std::int32_t hierarchical = 0;  // lines per subscene through virtual walls (else the flat solver)
   double tolerance = 0;
 };
 
@@ -55,6 +60,17 @@ struct MultipathState {
   std::int64_t iterations = 0;
 
   double firstShotSeconds = 0, castSeconds = 0, iterationSeconds = 0;
+
+  // The hierarchy (settings.hierarchical): subscenes, their lines, and per angular region
+  // (r * channels + c for power) the tables and the power in transit through virtual walls.
+  Hierarchy hierarchy;
+  std::vector<std::vector<LineElement>> lineRows;  // row b: the elements of the lines of bundle b
+  std::vector<double> crossingWeight;              // per patch: line weight of its crossings
+  std::vector<double> entering, leaving, directWeight, transmittance, incomingDivisor;
+  std::vector<std::int32_t> incomingTarget, outgoingTarget;
+  std::vector<double> incomingUnshot, outgoingUnshot, incomingReceived, outgoingReceived;
+  std::vector<double> incomingShare, outgoingShare;
+  double strandedInTransit = 0;  // deposited in a region nothing can shoot from
 };
 
 #pragma mssp cached(patches, geometryId)
@@ -90,7 +106,73 @@ void solveMultipath(MultipathState& s) {
 #pragma mssp block accept_first_shot
   s.unshotLeft = absorbReceived(s.received, s.power, s.unshot);
 
-  if (s.settings.iterate) {
+  if (s.settings.iterate && s.settings.hierarchical) {
+    // Locally global lines of every subscene, numbered globally, cast once.
+#pragma mssp parallel_for cast_subscene_lines chunk(1) reduce(+: crossingWeight, entering, leaving, castSeconds)
+    for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
+      const Stopwatch watch;
+      s.lineRows[b] = castSubsceneLines(sceneBvh(s), s.patches, s.hierarchy, s.settings.seed,
+                                        b * s.settings.linesPerBundle,
+                                        bundleLength(s.settings.lines, s.settings.linesPerBundle, b));
+      countSubsceneCrossings(s.lineRows[b], s.hierarchy, s.crossingWeight, s.entering, s.leaving);
+      s.castSeconds += watch.seconds();
+      showProgress("casting lines", b + 1, s.settings.bundleCount);
+    }
+
+    // Transmittance per angular region, deepest boxes first (a line crossing a deeper box
+    // counts that box's transmittance).
+#pragma mssp sequential_for transmittance_levels
+    for (std::int32_t level = s.hierarchy.levels - 1; level >= 1; --level)
+      transmittanceOfLevel(level, s.lineRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
+                           s.incomingTarget, s.outgoingTarget);
+
+#pragma mssp block hierarchy_divisors
+    {
+      s.shareDivisor = subsceneShareDivisors(static_cast<ShareBy>(s.settings.shareBy), s.crossingWeight, s.patches);
+      s.incomingDivisor = incomingDivisors(s.entering, s.directWeight);
+    }
+
+    while (s.unshotLeft > s.settings.tolerance * s.emittedPower && s.iterations < s.settings.maxIterations) {
+#pragma mssp block hierarchy_shares
+      {
+        s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
+        regionShares(s.incomingUnshot, s.incomingDivisor, s.settings.channels, s.incomingShare, s.strandedPower);
+        regionShares(s.outgoingUnshot, s.leaving, s.settings.channels, s.outgoingShare, s.strandedPower);
+      }
+      if (s.settings.unshotMode == static_cast<std::int32_t>(UnshotMode::Deferred)) {
+#pragma mssp parallel_for hierarchy_deferred_exchange chunk(1) reduce(+: received, incomingReceived, outgoingReceived, strandedInTransit, iterationSeconds)
+        for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
+          const Stopwatch watch;
+          const RegionRouting routing{s.transmittance, s.incomingTarget, s.outgoingTarget};
+          exchangeDeferred(s.lineRows[b], s.hierarchy, routing, s.sharePerCrossing, s.incomingShare, s.outgoingShare,
+                           s.reflectance, s.settings.channels, s.received, s.incomingReceived, s.outgoingReceived,
+                           s.strandedInTransit);
+          s.iterationSeconds += watch.seconds();
+        }
+
+#pragma mssp block hierarchy_deferred_absorb
+        {
+          s.unshotLeft = absorbHierarchical(s.received, s.incomingReceived, s.outgoingReceived, s.power, s.unshot,
+                                            s.incomingUnshot, s.outgoingUnshot);
+          s.strandedPower += s.strandedInTransit;
+          s.strandedInTransit = 0;
+          s.iterations += 1;
+        }
+      } else {
+#pragma mssp block hierarchy_immediate_iteration
+        {
+          const Stopwatch watch;
+          const RegionRouting routing{s.transmittance, s.incomingTarget, s.outgoingTarget};
+          const FreshDivisors divisors{s.shareDivisor, s.incomingDivisor, s.leaving};
+          s.unshotLeft = exchangeImmediate(s.lineRows, s.hierarchy, routing, divisors, s.sharePerCrossing,
+                                           s.incomingShare, s.outgoingShare, s.reflectance, s.settings.channels,
+                                           s.unshot, s.incomingUnshot, s.outgoingUnshot, s.power, s.strandedPower);
+          s.iterations += 1;
+          s.iterationSeconds += watch.seconds();
+        }
+      }
+    }
+  } else if (s.settings.iterate) {
     // Global lines, cast once; their transfers are reused by every iteration.
 #pragma mssp parallel_for cast_lines chunk(1) reduce(+: crossings, castSeconds)
     for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
@@ -150,7 +232,35 @@ std::uint64_t newGeometryId() {
   return next++;
 }
 
-MultipathState initialState(const Scene& scene, const SolverOptions& options) {
+// The hierarchy the run uses: boxes given by the caller, or what planHierarchy decides.
+HierarchyPlan chooseHierarchy(const Scene& scene, const std::vector<Patch>& patches, const SolverOptions& options) {
+  if (options.hierarchy.mode == HierarchyRequest::Mode::Off || options.explicitBoxes.empty())
+    return planHierarchy(scene, patches, options.hierarchy);
+  HierarchyPlan plan;
+  plan.hierarchical = true;
+  plan.hierarchy = hierarchyFromBoxes(patches, options.explicitBoxes, options.hierarchy.vpGrid, options.hierarchy.arGrid);
+  plan.reason = std::to_string(plan.hierarchy.levels) + " levels, " + std::to_string(options.explicitBoxes.size()) +
+                " boxes given by the caller";
+  return plan;
+}
+
+void allocateHierarchy(MultipathState& s, HierarchyPlan& plan, std::int64_t lines) {
+  shareLines(plan.hierarchy, lines);
+  s.hierarchy = plan.hierarchy;
+  s.settings.hierarchical = 1;
+  s.lineRows.resize(s.settings.bundleCount);
+  s.crossingWeight.assign(s.patches.size(), 0);
+  const size_t regions = static_cast<size_t>(s.hierarchy.regionCount);
+  for (auto* field : {&s.entering, &s.leaving, &s.directWeight, &s.incomingDivisor}) field->assign(regions, 0);
+  s.transmittance.assign(regions, 1);
+  s.incomingTarget.assign(regions, -1);
+  s.outgoingTarget.assign(regions, -1);
+  for (auto* field : {&s.incomingUnshot, &s.outgoingUnshot, &s.incomingReceived, &s.outgoingReceived,
+                      &s.incomingShare, &s.outgoingShare})
+    field->assign(regions * s.settings.channels, 0);
+}
+
+MultipathState initialState(const Scene& scene, const SolverOptions& options, HierarchyPlan& plan) {
   MultipathState s;
   s.patches = meshScene(scene, options.patchArea);
   s.geometryId = newGeometryId();
@@ -188,19 +298,52 @@ MultipathState initialState(const Scene& scene, const SolverOptions& options) {
   settings.tolerance = options.tolerance;
 
   s.emitters = tabulateEmitters(s.patches, s.emission, channels, settings.firstShotRays);
-  s.bundles.resize(settings.bundleCount);
+  plan = chooseHierarchy(scene, s.patches, options);
+  if (plan.hierarchical && !settings.iterate) {
+    plan.hierarchical = false;
+    plan.reason = "no indirect light, so no lines and no hierarchy";
+  }
+  if (plan.hierarchical) allocateHierarchy(s, plan, settings.lines);
+  else s.bundles.resize(settings.bundleCount);
   s.crossings.assign(patchCount, 0);
   for (auto* field : {&s.power, &s.unshot, &s.received, &s.sharePerCrossing}) field->assign(patchCount * channels, 0);
   return s;
 }
 
-RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOptions& options) {
+HierarchySummary summarizeHierarchy(const MultipathState& s, const HierarchyPlan& plan) {
+  HierarchySummary h;
+  h.hierarchical = plan.hierarchical;
+  h.reason = plan.reason;
+  if (!plan.hierarchical) return h;
+  const Hierarchy& hierarchy = s.hierarchy;
+  h.levels = hierarchy.levels;
+  h.boxes = static_cast<int>(hierarchy.boxes.size()) - 1;
+  h.vpGrid = hierarchy.vpGrid;
+  h.arGrid = hierarchy.arGrid;
+  h.virtualPatches = h.boxes * 6 * hierarchy.vpGrid * hierarchy.vpGrid;
+  h.regions = hierarchy.regionCount;
+  double transmittanceSum = 0;
+  for (std::int32_t r = 0; r < hierarchy.regionCount; ++r) {
+    if (s.entering[r] == 0) h.regionsWithoutLines += 1;
+    transmittanceSum += s.transmittance[r];
+  }
+  h.meanTransmittance = hierarchy.regionCount > 0 ? transmittanceSum / hierarchy.regionCount : 1;
+  for (const SubsceneBox& box : hierarchy.boxes)
+    h.subscenes.push_back({box.level, box.parent, box.lineCount, box.patchCount, box.childCount, box.empty != 0,
+                           box.lo, box.hi});
+  return h;
+}
+
+RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOptions& options,
+                     const HierarchyPlan& plan) {
   RunSummary summary;
   summary.patches = static_cast<std::int64_t>(s.patches.size());
   summary.channels = s.settings.channels;
   summary.firstShotRays = s.settings.firstShotRays;
   summary.linesCast = s.settings.iterate ? s.settings.lines : 0;
   for (const auto& row : s.bundles) summary.transfersStored += static_cast<std::int64_t>(row.size());
+  for (const auto& row : s.lineRows) summary.transfersStored += static_cast<std::int64_t>(row.size());
+  summary.hierarchy = summarizeHierarchy(s, plan);
   summary.iterations = s.iterations;
   summary.emittedPower = s.emittedPower;
   summary.unshotPowerLeft = s.unshotLeft;
@@ -221,6 +364,14 @@ RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOp
   }
   effects.push_back(s.settings.channels == 1 ? "one channel: every material is grey"
                                              : "three channels: some material is coloured");
+  if (plan.hierarchical) {
+    const HierarchySummary& h = summary.hierarchy;
+    effects.push_back("hierarchy: " + plan.reason + "; " + std::to_string(h.virtualPatches) + " virtual patches, " +
+                      std::to_string(h.regions) + " angular regions (" + std::to_string(h.regionsWithoutLines) +
+                      " crossed by no line: transmittance interpolated), lines shared at one density");
+  } else {
+    effects.push_back("flat multipath: " + plan.reason);
+  }
   if (scene.droppedDegenerateFaces > 0)
     effects.push_back(std::to_string(scene.droppedDegenerateFaces) + " zero-area faces dropped");
   return summary;
@@ -229,11 +380,12 @@ RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOp
 }  // namespace
 
 Solution solve(const Scene& scene, const SolverOptions& options) {
-  MultipathState s = initialState(scene, options);
+  HierarchyPlan plan;
+  MultipathState s = initialState(scene, options, plan);
   solveMultipath(s);
 
   Solution solution;
-  solution.summary = summarize(s, scene, options);
+  solution.summary = summarize(s, scene, options, plan);
   const int channels = s.settings.channels;
   solution.radiosity.resize(s.patches.size());
   for (size_t p = 0; p < s.patches.size(); ++p)

@@ -134,6 +134,33 @@ void writeJsonSummary(const std::string& path, const Solution& solution, const S
                            {"cast_lines", s.castSeconds},
                            {"iterations", s.iterationSeconds}};
   json["wall_seconds"] = wallSeconds;
+  const HierarchySummary& h = s.hierarchy;
+  nlohmann::ordered_json hierarchy;
+  hierarchy["on"] = h.hierarchical;
+  hierarchy["reason"] = h.reason;
+  if (h.hierarchical) {
+    hierarchy["levels"] = h.levels;
+    hierarchy["boxes"] = h.boxes;
+    hierarchy["vp_grid"] = h.vpGrid;
+    hierarchy["ar_grid"] = h.arGrid;
+    hierarchy["virtual_patches"] = h.virtualPatches;
+    hierarchy["angular_regions"] = h.regions;
+    hierarchy["regions_without_lines"] = h.regionsWithoutLines;
+    hierarchy["mean_transmittance"] = h.meanTransmittance;
+    hierarchy["line_sharing"] = "one density: lines per subscene in proportion to the cross-section of its sphere";
+    nlohmann::ordered_json subscenes = nlohmann::ordered_json::array();
+    for (const auto& sub : h.subscenes)
+      subscenes.push_back({{"level", sub.level},
+                           {"parent", sub.parent},
+                           {"lines", sub.lines},
+                           {"patches", sub.patches},
+                           {"inner_boxes", sub.innerBoxes},
+                           {"empty", sub.empty},
+                           {"lo", {sub.lo.x, sub.lo.y, sub.lo.z}},
+                           {"hi", {sub.hi.x, sub.hi.y, sub.hi.z}}});
+    hierarchy["subscenes"] = subscenes;
+  }
+  json["hierarchy"] = hierarchy;
   json["effects"] = s.effects;
   writeText(path, json.dump(2) + "\n");
 }

@@ -10,7 +10,13 @@
 namespace radiosity {
 
 // What a stream is used for; part of the key so that streams never share numbers.
-enum class RandomStream : std::uint64_t { GlobalLines = 1, FirstShot = 2 };
+enum class RandomStream : std::uint64_t { GlobalLines = 1, FirstShot = 2, FirstSubscene = 16 };
+
+// The stream of the lines of subscene s of the hierarchy (one stream per subscene).
+inline RandomStream subsceneStream(std::int32_t subscene) {
+  return static_cast<RandomStream>(static_cast<std::uint64_t>(RandomStream::FirstSubscene) +
+                                   static_cast<std::uint64_t>(subscene));
+}
 
 // Four uniform doubles in (0, 1), 53 bits each.
 inline std::array<double, 4> uniform4(std::uint64_t seed, RandomStream stream, std::uint64_t counter) {

@@ -9,6 +9,7 @@
 #include "patch.h"
 #include "power_exchange.h"
 #include "scene.h"
+#include "subscene_hierarchy.h"
 
 namespace radiosity {
 
@@ -27,6 +28,25 @@ struct SolverOptions {
   double tolerance = 1e-3;      // of the emitted power
   std::int64_t maxIterations = 100000;
   std::int64_t linesPerBundle = 16384;  // the unit of work of casting and of each iteration
+  HierarchyRequest hierarchy;           // off by default: the flat solver
+  std::vector<BoxSpec> explicitBoxes;   // when given (and the hierarchy is not off): these boxes
+};
+
+// What the hierarchy chose and why; per subscene, box 0 being the whole scene.
+struct HierarchySummary {
+  struct Subscene {
+    int level = 0, parent = -1;
+    std::int64_t lines = 0;
+    int patches = 0, innerBoxes = 0;
+    bool empty = false;
+    Vec3 lo, hi;
+  };
+  bool hierarchical = false;
+  std::string reason;
+  int levels = 1, boxes = 0, vpGrid = 0, arGrid = 0, virtualPatches = 0, regions = 0;
+  std::int64_t regionsWithoutLines = 0;  // no line of their box entered there: T interpolated
+  double meanTransmittance = 1;
+  std::vector<Subscene> subscenes;
 };
 
 // Counters and times of a run; `effects` says what ran and why, for the JSON summary.
@@ -42,6 +62,7 @@ struct RunSummary {
   double strandedPower = 0;  // unshot power on patches no line crossed (cannot be shot)
   double firstShotSeconds = 0, castSeconds = 0, iterationSeconds = 0;
   std::vector<std::string> effects;
+  HierarchySummary hierarchy;
 };
 
 struct Solution {

@@ -2,6 +2,7 @@
 // against (../shared/ORACLES.md).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>

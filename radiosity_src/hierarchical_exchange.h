@@ -1,0 +1,80 @@
+// The MP procedure of the paper's Fig. 5 without recursion: every stored line of every
+// subscene is swept once per direction, and along it power moves between what the line meets.
+//   - A patch whose front faces the travel absorbs what arrives (rho of it is reflected);
+//     one whose back faces it stops the power, and then shoots its own share onwards.
+//   - An inner box passes T_R of what arrives and takes the rest as incoming power of the
+//     region R where the line enters it; it adds the outgoing power of the region where the
+//     line leaves it, shared among the parent's lines that leave there.
+//   - At its own near wall a line of a box starts with the region's incoming power, shared
+//     among the box's lines that meet something from there (the fraction that crosses the box
+//     untouched was passed on by the parent line: it is dropped at the far wall); at its far
+//     wall what it carries becomes outgoing power of the region there.
+// Power per patch and channel at p*channels + c; per region and channel at r*channels + c.
+// Patch shares are per unit of line weight (a crossing by a line of box S carries share times
+// S's line weight), so subscenes of different densities shoot consistently.
+#pragma once
+
+#include <vector>
+
+#include "power_exchange.h"
+#include "subscene_lines.h"
+
+namespace radiosity {
+
+// Per patch: the summed line weight of its crossings (actual), or its area when crossed at all
+// (expected: a patch of area A is crossed by lines of total weight A on average).
+std::vector<double> subsceneShareDivisors(ShareBy rule, const std::vector<double>& crossingWeight,
+                                          const std::vector<Patch>& patches);
+
+// Per region: the lines that can shoot its incoming power (entering lines that meet
+// something), and its outgoing power (parent lines leaving there).
+std::vector<double> incomingDivisors(const std::vector<double>& entering, const std::vector<double>& directWeight);
+
+// Region power at the start of an iteration, per line that shoots it; power in a region no
+// line shoots from is added to `stranded`.
+void regionShares(const std::vector<double>& unshot, const std::vector<double>& divisors, int channels,
+                  std::vector<double>& shares, double& stranded);
+
+// What region power is shot along (the tables set by transmittanceOfLevel).
+struct RegionRouting {
+  const std::vector<double>& transmittance;
+  const std::vector<std::int32_t>& incomingTarget;
+  const std::vector<std::int32_t>& outgoingTarget;
+};
+
+// Deferred form, one row of lines: shoots the shares of this iteration and adds what arrives
+// to the received arrays (patches: times rho; regions: as it comes). Power deposited in a
+// region that nothing can shoot from is added to `stranded`.
+void exchangeDeferred(const std::vector<LineElement>& elements, const Hierarchy& hierarchy, const RegionRouting& routing,
+                      const std::vector<double>& patchShare, const std::vector<double>& incomingShare,
+                      const std::vector<double>& outgoingShare, const std::vector<double>& reflectance, int channels,
+                      std::vector<double>& received, std::vector<double>& incomingReceived,
+                      std::vector<double>& outgoingReceived, double& stranded);
+
+// The divisors the immediate form shoots fresh arrivals with: patches, incoming and outgoing
+// regions (fixed fraction 1/divisor per later crossing, as in the flat immediate form).
+struct FreshDivisors {
+  const std::vector<double>& patch;
+  const std::vector<double>& incoming;
+  const std::vector<double>& outgoing;
+};
+
+// Immediate form, one iteration over all rows in line order: the shares of the iteration are
+// shot as in the deferred form, and power arriving during the iteration is shot again by later
+// lines. What is still fresh at the end becomes the next iteration's unshot power (patches and
+// regions); returns it, all channels. `power` gains every reflected watt.
+double exchangeImmediate(const std::vector<std::vector<LineElement>>& rows, const Hierarchy& hierarchy,
+                         const RegionRouting& routing, const FreshDivisors& divisors,
+                         const std::vector<double>& patchShare, const std::vector<double>& incomingShare,
+                         const std::vector<double>& outgoingShare, const std::vector<double>& reflectance,
+                         int channels, std::vector<double>& unshot, std::vector<double>& incomingUnshot,
+                         std::vector<double>& outgoingUnshot, std::vector<double>& power, double& stranded);
+
+// Deferred form, end of an iteration: received power (patches and regions) becomes unshot,
+// patches' received power is added to their reflected power. Returns the unshot power left.
+double absorbHierarchical(std::vector<double>& received, std::vector<double>& incomingReceived,
+                          std::vector<double>& outgoingReceived, std::vector<double>& power,
+                          std::vector<double>& unshot, std::vector<double>& incomingUnshot,
+                          std::vector<double>& outgoingUnshot);
+
+}  // namespace radiosity

@@ -1,0 +1,86 @@
+// The hierarchy of subscenes: axis-aligned boxes nested in one another, built bottom-up by
+// clustering the scene's objects. Box 0 is the whole scene (no walls); every other box has six
+// virtual walls, each cut into vpGrid x vpGrid virtual patches, and the hemisphere over each
+// virtual patch cut into arGrid x arGrid angular regions. Everything is indices and plain
+// numbers, so the hierarchy can live in the solver's state and travel between nodes.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "global_lines.h"
+#include "patch.h"
+
+namespace radiosity {
+
+struct Scene;
+
+struct SubsceneBox {
+  Vec3 lo, hi;               // the padded box (box 0: the scene's bounds)
+  BoundingSphere sphere;     // its lines are drawn on this sphere
+  std::int32_t parent = -1;  // -1 for box 0
+  std::int32_t level = 0;    // 0 for the whole scene, 1 for its inner boxes, ...
+  std::int32_t firstChild = 0, childCount = 0;  // into Hierarchy::children
+  std::int32_t firstRegion = 0, regionCount = 0;
+  std::int64_t firstLine = 0, lineCount = 0;    // its lines in the global numbering
+  double lineWeight = 0;      // area measure one of its lines stands for: 2 pi R^2 / lineCount
+  std::int32_t patchCount = 0;  // patches whose centroid is in it and in none of its inner boxes
+  std::int32_t empty = 0;       // nothing inside: transmittance 1, no line cast
+};
+
+struct Hierarchy {
+  std::vector<SubsceneBox> boxes;      // parents before children (ordered by level)
+  std::vector<std::int32_t> children;  // each box's inner boxes, contiguous
+  std::int32_t vpGrid = 2, arGrid = 4;
+  std::int32_t levels = 1;             // levels of boxes, the whole scene included
+  std::int32_t regionCount = 0;
+  std::int64_t lineCount = 0;
+
+  std::int32_t regionsPerWall() const { return vpGrid * vpGrid * arGrid * arGrid; }
+  // The box a global region index belongs to (boxes' region ranges are in box order).
+  std::int32_t boxOfRegion(std::int32_t region) const;
+  // The subscene a global line index belongs to.
+  std::int32_t subsceneOfLine(std::int64_t line) const;
+};
+
+// An inner box given by hand (tests): its bounds as they are (no padding) and its parent box
+// (0: the whole scene; boxes listed parents first).
+struct BoxSpec {
+  Vec3 lo, hi;
+  std::int32_t parent = 0;
+};
+
+// What --hierarchy asked for: off (flat), auto (the solver decides) or a number of levels.
+struct HierarchyRequest {
+  enum class Mode { Off, Auto, Levels } mode = Mode::Off;
+  int levels = 0;  // Mode::Levels: levels including the whole scene (1 = flat)
+  int vpGrid = 2;
+  int arGrid = 4;
+};
+
+// The decision and the hierarchy it led to; flat when the scene does not call for one.
+struct HierarchyPlan {
+  bool hierarchical = false;
+  std::string reason;  // why (for the run summary)
+  Hierarchy hierarchy;
+};
+
+// Clusters the scene's objects (OBJ o/g; connected components of polygons when there is a
+// single object) bottom-up into boxes: objects not flat and smaller than 70 % of the scene on every axis
+// are clusterable, those whose padded boxes touch form a box of level `levels - 1`; each
+// further level merges the closest pairs of the level below. Boxes are padded so no virtual
+// wall lies on a real face, and grown until siblings do not overlap.
+HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patches, const HierarchyRequest& request);
+
+// A hierarchy from explicit boxes (each must lie inside its parent; siblings must not
+// overlap): for tests of transmittance and of the exchange through virtual walls.
+Hierarchy hierarchyFromBoxes(const std::vector<Patch>& patches, const std::vector<BoxSpec>& boxes, int vpGrid,
+                             int arGrid);
+
+// Shares `lines` among the subscenes at one density: each non-empty box gets lines in
+// proportion to the cross-section pi R^2 of its sphere (the top box takes the rounding
+// remainder), so a patch is crossed by as many lines per unit area wherever it is.
+void shareLines(Hierarchy& hierarchy, std::int64_t lines);
+
+}  // namespace radiosity

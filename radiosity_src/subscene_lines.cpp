@@ -1,0 +1,100 @@
+#include "subscene_lines.h"
+
+#include <algorithm>
+
+#include "line_casting.h"
+#include "virtual_walls.h"
+
+namespace radiosity {
+namespace {
+
+struct InnerCrossing {
+  BoxSpan span;
+  std::int32_t box;
+};
+
+// Appends the elements of one line of subscene `s`.
+void appendSubsceneLine(const EmbreeScene& bvh, const std::vector<Patch>& patches, const Hierarchy& h,
+                        std::int32_t s, const Line& line, double tolerance, std::vector<LineElement>& out) {
+  const SubsceneBox& box = h.boxes[s];
+  BoxSpan own{0, line.length, 0, 0};
+  if (s != 0 && !spanThroughBox(line.origin, line.direction, box.lo, box.hi, own)) return;
+  auto at = [&](double t) { return line.origin + line.direction * t; };
+
+  thread_local std::vector<InnerCrossing> inner;
+  inner.clear();
+  for (int i = 0; i < box.childCount; ++i) {
+    const std::int32_t c = h.children[box.firstChild + i];
+    BoxSpan span;
+    if (spanThroughBox(line.origin, line.direction, h.boxes[c].lo, h.boxes[c].hi, span)) inner.push_back({span, c});
+  }
+  std::sort(inner.begin(), inner.end(),
+            [](const InnerCrossing& x, const InnerCrossing& y) { return x.span.enter < y.span.enter; });
+
+  // Patches on the pieces of the line between inner boxes: their interiors are not traversed.
+  thread_local std::vector<RayHit> hits;
+  thread_local std::vector<Crossing> crossings;
+  crossings.clear();
+  double from = own.enter;
+  for (size_t i = 0; i <= inner.size(); ++i) {
+    const double to = i < inner.size() ? inner[i].span.enter : own.exit;
+    hits.clear();
+    if (to > from) bvh.allHits(at(from), line.direction, to - from, hits);
+    for (const RayHit& hit : hits) {
+      const double facing = dot(patches[hit.patch].normal, line.direction);
+      if (facing != 0) crossings.push_back({from + hit.distance, hit.patch, facing > 0});
+    }
+    if (i < inner.size()) from = inner[i].span.exit;
+  }
+  mergeCoincident(crossings, tolerance);
+  if (s == 0 && crossings.empty() && inner.empty()) return;
+
+  out.push_back({ElementKind::LineStart, s, 0});
+  if (s != 0)
+    out.push_back({ElementKind::OwnWallNear, regionAt(h, s, own.enterWall, at(own.enter), line.direction), 0});
+  auto pushInner = [&](const InnerCrossing& ic) {
+    out.push_back({ElementKind::InnerBox, regionAt(h, ic.box, ic.span.enterWall, at(ic.span.enter), line.direction),
+                   regionAt(h, ic.box, ic.span.exitWall, at(ic.span.exit), line.direction)});
+  };
+  size_t next = 0;
+  for (const Crossing& c : crossings) {
+    for (; next < inner.size() && inner[next].span.enter < c.distance; ++next) pushInner(inner[next]);
+    out.push_back({ElementKind::Patch, c.patch, c.leavesFront ? 1 : 0});
+  }
+  for (; next < inner.size(); ++next) pushInner(inner[next]);
+  if (s != 0) out.push_back({ElementKind::OwnWallFar, regionAt(h, s, own.exitWall, at(own.exit), line.direction), 0});
+}
+
+}  // namespace
+
+std::vector<LineElement> castSubsceneLines(const EmbreeScene& bvh, const std::vector<Patch>& patches,
+                                           const Hierarchy& hierarchy, std::uint64_t seed, std::int64_t firstLine,
+                                           std::int64_t count) {
+  std::vector<LineElement> elements;
+  const double tolerance = 1e-6 * hierarchy.boxes[0].sphere.radius;
+  for (std::int64_t k = firstLine; k < firstLine + count; ++k) {
+    const std::int32_t s = hierarchy.subsceneOfLine(k);
+    const SubsceneBox& box = hierarchy.boxes[s];
+    const Line line = subsceneLine(box.sphere, seed, s, static_cast<std::uint64_t>(k - box.firstLine));
+    appendSubsceneLine(bvh, patches, hierarchy, s, line, tolerance, elements);
+  }
+  return elements;
+}
+
+void countSubsceneCrossings(const std::vector<LineElement>& elements, const Hierarchy& hierarchy,
+                            std::vector<double>& crossingWeight, std::vector<double>& entering,
+                            std::vector<double>& leaving) {
+  double weight = 0;
+  for (const LineElement& e : elements) switch (e.kind) {
+      case ElementKind::LineStart: weight = hierarchy.boxes[e.a].lineWeight; break;
+      case ElementKind::Patch: crossingWeight[e.a] += weight; break;
+      case ElementKind::InnerBox:
+        leaving[e.a] += 1;
+        leaving[e.b] += 1;
+        break;
+      case ElementKind::OwnWallNear:
+      case ElementKind::OwnWallFar: entering[e.a] += 1; break;
+    }
+}
+
+}  // namespace radiosity

@@ -1,0 +1,103 @@
+#include "transmittance.h"
+
+#include <algorithm>
+#include <functional>
+
+#include "virtual_walls.h"
+
+namespace radiosity {
+namespace {
+
+// Regions of `box` that satisfy `usable`, nearest to `region` first: those on the same wall,
+// or (none there) on the whole box.
+std::vector<std::int32_t> nearestUsable(const Hierarchy& h, std::int32_t box, std::int32_t region, size_t count,
+                                        const std::function<bool(std::int32_t)>& usable) {
+  const SubsceneBox& b = h.boxes[box];
+  const std::int32_t perWall = h.regionsPerWall();
+  const std::int32_t wallStart = b.firstRegion + (region - b.firstRegion) / perWall * perWall;
+  for (auto [first, last] : {std::pair{wallStart, wallStart + perWall}, {b.firstRegion, b.firstRegion + b.regionCount}}) {
+    std::vector<std::pair<double, std::int32_t>> found;
+    for (std::int32_t r = first; r < last; ++r)
+      if (usable(r)) found.push_back({regionDistance(h, region, r), r});
+    if (found.empty()) continue;
+    const size_t keep = std::min(count, found.size());
+    std::partial_sort(found.begin(), found.begin() + static_cast<long>(keep), found.end());
+    std::vector<std::int32_t> nearest;
+    for (size_t i = 0; i < keep; ++i) nearest.push_back(found[i].second);
+    return nearest;
+  }
+  return {};
+}
+
+// Direct weight of one line in one direction: the product of the transmittances of the inner
+// boxes it crosses (entering each at `entryOf(element)`), zero once it meets a patch.
+double directWeightOf(const LineElement* first, const LineElement* last, bool forward,
+                      const std::vector<double>& transmittance) {
+  double weight = 1;
+  for (const LineElement* e = first; e != last; ++e) {
+    if (e->kind == ElementKind::Patch) return 0;
+    if (e->kind == ElementKind::InnerBox) weight *= transmittance[forward ? e->a : e->b];
+  }
+  return weight;
+}
+
+}  // namespace
+
+void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<LineElement>>& rows,
+                          const Hierarchy& hierarchy, const std::vector<double>& entering,
+                          const std::vector<double>& leaving, std::vector<double>& directWeight,
+                          std::vector<double>& transmittance, std::vector<std::int32_t>& incomingTarget,
+                          std::vector<std::int32_t>& outgoingTarget) {
+  for (const auto& row : rows)
+    for (size_t begin = 0; begin < row.size();) {
+      size_t end = begin + 1;
+      while (end < row.size() && row[end].kind != ElementKind::LineStart) ++end;
+      const std::int32_t s = row[begin].a;
+      if (s != 0 && hierarchy.boxes[s].level == level) {
+        // Elements: LineStart, OwnWallNear, ..., OwnWallFar.
+        const LineElement* inside = row.data() + begin + 2;
+        const LineElement* far = row.data() + end - 1;
+        directWeight[row[begin + 1].a] += directWeightOf(inside, far, true, transmittance);
+        directWeight[far->a] += directWeightOf(inside, far, false, transmittance);
+      }
+      begin = end;
+    }
+
+  for (std::int32_t box = 1; box < static_cast<std::int32_t>(hierarchy.boxes.size()); ++box) {
+    const SubsceneBox& b = hierarchy.boxes[box];
+    if (b.level != level) continue;
+    const std::int32_t first = b.firstRegion, last = b.firstRegion + b.regionCount;
+    auto crossed = [&](std::int32_t r) { return entering[r] > 0; };
+    auto hitsSomething = [&](std::int32_t r) { return entering[r] - directWeight[r] > 1e-9 * entering[r]; };
+    auto parentLeaves = [&](std::int32_t r) { return leaving[r] > 0; };
+    for (std::int32_t r = first; r < last; ++r) {
+      if (b.empty) {
+        transmittance[r] = 1;
+      } else if (crossed(r)) {
+        transmittance[r] = directWeight[r] / entering[r];
+      } else {
+        const auto nearest = nearestUsable(hierarchy, box, r, 4, crossed);
+        double sum = 0;
+        for (std::int32_t n : nearest) sum += directWeight[n] / entering[n];
+        transmittance[r] = nearest.empty() ? 1 : sum / double(nearest.size());
+      }
+    }
+    for (std::int32_t r = first; r < last; ++r) {
+      if (hitsSomething(r)) {
+        incomingTarget[r] = r;
+      } else {
+        const auto nearest = b.empty || transmittance[r] >= 1 ? std::vector<std::int32_t>{}
+                                                               : nearestUsable(hierarchy, box, r, 1, hitsSomething);
+        incomingTarget[r] = nearest.empty() ? -1 : nearest[0];
+      }
+      if (parentLeaves(r)) {
+        outgoingTarget[r] = r;
+      } else {
+        const auto nearest = nearestUsable(hierarchy, box, r, 1, parentLeaves);
+        outgoingTarget[r] = nearest.empty() ? -1 : nearest[0];
+      }
+    }
+  }
+}
+
+}  // namespace radiosity

@@ -1,0 +1,29 @@
+// Transmittance per angular region, T_R = n_d / n: of the n lines of a box entering it through
+// region R, the weight n_d that crosses the box without meeting a patch (a line crossing a
+// deeper box counts that box's transmittance, so levels are done deepest first). Where no line
+// entered (n = 0) T is interpolated from the nearest regions that have lines. A box with
+// nothing inside has T = 1 and casts no line.
+//
+// Also the regions power is actually shot from: power deposited where no line can carry it
+// on (no line of the box hits anything from there, or no parent line leaves there) moves to
+// the nearest region that has such lines, so no watt is lost to an empty region.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "subscene_hierarchy.h"
+#include "subscene_lines.h"
+
+namespace radiosity {
+
+// The regions of the boxes at `level`: accumulates `directWeight` from their lines (rows of
+// elements, any order), then sets their transmittance and shooting targets. Needs the
+// transmittances of deeper levels.
+void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<LineElement>>& rows,
+                          const Hierarchy& hierarchy, const std::vector<double>& entering,
+                          const std::vector<double>& leaving, std::vector<double>& directWeight,
+                          std::vector<double>& transmittance, std::vector<std::int32_t>& incomingTarget,
+                          std::vector<std::int32_t>& outgoingTarget);
+
+}  // namespace radiosity

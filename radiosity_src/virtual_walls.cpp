@@ -1,0 +1,95 @@
+#include "virtual_walls.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace radiosity {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+int clampCell(double x, int cells) { return std::clamp(static_cast<int>(std::floor(x * cells)), 0, cells - 1); }
+
+// The two axes spanning wall planes of `axis`, in right-handed order.
+void tangentAxes(int axis, int& u, int& v) {
+  u = (axis + 1) % 3;
+  v = (axis + 2) % 3;
+}
+
+Vec3 onAxes(int axis, double n, double a, double b) {
+  int u = 0, v = 0;
+  tangentAxes(axis, u, v);
+  double c[3];
+  c[axis] = n;
+  c[u] = a;
+  c[v] = b;
+  return {c[0], c[1], c[2]};
+}
+
+}  // namespace
+
+bool spanThroughBox(const Vec3& origin, const Vec3& direction, const Vec3& lo, const Vec3& hi, BoxSpan& span) {
+  double enter = -1e300, exit = 1e300;
+  int enterWall = 0, exitWall = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double d = direction[a];
+    if (d == 0) {
+      if (origin[a] <= lo[a] || origin[a] >= hi[a]) return false;
+      continue;
+    }
+    const double tLo = (lo[a] - origin[a]) / d, tHi = (hi[a] - origin[a]) / d;
+    const double tIn = std::min(tLo, tHi), tOut = std::max(tLo, tHi);
+    if (tIn > enter) enter = tIn, enterWall = 2 * a + (d > 0 ? 0 : 1);
+    if (tOut < exit) exit = tOut, exitWall = 2 * a + (d > 0 ? 1 : 0);
+  }
+  if (!(enter < exit)) return false;
+  span = {enter, exit, enterWall, exitWall};
+  return true;
+}
+
+std::int32_t regionAt(const Hierarchy& hierarchy, std::int32_t box, int wall, const Vec3& point,
+                      const Vec3& direction) {
+  const SubsceneBox& b = hierarchy.boxes[box];
+  const int axis = wall / 2, g = hierarchy.vpGrid, m = hierarchy.arGrid;
+  int u = 0, v = 0;
+  tangentAxes(axis, u, v);
+  const int vp = clampCell((point[u] - b.lo[u]) / (b.hi[u] - b.lo[u]), g) * g +
+                 clampCell((point[v] - b.lo[v]) / (b.hi[v] - b.lo[v]), g);
+  const double sign = direction[axis] < 0 ? -1 : 1;
+  const double normal = sign * direction[axis];
+  const int ring = clampCell(1 - normal * normal, m);
+  double azimuth = std::atan2(sign * direction[v], sign * direction[u]);
+  if (azimuth < 0) azimuth += kTwoPi;
+  const int sector = clampCell(azimuth / kTwoPi, m);
+  return b.firstRegion + (wall * g * g + vp) * m * m + ring * m + sector;
+}
+
+void regionFrame(const Hierarchy& hierarchy, std::int32_t region, Vec3& centre, Vec3& direction) {
+  const std::int32_t box = hierarchy.boxOfRegion(region);
+  const SubsceneBox& b = hierarchy.boxes[box];
+  const int g = hierarchy.vpGrid, m = hierarchy.arGrid;
+  int local = region - b.firstRegion;
+  const int cell = local % (m * m);
+  local /= m * m;
+  const int vp = local % (g * g), wall = local / (g * g);
+  const int axis = wall / 2;
+  int u = 0, v = 0;
+  tangentAxes(axis, u, v);
+  const double fu = (vp / g + 0.5) / g, fv = (vp % g + 0.5) / g;
+  centre = onAxes(axis, wall % 2 == 0 ? b.lo[axis] : b.hi[axis], b.lo[u] + fu * (b.hi[u] - b.lo[u]),
+                  b.lo[v] + fv * (b.hi[v] - b.lo[v]));
+  const double sin2 = (cell / m + 0.5) / m;
+  const double azimuth = kTwoPi * (cell % m + 0.5) / m;
+  const double s = std::sqrt(sin2);
+  direction = onAxes(axis, std::sqrt(1 - sin2), s * std::cos(azimuth), s * std::sin(azimuth));
+}
+
+double regionDistance(const Hierarchy& hierarchy, std::int32_t a, std::int32_t b) {
+  Vec3 ca, da, cb, db;
+  regionFrame(hierarchy, a, ca, da);
+  regionFrame(hierarchy, b, cb, db);
+  const SubsceneBox& box = hierarchy.boxes[hierarchy.boxOfRegion(a)];
+  return length(ca - cb) / length(box.hi - box.lo) + (1 - dot(da, db)) / 2;
+}
+
+}  // namespace radiosity
