@@ -22,7 +22,7 @@ static double relaxed(double left, double middle, double right) {
 
 #pragma mssp program
 void diffuse(Rod& s) {
-  const double tolerance = 1e-3;
+  const double tolerance = 2.5;  // total change of one sweep, summed over the rod
   const int n = static_cast<int>(s.cells.size());
   do {
 #pragma mssp block start_sweep speculate(sweeps: stride)
