@@ -8,17 +8,36 @@
 namespace radiosity {
 namespace {
 
-// Regions of `box` that satisfy `usable`, nearest to `region` first: those on the same wall,
-// or (none there) on the whole box.
-std::vector<std::int32_t> nearestUsable(const Hierarchy& h, std::int32_t box, std::int32_t region, size_t count,
+// The centre and direction of every region of one box, for distances between its regions.
+struct BoxFrames {
+  const Hierarchy& h;
+  const SubsceneBox& b;
+  std::vector<Vec3> centre, direction;
+  double size;
+
+  BoxFrames(const Hierarchy& hierarchy, std::int32_t box)
+      : h(hierarchy), b(hierarchy.boxes[box]), centre(b.regionCount), direction(b.regionCount),
+        size(length(b.hi - b.lo)) {
+    for (std::int32_t i = 0; i < b.regionCount; ++i) regionFrame(h, b.firstRegion + i, centre[i], direction[i]);
+  }
+  // Distance of the virtual patches relative to the box size, plus the angle between the cells.
+  double distance(std::int32_t r, std::int32_t s) const {
+    const std::int32_t i = r - b.firstRegion, j = s - b.firstRegion;
+    return length(centre[i] - centre[j]) / size + (1 - dot(direction[i], direction[j])) / 2;
+  }
+};
+
+// Regions of the box that satisfy `usable`, nearest to `region` first: those on the same
+// wall, or (none there) on the whole box.
+std::vector<std::int32_t> nearestUsable(const BoxFrames& frames, std::int32_t region, size_t count,
                                         const std::function<bool(std::int32_t)>& usable) {
-  const SubsceneBox& b = h.boxes[box];
-  const std::int32_t perWall = h.regionsPerWall();
+  const SubsceneBox& b = frames.b;
+  const std::int32_t perWall = frames.h.regionsPerWall();
   const std::int32_t wallStart = b.firstRegion + (region - b.firstRegion) / perWall * perWall;
   for (auto [first, last] : {std::pair{wallStart, wallStart + perWall}, {b.firstRegion, b.firstRegion + b.regionCount}}) {
     std::vector<std::pair<double, std::int32_t>> found;
     for (std::int32_t r = first; r < last; ++r)
-      if (usable(r)) found.push_back({regionDistance(h, region, r), r});
+      if (usable(r)) found.push_back({frames.distance(region, r), r});
     if (found.empty()) continue;
     const size_t keep = std::min(count, found.size());
     std::partial_sort(found.begin(), found.begin() + static_cast<long>(keep), found.end());
@@ -67,6 +86,7 @@ void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<Line
     const SubsceneBox& b = hierarchy.boxes[box];
     if (b.level != level) continue;
     const std::int32_t first = b.firstRegion, last = b.firstRegion + b.regionCount;
+    const BoxFrames frames(hierarchy, box);
     auto crossed = [&](std::int32_t r) { return entering[r] > 0; };
     auto hitsSomething = [&](std::int32_t r) { return entering[r] - directWeight[r] > 1e-9 * entering[r]; };
     auto parentLeaves = [&](std::int32_t r) { return leaving[r] > 0; };
@@ -76,7 +96,7 @@ void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<Line
       } else if (crossed(r)) {
         transmittance[r] = directWeight[r] / entering[r];
       } else {
-        const auto nearest = nearestUsable(hierarchy, box, r, 4, crossed);
+        const auto nearest = nearestUsable(frames, r, 4, crossed);
         double sum = 0;
         for (std::int32_t n : nearest) sum += directWeight[n] / entering[n];
         transmittance[r] = nearest.empty() ? 1 : sum / double(nearest.size());
@@ -87,13 +107,13 @@ void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<Line
         incomingTarget[r] = r;
       } else {
         const auto nearest = b.empty || transmittance[r] >= 1 ? std::vector<std::int32_t>{}
-                                                               : nearestUsable(hierarchy, box, r, 1, hitsSomething);
+                                                               : nearestUsable(frames, r, 1, hitsSomething);
         incomingTarget[r] = nearest.empty() ? -1 : nearest[0];
       }
       if (parentLeaves(r)) {
         outgoingTarget[r] = r;
       } else {
-        const auto nearest = nearestUsable(hierarchy, box, r, 1, parentLeaves);
+        const auto nearest = nearestUsable(frames, r, 1, parentLeaves);
         outgoingTarget[r] = nearest.empty() ? -1 : nearest[0];
       }
     }

@@ -84,12 +84,4 @@ void regionFrame(const Hierarchy& hierarchy, std::int32_t region, Vec3& centre, 
   direction = onAxes(axis, std::sqrt(1 - sin2), s * std::cos(azimuth), s * std::sin(azimuth));
 }
 
-double regionDistance(const Hierarchy& hierarchy, std::int32_t a, std::int32_t b) {
-  Vec3 ca, da, cb, db;
-  regionFrame(hierarchy, a, ca, da);
-  regionFrame(hierarchy, b, cb, db);
-  const SubsceneBox& box = hierarchy.boxes[hierarchy.boxOfRegion(a)];
-  return length(ca - cb) / length(box.hi - box.lo) + (1 - dot(da, db)) / 2;
-}
-
 }  // namespace radiosity

@@ -29,7 +29,4 @@ std::int32_t regionAt(const Hierarchy& hierarchy, std::int32_t box, int wall, co
 // cell (+axis hemisphere), for finding a region's neighbours.
 void regionFrame(const Hierarchy& hierarchy, std::int32_t region, Vec3& centre, Vec3& direction);
 
-// Distance between two regions of one box, mixing position (relative to the box size) and angle.
-double regionDistance(const Hierarchy& hierarchy, std::int32_t a, std::int32_t b);
-
 }  // namespace radiosity

@@ -3,6 +3,7 @@ add_executable(radiosity_tests
   determinism_test.cpp
   effects_test.cpp
   form_factor_test.cpp
+  hierarchy_test.cpp
   scene_loading_test.cpp
   stability_test.cpp
 )

@@ -38,6 +38,10 @@ expect reflectance "bright.mtl:2: reflectance Kd must lie in [0, 1]" -- --scene 
 expect empty "empty.obj: the scene has no faces" -- --scene "$work/empty.obj"
 expect bad_option "--unshot" -- --scene "$work/lamp.obj" --unshot sometimes
 expect bad_camera "--camera: expected" -- --scene "$work/lamp.obj" --camera 1,2,3
+expect hierarchy_word "--hierarchy: expected off, auto or a number of levels from 1 to 16, got 'x'" -- --hierarchy x
+expect hierarchy_zero "--hierarchy: expected off, auto or a number of levels from 1 to 16, got '0'" -- --hierarchy 0
+expect vp_grid "--vp-grid: Value 0 not in range 1 to 64" -- --vp-grid 0
+expect ar_grid "--ar-grid: Value 100 not in range 1 to 64" -- --ar-grid 100
 
 # And a good run writes all three outputs.
 "$multipath" --scene "$work/lamp.obj" --lines 1000 --out-csv "$work/good.csv" --out-json "$work/good.json" \

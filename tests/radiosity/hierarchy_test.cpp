@@ -1,0 +1,347 @@
+// The hierarchy of subscenes: agreement with the flat solver, the white world, conservation of
+// power across virtual walls, transmittances, and the hard cases (tiny subscenes, deep
+// hierarchies, regions no line crosses).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "embree_scene.h"
+#include "subscene_lines.h"
+#include "test_scenes.h"
+#include "transmittance.h"
+
+namespace radiosity::testing {
+namespace {
+
+SolverOptions hierarchical(int levels, std::int64_t lines) {
+  SolverOptions options;
+  options.lines = lines;
+  options.hierarchy.mode = HierarchyRequest::Mode::Levels;
+  options.hierarchy.levels = levels;
+  return options;
+}
+
+// A room lit by its floor, with perSide x perSide separated clusters of two boxes floating over
+// it, one a little above the other (nothing touches: the flat solver conserves power exactly
+// there, so every watt missing would be the hierarchy's).
+Scene separatedClusters(int perSide, double rho) {
+  Scene scene;
+  scene.source = "separated clusters";
+  const int wall = addMaterial(scene, "wall", rho, 0);
+  const int floor = addMaterial(scene, "floor", rho, 1);
+  addRoom(scene, {0, 0, 0}, {4, 3, 4}, floor, wall);
+  const double step = 4.0 / perSide;
+  for (int i = 0; i < perSide; ++i)
+    for (int j = 0; j < perSide; ++j) {
+      const double x = (i + 0.3) * step, z = (j + 0.3) * step, w = 0.4 * step;
+      const double lift = 0.1, gap = 0.01;
+      addSolidBox(scene, {x, lift, z}, {x + w, lift + 0.4 * w, z + w}, wall);
+      addSolidBox(scene, {x + 0.2 * w, lift + 0.4 * w + gap, z + 0.2 * w}, {x + 0.8 * w, lift + 0.9 * w, z + 0.8 * w},
+                  wall);
+    }
+  return scene;
+}
+
+// Per polygon: area-weighted mean radiosity and area.
+std::vector<std::pair<double, double>> perPolygon(const Solution& solution, size_t polygons) {
+  std::vector<std::pair<double, double>> sums(polygons);
+  for (size_t p = 0; p < solution.patches.size(); ++p) {
+    auto& s = sums[solution.patches[p].polygon];
+    s.first += solution.patches[p].area * solution.radiosity[p][0];
+    s.second += solution.patches[p].area;
+  }
+  for (auto& s : sums) s.first /= s.second;
+  return sums;
+}
+
+// Closed scene, uniform rho: what was reflected plus what is still to come equals E / (1 - rho).
+void expectPowerConserved(const Scene& scene, double rho, double emitted, const SolverOptions& options) {
+  const Solution solution = solve(scene, options);
+  const RunSummary& s = solution.summary;
+  ASSERT_TRUE(s.hierarchy.hierarchical) << s.hierarchy.reason;
+  const double stillToCome = rho * (s.unshotPowerLeft + s.strandedPower) / (1 - rho);
+  EXPECT_NEAR(totalReflectedPlusEmitted(solution) + stillToCome, emitted / (1 - rho), 1e-9 * emitted);
+  EXPECT_LT(s.strandedPower, 1e-3 * emitted);
+}
+
+TEST(Hierarchy, SeparatedClustersAgreeWithFlat) {
+  const double rho = 0.5;
+  const Scene scene = separatedClusters(2, rho);
+  SolverOptions options = hierarchical(2, 400000);
+  options.patchArea = 0.1;
+  const Solution hier = solve(scene, options);
+  ASSERT_TRUE(hier.summary.hierarchy.hierarchical) << hier.summary.hierarchy.reason;
+  EXPECT_EQ(hier.summary.hierarchy.boxes, 4);
+  options.hierarchy.mode = HierarchyRequest::Mode::Off;
+  const Solution flat = solve(scene, options);
+  const auto h = perPolygon(hier, scene.polygons.size()), f = perPolygon(flat, scene.polygons.size());
+  const BoundingSphere sphere = boundingSphere(flat.patches);
+  for (size_t i = 0; i < h.size(); ++i) {
+    // Both are Monte Carlo estimates: the noise of a face is about 1/sqrt(lines crossing it),
+    // times the gain 1/(1 - rho) of the bounces; the indirect part is what differs.
+    const double n = expectedCrossings(double(options.lines), h[i].second, sphere);
+    const double indirect = f[i].first - (scene.polygons[i].material == 1 ? 1.0 : 0.0);
+    EXPECT_NEAR(h[i].first, f[i].first, 5 * indirect / std::sqrt(n) / (1 - rho) + 0.02 * indirect) << "polygon " << i;
+  }
+}
+
+// A room with a box standing in it and one floating, every reflectance different, E = 1 - rho:
+// B = 1 exactly, with the hierarchy too.
+TEST(Hierarchy, WhiteWorldStillHoldsWithTheHierarchy) {
+  Scene scene;
+  scene.source = "white world";
+  const double rhos[] = {0.3, 0.5, 0.7, 0.9};
+  int materials[4];
+  for (int i = 0; i < 4; ++i) materials[i] = addMaterial(scene, "m" + std::to_string(i), rhos[i], 1 - rhos[i]);
+  addRoom(scene, {0, 0, 0}, {2, 1.5, 1}, materials[0], materials[1]);
+  addSolidBox(scene, {0.6, 0.05, 0.3}, {1.2, 0.7, 0.6}, materials[2]);
+  addSolidBox(scene, {1.4, 0.9, 0.2}, {1.8, 1.2, 0.8}, materials[3]);
+  for (UnshotMode mode : {UnshotMode::Immediate, UnshotMode::Deferred}) {
+    SolverOptions options = hierarchical(2, 1000000);
+    options.patchArea = 0.25;
+    options.unshot = mode;
+    options.tolerance = 1e-5;
+    const Solution solution = solve(scene, options);
+    ASSERT_EQ(solution.summary.hierarchy.boxes, 2) << solution.summary.hierarchy.reason;
+    const BoundingSphere sphere = boundingSphere(solution.patches);
+    double weighted = 0, area = 0;
+    for (size_t p = 0; p < solution.patches.size(); ++p) {
+      const double a = solution.patches[p].area;
+      const double n = expectedCrossings(double(options.lines), a, sphere);
+      EXPECT_NEAR(solution.radiosity[p][0], 1.0, 6 / std::sqrt(n) / (1 - 0.9)) << "patch " << p;
+      weighted += a * solution.radiosity[p][0];
+      area += a;
+    }
+    EXPECT_NEAR(weighted / area, 1.0, 2e-3) << (mode == UnshotMode::Deferred ? "deferred" : "immediate");
+  }
+}
+
+TEST(Hierarchy, PowerIsConservedAcrossVirtualWalls) {
+  const double rho = 0.6;
+  const Scene scene = separatedClusters(2, rho);
+  const double emitted = 4 * 4;
+  for (int levels : {2, 3})
+    for (UnshotMode mode : {UnshotMode::Immediate, UnshotMode::Deferred}) {
+      SolverOptions options = hierarchical(levels, 200000);
+      options.patchArea = 0.2;
+      options.unshot = mode;
+      expectPowerConserved(scene, rho, emitted, options);
+    }
+}
+
+// Casts only the lines of box 1 of a two-level hierarchy and returns its transmittances.
+struct BoxTransmittance {
+  Hierarchy hierarchy;
+  std::vector<double> entering, transmittance;
+};
+
+BoxTransmittance transmittanceOfBox(const std::vector<Patch>& patches, const BoxSpec& box, int vpGrid, int arGrid,
+                                    std::int64_t lines) {
+  BoxTransmittance out;
+  Hierarchy& h = out.hierarchy;
+  h = hierarchyFromBoxes(patches, {box}, vpGrid, arGrid);
+  shareLines(h, lines);
+  const size_t regions = h.regionCount;
+  std::vector<double> crossing(patches.size()), leaving(regions), direct(regions);
+  out.entering.assign(regions, 0);
+  out.transmittance.assign(regions, 1);
+  std::vector<std::int32_t> incoming(regions), outgoing(regions);
+  std::vector<std::vector<LineElement>> rows(1);
+  if (h.boxes[1].lineCount > 0) {
+    const EmbreeScene bvh(patches);
+    rows[0] = castSubsceneLines(bvh, patches, h, 3, h.boxes[1].firstLine, h.boxes[1].lineCount);
+  }
+  countSubsceneCrossings(rows[0], h, crossing, out.entering, leaving);
+  transmittanceOfLevel(1, rows, h, out.entering, leaving, direct, out.transmittance, incoming, outgoing);
+  return out;
+}
+
+// Line-weighted transmittance of the regions of `wall` of box 1 in rings [firstRing, lastRing].
+double ringTransmittance(const BoxTransmittance& t, int wall, int firstRing, int lastRing, double& lines) {
+  const Hierarchy& h = t.hierarchy;
+  const int m = h.arGrid, perVp = m * m, g2 = h.vpGrid * h.vpGrid;
+  double direct = 0;
+  lines = 0;
+  for (int vp = 0; vp < g2; ++vp)
+    for (int cell = firstRing * m; cell < (lastRing + 1) * m; ++cell) {
+      const int r = h.boxes[1].firstRegion + (wall * g2 + vp) * perVp + cell;
+      direct += t.transmittance[r] * t.entering[r];
+      lines += t.entering[r];
+    }
+  return direct / lines;
+}
+
+std::vector<Patch> patchesOf(const Scene& scene, double area) { return meshScene(scene, area); }
+
+TEST(Transmittance, EmptyBoxIsOneEverywhereWithoutLines) {
+  Scene scene;
+  const int m = addMaterial(scene, "m", 0.5, 1);
+  addRoom(scene, {0, 0, 0}, {4, 4, 4}, m, m);
+  const auto t = transmittanceOfBox(patchesOf(scene, 1), {{1, 1, 1}, {2, 2, 2}, 0}, 2, 4, 100000);
+  EXPECT_TRUE(t.hierarchy.boxes[1].empty);
+  EXPECT_EQ(t.hierarchy.boxes[1].lineCount, 0);
+  for (double value : t.transmittance) EXPECT_EQ(value, 1.0);
+}
+
+TEST(Transmittance, BoxFilledBySolidIsOpaque) {
+  Scene scene;
+  const int m = addMaterial(scene, "m", 0.5, 1);
+  addSolidBox(scene, {0.002, 0.002, 0.002}, {0.998, 0.998, 0.998}, m);
+  const auto t = transmittanceOfBox(patchesOf(scene, 0.1), {{0, 0, 0}, {1, 1, 1}, 0}, 2, 4, 200000);
+  double weighted = 0, lines = 0;
+  for (size_t r = 0; r < t.transmittance.size(); ++r) {
+    EXPECT_LT(t.transmittance[r], 0.05) << "region " << r;
+    weighted += t.transmittance[r] * t.entering[r];
+    lines += t.entering[r];
+  }
+  EXPECT_GT(lines, 100000);
+  EXPECT_LT(weighted / lines, 0.01);
+}
+
+// A plate of side 1/2 across the middle of the unit box, parallel to its floor (10 rings of
+// sin^2 theta). Lines entering the floor in ring 0 (tan theta < 1/3) reach the plate's height
+// at most 1/6 aside, still over the floor: they pass with probability 1 - 1/4. Lines in ring 9
+// (tan theta > 3) would have to run 1.5 sideways to climb that high, more than the box's
+// diagonal: all pass. Entering a side wall in ring 9, a line runs within 1/6 of that wall
+// while it crosses the plate's height, short of the plate: all pass.
+TEST(Transmittance, ThinPlateGivesTheExpectedFractionByDirection) {
+  Scene scene;
+  const int m = addMaterial(scene, "m", 0.5, 1);
+  addFace(scene, {{0.25, 0.5, 0.25}, {0.75, 0.5, 0.25}, {0.75, 0.5, 0.75}, {0.25, 0.5, 0.75}}, {0, 1, 0}, m);
+  const auto t = transmittanceOfBox(patchesOf(scene, 1), {{0, 0, 0}, {1, 1, 1}, 0}, 1, 10, 400000);
+  for (int wall : {2, 3}) {  // floor and ceiling of the box
+    double lines = 0;
+    const double nearNormal = ringTransmittance(t, wall, 0, 0, lines);
+    EXPECT_NEAR(nearNormal, 0.75, 4 * std::sqrt(0.75 * 0.25 / lines)) << "wall " << wall << ", " << lines << " lines";
+    const double grazing = ringTransmittance(t, wall, 9, 9, lines);
+    EXPECT_GT(lines, 1000);
+    EXPECT_EQ(grazing, 1.0) << "wall " << wall;
+  }
+  double lines = 0;
+  EXPECT_EQ(ringTransmittance(t, 0, 9, 9, lines), 1.0);
+  EXPECT_GT(lines, 1000);
+}
+
+bool allFinite(const Solution& solution) {
+  for (const auto& b : solution.radiosity)
+    for (double v : b)
+      if (!std::isfinite(v) || v < 0) return false;
+  return true;
+}
+
+// A subscene far smaller than the line spacing: most of its regions get no line, their
+// transmittance is interpolated, nothing is NaN, and no watt is lost.
+TEST(HierarchyHardCases, SubsceneSmallerThanTheLineSpacing) {
+  const double rho = 0.5;
+  Scene scene;
+  scene.source = "speck";
+  const int wall = addMaterial(scene, "wall", rho, 0);
+  const int floor = addMaterial(scene, "floor", rho, 1);
+  addRoom(scene, {0, 0, 0}, {3, 3, 3}, floor, wall);
+  addSolidBox(scene, {1.5, 1.5, 1.5}, {1.52, 1.52, 1.52}, wall);
+  SolverOptions options = hierarchical(2, 20000);
+  options.patchArea = 0.5;
+  options.hierarchy.arGrid = 6;
+  const Solution solution = solve(scene, options);
+  const HierarchySummary& h = solution.summary.hierarchy;
+  ASSERT_EQ(h.boxes, 1) << h.reason;
+  EXPECT_GT(h.regionsWithoutLines, h.regions / 2);
+  EXPECT_TRUE(std::isfinite(h.meanTransmittance));
+  EXPECT_TRUE(allFinite(solution));
+  expectPowerConserved(scene, rho, 9, options);
+}
+
+TEST(HierarchyHardCases, FiveLevels) {
+  const double rho = 0.5;
+  const Scene scene = separatedClusters(4, rho);  // 16 clusters: 16, 8, 4, 2 boxes under the scene
+  SolverOptions options = hierarchical(5, 200000);
+  options.patchArea = 0.2;
+  for (UnshotMode mode : {UnshotMode::Immediate, UnshotMode::Deferred}) {
+    options.unshot = mode;
+    const Solution solution = solve(scene, options);
+    const HierarchySummary& h = solution.summary.hierarchy;
+    EXPECT_EQ(h.levels, 5) << h.reason;
+    EXPECT_GT(h.boxes, 16 + 4);  // each level merges about half as many boxes as the one below
+    EXPECT_TRUE(allFinite(solution));
+    expectPowerConserved(scene, rho, 16, options);
+  }
+}
+
+// Fine grids and few lines: most regions are crossed by no line at all.
+TEST(HierarchyHardCases, RegionsNoLineCrosses) {
+  const double rho = 0.5;
+  const Scene scene = separatedClusters(2, rho);
+  SolverOptions options = hierarchical(3, 30000);
+  options.patchArea = 0.2;
+  options.hierarchy.vpGrid = 6;
+  options.hierarchy.arGrid = 6;
+  const Solution solution = solve(scene, options);
+  const HierarchySummary& h = solution.summary.hierarchy;
+  EXPECT_GT(h.regionsWithoutLines, h.regions / 2) << h.reason;
+  EXPECT_GT(h.meanTransmittance, 0);
+  EXPECT_LE(h.meanTransmittance, 1);
+  EXPECT_TRUE(allFinite(solution));
+  expectPowerConserved(scene, rho, 16, options);
+}
+
+TEST(HierarchyDecisions, AutoRunsSmallScenesFlat) {
+  SolverOptions options;
+  options.lines = 20000;
+  options.hierarchy.mode = HierarchyRequest::Mode::Auto;
+  const Solution solution = solve(unitCube(0.5), options);
+  EXPECT_FALSE(solution.summary.hierarchy.hierarchical);
+  EXPECT_NE(solution.summary.hierarchy.reason.find("too small"), std::string::npos) << solution.summary.hierarchy.reason;
+}
+
+TEST(HierarchyDecisions, AutoRunsUniformScenesFlat) {
+  SolverOptions options;
+  options.lines = 20000;
+  options.patchArea = 0.002;  // enough patches, but nothing to cluster: only the room
+  options.hierarchy.mode = HierarchyRequest::Mode::Auto;
+  const Solution solution = solve(unitCube(0.5), options);
+  EXPECT_FALSE(solution.summary.hierarchy.hierarchical);
+  EXPECT_NE(solution.summary.hierarchy.reason.find("too uniform"), std::string::npos) << solution.summary.hierarchy.reason;
+}
+
+TEST(HierarchyDecisions, AutoClustersTheOfficeFurniture) {
+  SolverOptions options;
+  options.lines = 50000;
+  options.hierarchy.mode = HierarchyRequest::Mode::Auto;
+  const Scene office = loadScene(resolveScenePath("office"));
+  const Solution solution = solve(office, options);
+  const HierarchySummary& h = solution.summary.hierarchy;
+  ASSERT_TRUE(h.hierarchical) << h.reason;
+  EXPECT_EQ(h.levels, 3);
+  EXPECT_EQ(h.subscenes[0].level, 0);
+  std::int64_t lines = 0;
+  for (const auto& sub : h.subscenes) lines += sub.lines;
+  EXPECT_EQ(lines, options.lines);
+  EXPECT_EQ(solution.summary.linesCast, options.lines);
+  EXPECT_NE(solution.summary.effects.back().find("hierarchy: auto"), std::string::npos);
+}
+
+bool sameBits(const Solution& a, const Solution& b) {
+  return a.radiosity.size() == b.radiosity.size() &&
+         std::memcmp(a.radiosity.data(), b.radiosity.data(), a.radiosity.size() * sizeof a.radiosity[0]) == 0;
+}
+
+TEST(HierarchyDeterminism, OneLevelIsTheFlatSolverAndBundlesDoNotMatter) {
+  const Scene scene = separatedClusters(2, 0.5);
+  SolverOptions options;
+  options.lines = 50000;
+  options.patchArea = 0.2;
+  const Solution off = solve(scene, options);
+  options.hierarchy.mode = HierarchyRequest::Mode::Levels;
+  options.hierarchy.levels = 1;
+  EXPECT_TRUE(sameBits(off, solve(scene, options)));
+
+  options.hierarchy.levels = 3;
+  const Solution a = solve(scene, options);
+  EXPECT_TRUE(sameBits(a, solve(scene, options)));
+  EXPECT_FALSE(sameBits(a, off));
+  options.linesPerBundle = 1000;  // the immediate form runs the lines in order whatever the bundling
+  EXPECT_TRUE(sameBits(a, solve(scene, options)));
+}
+
+}  // namespace
+}  // namespace radiosity::testing
