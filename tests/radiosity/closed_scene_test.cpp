@@ -33,19 +33,6 @@ TEST(UnitCube, HalfReflectanceDeferred) { expectCube({0.5, 1.090909, 0.181746, 0
 TEST(UnitCube, EightTenthsImmediate) { expectCube({0.8, 1.551724, 0.689551, 0.689681}, UnshotMode::Immediate, 1000000); }
 TEST(UnitCube, EightTenthsDeferred) { expectCube({0.8, 1.551724, 0.689551, 0.689681}, UnshotMode::Deferred, 1000000); }
 
-// A room with a box standing in it, every reflectance different, E = 1 - rho: B = 1 exactly.
-Scene whiteWorld() {
-  Scene scene;
-  scene.source = "white world";
-  const double rhos[] = {0.3, 0.5, 0.7, 0.9};
-  int materials[4];
-  for (int i = 0; i < 4; ++i) materials[i] = addMaterial(scene, "m" + std::to_string(i), rhos[i], 1 - rhos[i]);
-  addRoom(scene, {0, 0, 0}, {2, 1.5, 1}, materials[0], materials[1]);
-  addSolidBox(scene, {0.6, 0.05, 0.3}, {1.2, 0.7, 0.6}, materials[2]);
-  addSolidBox(scene, {1.4, 0.9, 0.2}, {1.8, 1.2, 0.8}, materials[3]);  // floating occluder
-  return scene;
-}
-
 TEST(WhiteWorld, EveryPatchHasRadiosityOne) {
   for (UnshotMode mode : {UnshotMode::Immediate, UnshotMode::Deferred}) {
     SolverOptions options;

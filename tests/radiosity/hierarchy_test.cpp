@@ -85,17 +85,9 @@ TEST(Hierarchy, SeparatedClustersAgreeWithFlat) {
   }
 }
 
-// A room with a box standing in it and one floating, every reflectance different, E = 1 - rho:
-// B = 1 exactly, with the hierarchy too.
+// The white world of the flat tests (B = 1 exactly) holds with the hierarchy too.
 TEST(Hierarchy, WhiteWorldStillHoldsWithTheHierarchy) {
-  Scene scene;
-  scene.source = "white world";
-  const double rhos[] = {0.3, 0.5, 0.7, 0.9};
-  int materials[4];
-  for (int i = 0; i < 4; ++i) materials[i] = addMaterial(scene, "m" + std::to_string(i), rhos[i], 1 - rhos[i]);
-  addRoom(scene, {0, 0, 0}, {2, 1.5, 1}, materials[0], materials[1]);
-  addSolidBox(scene, {0.6, 0.05, 0.3}, {1.2, 0.7, 0.6}, materials[2]);
-  addSolidBox(scene, {1.4, 0.9, 0.2}, {1.8, 1.2, 0.8}, materials[3]);
+  const Scene scene = whiteWorld();
   for (UnshotMode mode : {UnshotMode::Immediate, UnshotMode::Deferred}) {
     SolverOptions options = hierarchical(2, 1000000);
     options.patchArea = 0.25;
@@ -284,24 +276,20 @@ TEST(HierarchyHardCases, RegionsNoLineCrosses) {
   expectPowerConserved(scene, rho, 16, options);
 }
 
-TEST(HierarchyDecisions, AutoRunsSmallScenesFlat) {
+void expectAutoRunsFlat(double patchArea, const std::string& because) {
   SolverOptions options;
   options.lines = 20000;
+  options.patchArea = patchArea;
   options.hierarchy.mode = HierarchyRequest::Mode::Auto;
   const Solution solution = solve(unitCube(0.5), options);
   EXPECT_FALSE(solution.summary.hierarchy.hierarchical);
-  EXPECT_NE(solution.summary.hierarchy.reason.find("too small"), std::string::npos) << solution.summary.hierarchy.reason;
+  EXPECT_NE(solution.summary.hierarchy.reason.find(because), std::string::npos) << solution.summary.hierarchy.reason;
 }
 
-TEST(HierarchyDecisions, AutoRunsUniformScenesFlat) {
-  SolverOptions options;
-  options.lines = 20000;
-  options.patchArea = 0.002;  // enough patches, but nothing to cluster: only the room
-  options.hierarchy.mode = HierarchyRequest::Mode::Auto;
-  const Solution solution = solve(unitCube(0.5), options);
-  EXPECT_FALSE(solution.summary.hierarchy.hierarchical);
-  EXPECT_NE(solution.summary.hierarchy.reason.find("too uniform"), std::string::npos) << solution.summary.hierarchy.reason;
-}
+TEST(HierarchyDecisions, AutoRunsSmallScenesFlat) { expectAutoRunsFlat(0.05, "too small"); }
+
+// Enough patches, but nothing to cluster: only the room.
+TEST(HierarchyDecisions, AutoRunsUniformScenesFlat) { expectAutoRunsFlat(0.002, "too uniform"); }
 
 TEST(HierarchyDecisions, AutoClustersTheOfficeFurniture) {
   SolverOptions options;

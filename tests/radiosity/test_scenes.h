@@ -68,6 +68,19 @@ inline Scene unitCube(double rho, bool asTriangles = false) {
   return scene;
 }
 
+// A room with a box standing in it, every reflectance different, E = 1 - rho: B = 1 exactly.
+inline Scene whiteWorld() {
+  Scene scene;
+  scene.source = "white world";
+  const double rhos[] = {0.3, 0.5, 0.7, 0.9};
+  int materials[4];
+  for (int i = 0; i < 4; ++i) materials[i] = addMaterial(scene, "m" + std::to_string(i), rhos[i], 1 - rhos[i]);
+  addRoom(scene, {0, 0, 0}, {2, 1.5, 1}, materials[0], materials[1]);
+  addSolidBox(scene, {0.6, 0.05, 0.3}, {1.2, 0.7, 0.6}, materials[2]);
+  addSolidBox(scene, {1.4, 0.9, 0.2}, {1.8, 1.2, 0.8}, materials[3]);  // floating occluder
+  return scene;
+}
+
 // Howell's catalogue: parallel directly opposed a x b rectangles at distance c.
 inline double parallelRectanglesFormFactor(double a, double b, double c) {
   const double X = a / c, Y = b / c;
