@@ -1,30 +1,10 @@
 // An n-body simulation: each step computes every body's acceleration from all bodies
 // (a whole read of the positions, a partitioned write of the accelerations), then moves the
 // bodies (a partitioned read-modify-write); the energy at the end is a reduce(+).
-//   nbody [BODIES] [STEPS]
+// The program spans three files: the state in cluster.h, main in main.cpp.
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <vector>
 
-struct Body {
-  double x, y, z;
-  double vx, vy, vz;
-  double mass;
-};
-
-struct Acceleration {
-  double ax, ay, az;
-};
-
-#pragma mssp state
-struct Cluster {
-  std::vector<Body> bodies;
-  std::vector<Acceleration> accelerations;
-  int steps = 0;
-  double dt = 0.01;
-  double energy = 0;
-};
+#include "cluster.h"
 
 static Acceleration pull(const std::vector<Body>& bodies, int i) {
   Acceleration a{0, 0, 0};
@@ -65,29 +45,4 @@ void simulate(Cluster& s) {
     const Body& b = s.bodies[i];
     s.energy += 0.5 * b.mass * (b.vx * b.vx + b.vy * b.vy + b.vz * b.vz);
   }
-}
-
-int main(int argc, char** argv) {
-  const int bodies = argc > 1 ? std::atoi(argv[1]) : 128;
-  const int steps = argc > 2 ? std::atoi(argv[2]) : 10;
-  if (bodies < 2 || steps < 0) {
-    std::fprintf(stderr, "nbody: need at least 2 bodies and 0 or more steps\n");
-    return 2;
-  }
-  Cluster cluster;
-  cluster.steps = steps;
-  // Bodies on a deterministic spiral, with small tangential velocities.
-  for (int i = 0; i < bodies; ++i) {
-    const double angle = 0.1 * i, radius = 1.0 + 0.05 * i;
-    cluster.bodies.push_back({radius * std::cos(angle), radius * std::sin(angle), 0.01 * (i % 7),
-                              -0.1 * std::sin(angle), 0.1 * std::cos(angle), 0.0, 1.0 / bodies});
-  }
-  cluster.accelerations.resize(bodies);
-  simulate(cluster);
-  const Body& first = cluster.bodies.front();
-  const Body& last = cluster.bodies.back();
-  std::printf("first %.17g %.17g %.17g\n", first.x, first.y, first.z);
-  std::printf("last %.17g %.17g %.17g\n", last.x, last.y, last.z);
-  std::printf("kinetic energy %.9e\n", cluster.energy);
-  return 0;
 }

@@ -5,7 +5,8 @@
 #   NAME_master  mpirun -np 1 NAME_master ARGS : -np K NAME_slave
 #   NAME_slave
 #   NAME         the combined program, rank 0 the master: mpirun -np K+1 NAME ARGS
-# SOURCES are the program's other files, compiled into all three. LINK_LIBRARIES,
+# SOURCES are the program's other files, compiled once into all three (a main among them
+# is renamed mssp_user_main; the generated master's main starts the runtime, then calls it). LINK_LIBRARIES,
 # INCLUDE_DIRECTORIES and COMPILE_DEFINITIONS apply to all three and to msspc's parse.
 # Needs the targets mssp::msspc (the translator) and mssp::mssp (the runtime): in the
 # mssp source tree they exist; elsewhere find_package(mssp) defines them.
@@ -36,15 +37,26 @@ function(mssp_add_program name source)
     COMMAND_EXPAND_LISTS
     VERBATIM)
 
-  foreach(target ${name}_master ${name}_slave ${name})
+  set(targets ${name}_master ${name}_slave ${name})
+  if(program_SOURCES)
+    # The other files, compiled once for all three programs. A main among them becomes
+    # mssp_user_main, which the generated master's main calls after starting the runtime.
+    add_library(${name}_sources OBJECT ${program_SOURCES})
+    target_compile_definitions(${name}_sources PRIVATE main=mssp_user_main)
+    list(APPEND targets ${name}_sources)
+  endif()
+  foreach(target ${targets})
     if(target STREQUAL "${name}_slave")
-      add_executable(${target} ${slave} ${program_SOURCES})
-    else()
-      add_executable(${target} ${master} ${program_SOURCES})
+      add_executable(${target} ${slave})
+    elseif(NOT target STREQUAL "${name}_sources")
+      add_executable(${target} ${master})
     endif()
     target_include_directories(${target} PRIVATE ${source_dir} ${program_INCLUDE_DIRECTORIES})
     target_compile_definitions(${target} PRIVATE ${program_COMPILE_DEFINITIONS})
     target_link_libraries(${target} PRIVATE mssp::mssp ${program_LINK_LIBRARIES})
+    if(program_SOURCES AND NOT target STREQUAL "${name}_sources")
+      target_link_libraries(${target} PRIVATE ${name}_sources)
+    endif()
     # The program's own headers may still hold #pragma mssp lines (pure declarations).
     target_compile_options(${target} PRIVATE -Wno-unknown-pragmas)
   endforeach()

@@ -6,66 +6,113 @@
 #include "clang/AST/RecursiveASTVisitor.h"
 #include "clang/Lex/Lexer.h"
 
+#include <algorithm>
+
 namespace msspc {
 namespace {
 
-/// Definitions in the annotated file that call or name the program function or main,
-/// directly or through each other: the slave has neither, so it drops them.
-class ReachingDefinitions : public clang::RecursiveASTVisitor<ReachingDefinitions> {
+/// The functions a statement names: called, taken by address, constructed.
+class NamedFunctions : public clang::RecursiveASTVisitor<NamedFunctions> {
  public:
-  explicit ReachingDefinitions(const ProgramContext& context) : context_(context) {}
+  bool VisitDeclRefExpr(clang::DeclRefExpr* reference) {
+    add(reference->getDecl());
+    return true;
+  }
+  bool VisitMemberExpr(clang::MemberExpr* member) {
+    add(member->getMemberDecl());
+    return true;
+  }
+  bool VisitCXXConstructExpr(clang::CXXConstructExpr* construct) {
+    add(construct->getConstructor());
+    return true;
+  }
+  std::set<const clang::FunctionDecl*> found;
+
+ private:
+  void add(const clang::Decl* declaration) {
+    if (auto* function = llvm::dyn_cast_or_null<clang::FunctionDecl>(declaration)) found.insert(function->getCanonicalDecl());
+  }
+};
+
+std::set<const clang::FunctionDecl*> namedBy(const clang::Stmt* statement) {
+  NamedFunctions names;
+  names.TraverseStmt(const_cast<clang::Stmt*>(statement));
+  return names.found;
+}
+
+/// What the slave's copy of the annotated file leaves out: main and the definitions that
+/// name it (the slave has its own), then the file-local functions nothing it keeps names
+/// any more (they would be unused). The program function stays, emptied by the emitter, so
+/// that code of other files that calls it still links.
+class SlaveRemovals : public clang::RecursiveASTVisitor<SlaveRemovals> {
+ public:
+  explicit SlaveRemovals(const ProgramContext& context) : context_(context) {}
   bool shouldVisitTemplateInstantiations() const { return false; }
 
   bool VisitFunctionDecl(clang::FunctionDecl* function) {
-    if (function->doesThisDeclarationHaveABody() &&
-        context_.sources().isInMainFile(context_.sources().getExpansionLoc(function->getLocation())))
-      definitions_.push_back(function);
+    if (function->doesThisDeclarationHaveABody() && inMainFile(function))
+      definitions_.push_back({function, namedBy(function->getBody())});
+    return true;
+  }
+  bool VisitVarDecl(clang::VarDecl* variable) {
+    if (variable->hasGlobalStorage() && !variable->isStaticLocal() && variable->getInit() && inMainFile(variable))
+      for (const clang::FunctionDecl* function : namedBy(variable->getInit())) roots_.insert(function);
     return true;
   }
 
-  std::set<const clang::FunctionDecl*> compute() {
+  std::vector<const clang::FunctionDecl*> compute(const std::vector<const clang::Stmt*>& blocks) {
+    for (const clang::Stmt* block : blocks)
+      for (const clang::FunctionDecl* function : namedBy(block)) roots_.insert(function);
     std::set<const clang::FunctionDecl*> removed;
-    for (const clang::FunctionDecl* function : definitions_)
-      if (function->isMain() || function->getCanonicalDecl() == context_.program->getCanonicalDecl())
-        removed.insert(function->getCanonicalDecl());
+    for (const Definition& definition : definitions_)
+      if (definition.function->isMain()) removed.insert(definition.function->getCanonicalDecl());
     for (bool grew = true; grew;) {
       grew = false;
-      for (const clang::FunctionDecl* function : definitions_) {
-        if (removed.count(function->getCanonicalDecl())) continue;
-        if (names(function->getBody(), removed)) {
-          removed.insert(function->getCanonicalDecl());
+      for (const Definition& definition : definitions_) {
+        const clang::FunctionDecl* canonical = definition.function->getCanonicalDecl();
+        if (removed.count(canonical)) continue;
+        bool reaches_removed = std::any_of(definition.names.begin(), definition.names.end(),
+                                           [&](const clang::FunctionDecl* f) { return removed.count(f) && f != canonical; });
+        if (reaches_removed || unusedFileLocal(definition, removed)) {
+          removed.insert(canonical);
           grew = true;
         }
       }
     }
-    std::set<const clang::FunctionDecl*> result;
-    for (const clang::FunctionDecl* function : definitions_)
-      if (removed.count(function->getCanonicalDecl())) result.insert(function);
+    std::vector<const clang::FunctionDecl*> result;
+    for (const Definition& definition : definitions_)
+      if (removed.count(definition.function->getCanonicalDecl())) result.push_back(definition.function);
     return result;
   }
 
  private:
-  static bool names(const clang::Stmt* body, const std::set<const clang::FunctionDecl*>& functions) {
-    class Finder : public clang::RecursiveASTVisitor<Finder> {
-     public:
-      explicit Finder(const std::set<const clang::FunctionDecl*>& functions) : functions_(functions) {}
-      bool VisitDeclRefExpr(clang::DeclRefExpr* reference) {
-        auto* function = llvm::dyn_cast<clang::FunctionDecl>(reference->getDecl());
-        if (function && functions_.count(function->getCanonicalDecl())) found = true;
-        return !found;
-      }
-      bool found = false;
+  struct Definition {
+    const clang::FunctionDecl* function;
+    std::set<const clang::FunctionDecl*> names;
+  };
 
-     private:
-      const std::set<const clang::FunctionDecl*>& functions_;
-    };
-    Finder finder(functions);
-    finder.TraverseStmt(const_cast<clang::Stmt*>(body));
-    return finder.found;
+  bool inMainFile(const clang::Decl* declaration) const {
+    return context_.sources().isInMainFile(context_.sources().getExpansionLoc(declaration->getLocation()));
+  }
+
+  /// A non-member, non-template function with internal linkage that no kept code names.
+  bool unusedFileLocal(const Definition& candidate, const std::set<const clang::FunctionDecl*>& removed) const {
+    const clang::FunctionDecl* function = candidate.function;
+    if (function->isExternallyVisible() || llvm::isa<clang::CXXMethodDecl>(function) ||
+        function->getDescribedFunctionTemplate() || function->isTemplateInstantiation())
+      return false;
+    const clang::FunctionDecl* canonical = function->getCanonicalDecl();
+    if (roots_.count(canonical) || context_.cached.count(canonical)) return false;
+    for (const Definition& other : definitions_)
+      if (other.function != function && !removed.count(other.function->getCanonicalDecl()) &&
+          other.names.count(canonical))
+        return false;
+    return true;
   }
 
   const ProgramContext& context_;
-  std::vector<const clang::FunctionDecl*> definitions_;
+  std::vector<Definition> definitions_;
+  std::set<const clang::FunctionDecl*> roots_;
 };
 
 unsigned lineStart(const ProgramContext& context, clang::SourceLocation where) {
@@ -144,22 +191,22 @@ void planSourceEdits(ProgramContext& context, const std::vector<Directive>& dire
     if (auto* space = llvm::dyn_cast<clang::NamespaceDecl>(scope))
       model.program_namespaces.insert(model.program_namespaces.begin(), space->getNameAsString());
 
-  ReachingDefinitions reaching(context);
-  reaching.TraverseDecl(context.ast.getTranslationUnitDecl());
+  SlaveRemovals removals(context);
+  removals.TraverseDecl(context.ast.getTranslationUnitDecl());
+  std::vector<const clang::Stmt*> blocks;
+  for (const auto& [statement, directive] : context.block_directives) blocks.push_back(statement);
   const clang::FunctionDecl* main_function = nullptr;
-  for (const clang::FunctionDecl* function : reaching.compute()) {
+  for (const clang::FunctionDecl* function : removals.compute(blocks)) {
     if (function->isMain()) main_function = function;
     clang::SourceLocation begin = function->getBeginLoc();
     if (auto* templated = function->getDescribedFunctionTemplate()) begin = templated->getBeginLoc();
     TextRange range = context.textRange(clang::SourceRange(begin, function->getEndLoc()));
     model.slave_removed.push_back(range);
   }
-  if (!main_function) {
-    context.reporter.error(context.program->getLocation(),
-                           "the file msspc translates must define main(): the translated master starts "
-                           "the runtime in main and then runs it as written");
-    return;
-  }
+  planCached(context);
+  // Without a main here, main is in another file of the program: mssp_add_program compiles
+  // those with -Dmain=mssp_user_main and the generated master's main calls it.
+  if (!main_function) return;
   model.main_name = context.textRange(main_function->getLocation());
   model.main_takes_arguments = main_function->getNumParams() > 0;
   // main may end without a return; the function it becomes may not.
@@ -170,7 +217,6 @@ void planSourceEdits(ProgramContext& context, const std::vector<Directive>& dire
     add_return.text = "  return 0;  // msspc: main returned 0 implicitly\n";
     model.master_edits.push_back(add_return);
   }
-  planCached(context);
 }
 
 }  // namespace msspc

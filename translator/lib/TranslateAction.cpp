@@ -10,6 +10,7 @@
 #include "clang/Frontend/FrontendAction.h"
 #include "clang/Tooling/CompilationDatabase.h"
 #include "clang/Tooling/Tooling.h"
+#include "llvm/Support/FileSystem.h"
 #include "llvm/Support/Path.h"
 #include "llvm/Support/raw_ostream.h"
 
@@ -102,10 +103,12 @@ std::unique_ptr<clang::tooling::CompilationDatabase> compilationDatabase(const T
 
 std::optional<ProgramModel> analyzeProgram(const TranslateOptions& given) {
   TranslateOptions options = given;
-  if (options.root.empty()) {
-    llvm::SmallString<256> folder(llvm::sys::path::parent_path(options.source));
-    options.root = folder.empty() ? "." : std::string(folder.str());
-  }
+  // Absolute now: ClangTool runs each compile command in its own directory.
+  llvm::SmallString<256> root(options.root);
+  if (root.empty()) root = llvm::sys::path::parent_path(options.source);
+  if (root.empty()) root = ".";
+  llvm::sys::fs::make_absolute(root);
+  options.root = std::string(root.str());
   std::unique_ptr<clang::tooling::CompilationDatabase> database = compilationDatabase(options);
   if (!database) return std::nullopt;
   clang::tooling::ClangTool tool(*database, {options.source});

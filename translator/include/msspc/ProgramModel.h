@@ -153,10 +153,10 @@ struct ProgramModel {
   std::string state_type_spelling;  // the state type as the program function spells it
   std::vector<std::string> program_namespaces;  // enclosing namespaces, outermost first
   unsigned generated_offset = 0;  // where the generated code goes: before the program function
-  TextRange program_body;  // master: replaced by the call into the runtime
+  TextRange program_body;  // replaced: master, by the call into the runtime; slave, by a throw
   TextRange main_name;     // master: renamed, the runtime's main calls it
   bool main_takes_arguments = false;
-  std::vector<TextRange> slave_removed;  // main and the functions that reach the program
+  std::vector<TextRange> slave_removed;  // main, and file-local functions only main used
   std::vector<TextEdit> common_edits;    // both: pragmas commented out, cached builders renamed
   std::vector<TextEdit> master_edits;    // master: `return 0;` where the renamed main ends without one
 };

@@ -78,7 +78,11 @@ static const mssp::Program& mssp_program() {
 // ---- end of the generated section ----
 
 // #pragma mssp program
-// (msspc: master only, removed from the slave)
+void collatz(Collatz& s) {
+  // msspc: the program function runs on the master; a slave runs its blocks.
+  (void)s;
+  throw std::logic_error("msspc: collatz called on a slave");
+}
 
 // (msspc: master only, removed from the slave)
 

@@ -87,7 +87,11 @@ static const mssp::Program& mssp_program() {
 // ---- end of the generated section ----
 
 // #pragma mssp program
-// (msspc: master only, removed from the slave)
+void walk(Walker& s) {
+  // msspc: the program function runs on the master; a slave runs its blocks.
+  (void)s;
+  throw std::logic_error("msspc: walk called on a slave");
+}
 
 // (msspc: master only, removed from the slave)
 
