@@ -19,15 +19,17 @@ echo "| --- | --- | --- | --- | --- |"
 for transport in shm tcp; do
   for ranks in 2 3; do
     env_vars=${!transport}
-    wait=$([ "$ranks" = 2 ] && echo "spin, then sleep" || echo "sleep (3 ranks > 2 cores)")
+    wait=$([ "$ranks" = 2 ] && echo "spin, then sleep" || echo "yield, then sleep (3 ranks > 2 cores)")
     chain=$(run "$env_vars" "$ranks" --chain 5000 | field us_per_instance)
     echo "| empty instance, dependent chain (issue to commit) | $ranks | $transport | $wait | $chain us |"
     pipelined=$(run "$env_vars" "$ranks" --count 20000 | field us_per_instance)
     echo "| empty instance, independent (pipelined) | $ranks | $transport | $wait | $pipelined us |"
   done
 done
-sleep_chain=$(run "$shm MSSP_WAIT=sleep" 2 --chain 5000 | field us_per_instance)
-echo "| empty instance, dependent chain, forced sleep | 2 | shm | sleep | $sleep_chain us |"
+for ranks in 2 3; do
+  sleep_chain=$(run "$shm MSSP_WAIT=sleep" "$ranks" --chain 3000 | field us_per_instance)
+  echo "| empty instance, dependent chain, MSSP_WAIT=sleep | $ranks | shm | sleep only | $sleep_chain us |"
+done
 
 # Throughput: the same computation (calibrated once) with 1 and with 2 slaves.
 iterations=$(run "$shm" 2 --count 10 --work-us 1000 | field work_iterations)

@@ -6,7 +6,10 @@
 
 namespace mssp {
 namespace {
+// How long idleness is bridged before sleeping: spinning is free when every rank has its own
+// core; yielding is not (a yielding rank still takes scheduler turns from busy slaves).
 constexpr auto kSpinBudget = std::chrono::microseconds(200);
+constexpr auto kYieldBudget = std::chrono::microseconds(30);
 constexpr long kLongestSleepUs = 100;
 }  // namespace
 
@@ -18,8 +21,9 @@ void IdleWaiter::pause() {
     idle_since_ = now;
     idle_since_valid_ = true;
   }
-  if (policy_ != IdlePolicy::Sleep && now - idle_since_ < kSpinBudget) {
-    if (policy_ == IdlePolicy::Yield) sched_yield();
+  if (policy_ == IdlePolicy::Spin && now - idle_since_ < kSpinBudget) return;
+  if (policy_ == IdlePolicy::Yield && now - idle_since_ < kYieldBudget) {
+    sched_yield();
     return;
   }
   const timespec duration{0, sleep_us_ * 1000};
