@@ -30,3 +30,15 @@ target_link_libraries(msspc PRIVATE msspc_lib)
 # msspConfig.cmake.
 add_executable(mssp::msspc ALIAS msspc)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/MsspAddProgram.cmake)
+
+# cmake --install: msspc, the runtime (a target of runtime/, installed here with the package
+# it belongs to), its headers, and the CMake package `mssp` with mssp_add_program.
+install(TARGETS msspc RUNTIME DESTINATION bin)
+if(TARGET mssp)
+  install(TARGETS mssp ARCHIVE DESTINATION lib LIBRARY DESTINATION lib)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/mssp DESTINATION include)
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/msspConfig.cmake
+       INPUT ${CMAKE_CURRENT_SOURCE_DIR}/cmake/msspConfig.cmake.in)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/msspConfig.cmake ${CMAKE_CURRENT_SOURCE_DIR}/cmake/MsspAddProgram.cmake
+          DESTINATION lib/cmake/mssp)
+endif()

@@ -30,3 +30,16 @@ add_test(NAME translator_cli_help COMMAND msspc --help)
 set_tests_properties(translator_cli_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: msspc PROGRAM.cpp -o OUTDIR")
 add_test(NAME translator_cli_no_output COMMAND msspc ${CMAKE_CURRENT_SOURCE_DIR}/golden/block_basic/block_basic.cpp)
 set_tests_properties(translator_cli_no_output PROPERTIES WILL_FAIL TRUE)
+
+# cmake --install and the mssp package, used from a project outside this tree.
+if(TARGET mandelbrot_sequential)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  add_test(NAME translator_install_package
+           COMMAND ${CMAKE_COMMAND} -DBUILD_TREE=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package
+                   -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
+                   -DPROGRAM=${PROJECT_SOURCE_DIR}/examples/mandelbrot/mandelbrot.cpp
+                   -DSEQUENTIAL=$<TARGET_FILE:mandelbrot_sequential> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_package.cmake)
+  set_tests_properties(translator_install_package PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+endif()

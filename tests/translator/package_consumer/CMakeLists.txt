@@ -1,0 +1,7 @@
+# A project outside the mssp tree that uses the installed package: find_package(mssp) and
+# mssp_add_program on an example program (translator_install_package builds and runs it).
+cmake_minimum_required(VERSION 3.20)
+project(mssp_package_consumer C CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(mssp REQUIRED)
+mssp_add_program(mandelbrot ${PROGRAM_SOURCE})
