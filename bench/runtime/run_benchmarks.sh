@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Runs the runtime benchmarks and prints them as Markdown rows for docs/PERFORMANCE.md.
-# Usage: bench/runtime/run_benchmarks.sh BUILD_DIR/bin   (2 cores assumed, as on the dev VM)
+# Usage: bench/runtime/run_benchmarks.sh BUILD_DIR/bin [REPEATS]   (a 2-core machine assumed)
+# Each figure is the best of REPEATS runs (default 5): on a shared machine other processes
+# take the cores at random moments, and the best run is the one they disturbed least.
 set -euo pipefail
-bin=${1:?usage: run_benchmarks.sh BIN_DIR}
+bin=${1:?usage: run_benchmarks.sh BIN_DIR [REPEATS]}
+repeats=${2:-5}
 mpirun="mpirun --allow-run-as-root --oversubscribe"
 shm="OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none"
 tcp="OMPI_MCA_btl=self,tcp"
@@ -13,32 +16,47 @@ run() {  # run ENV RANKS ARGS... -> JSON line
   shift 2
   env $env $mpirun -np "$ranks" "$bin/bench_block_cost" "$@" | tail -1
 }
+best() {  # best FIELD ENV RANKS ARGS... -> the smallest FIELD over the repeats
+  local name=$1
+  shift
+  for _ in $(seq "$repeats"); do run "$@" | field "$name"; done | sort -g | head -1
+}
 
-echo "| measurement | ranks | transport | wait | result |"
+echo "| measurement | ranks | transport | wait | best of $repeats |"
 echo "| --- | --- | --- | --- | --- |"
 for transport in shm tcp; do
   for ranks in 2 3; do
     env_vars=${!transport}
     wait=$([ "$ranks" = 2 ] && echo "spin, then sleep" || echo "yield, then sleep (3 ranks > 2 cores)")
-    chain=$(run "$env_vars" "$ranks" --chain 5000 | field us_per_instance)
+    chain=$(best us_per_instance "$env_vars" "$ranks" --chain 5000)
     echo "| empty instance, dependent chain (issue to commit) | $ranks | $transport | $wait | $chain us |"
-    pipelined=$(run "$env_vars" "$ranks" --count 20000 | field us_per_instance)
+    pipelined=$(best us_per_instance "$env_vars" "$ranks" --count 20000)
     echo "| empty instance, independent (pipelined) | $ranks | $transport | $wait | $pipelined us |"
   done
 done
 for ranks in 2 3; do
-  sleep_chain=$(run "$shm MSSP_WAIT=sleep" "$ranks" --chain 3000 | field us_per_instance)
+  sleep_chain=$(best us_per_instance "$shm MSSP_WAIT=sleep" "$ranks" --chain 3000)
   echo "| empty instance, dependent chain, MSSP_WAIT=sleep | $ranks | shm | sleep only | $sleep_chain us |"
 done
 
-# Throughput: the same computation (calibrated once) with 1 and with 2 slaves.
+# Throughput: the same computation (calibrated once) with 1 and with 2 slaves, interleaved.
 iterations=$(run "$shm" 2 --count 10 --work-us 1000 | field work_iterations)
-one=$(run "$shm" 2 --count 1000 --work-iterations "$iterations" | field seconds)
-two_json=$(run "$shm" 3 --count 1000 --work-iterations "$iterations")
-two=$(field seconds <<<"$two_json")
-master_cpu=$(field master_cpu_fraction <<<"$two_json")
-ratio=$(python3 -c "print(f'{$one / $two:.2f}')")
-echo "| 1000 x 1 ms instances: 1 slave $one s, 2 slaves $two s (master CPU $master_cpu of wall) | 2 / 3 | shm | auto | speed-up $ratio |"
+one=() two=() cpu=()
+for _ in $(seq "$repeats"); do
+  one+=("$(run "$shm" 2 --count 1000 --work-iterations "$iterations" | field seconds)")
+  json=$(run "$shm" 3 --count 1000 --work-iterations "$iterations")
+  two+=("$(field seconds <<<"$json")")
+  cpu+=("$(field master_cpu_fraction <<<"$json")")
+done
+read -r best_one best_two best_cpu ratios < <(python3 - "${one[*]}" "${two[*]}" "${cpu[*]}" <<'PY'
+import sys
+one, two, cpu = ([float(x) for x in a.split()] for a in sys.argv[1:4])
+print(min(one), min(two), cpu[two.index(min(two))],
+      ",".join(f"{a / b:.2f}" for a, b in zip(one, two)))
+PY
+)
+ratio=$(python3 -c "print(f'{$best_one / $best_two:.2f}')")
+echo "| 1000 instances of ~1 ms: 1 slave $best_one s, 2 slaves $best_two s (master CPU $best_cpu of wall); per-pair ratios $ratios | 2 / 3 | shm | auto | speed-up $ratio |"
 
 cached=$(run "$shm" 3 --count 400 --geometry 100000 | field bytes_sent_per_instance)
 uncached=$(run "$shm MSSP_CACHE=off" 3 --count 400 --geometry 100000 | field bytes_sent_per_instance)
