@@ -3,6 +3,7 @@
 #include <mpi.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <thread>
 
 
@@ -19,6 +20,21 @@ int node_cores() {
   const long online = sysconf(_SC_NPROCESSORS_ONLN);
   return online > 0 ? static_cast<int>(online) : static_cast<int>(std::thread::hardware_concurrency());
 }
+// Open MPI's launcher says it; other launchers (SimGrid's smpirun) get the collective, which
+// a rank that never starts the runtime would hang, hence the launcher's word first.
+int count_ranks_on_node(int rank) {
+  if (const char* local_size = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) {
+    const int n = std::atoi(local_size);
+    if (n > 0) return n;
+  }
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
+  int ranks = 1;
+  MPI_Comm_size(node, &ranks);
+  MPI_Comm_free(&node);
+  return ranks;
+}
+
 }  // namespace
 
 const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
@@ -28,11 +44,7 @@ const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
   initialized = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &world.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &world.size);
-  MPI_Comm node;
-  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, world.rank, MPI_INFO_NULL, &node);
-  int ranks_on_node = 1;
-  MPI_Comm_size(node, &ranks_on_node);
-  MPI_Comm_free(&node);
+  const int ranks_on_node = count_ranks_on_node(world.rank);
   switch (wait) {
     case WaitMode::Auto:
       world.idle_policy = ranks_on_node <= node_cores() ? IdlePolicy::Spin : kOversubscribedPolicy;

@@ -53,3 +53,20 @@ set_tests_properties(runtime_mpi_no_slaves PROPERTIES PASS_REGULAR_EXPRESSION "m
 add_mpi_test(runtime_mpi_bad_setting 30
   ${MPIRUN_LIST} -x MSSP_ROB=zero -np 1 ${BIN}/walk_master : -np 1 ${BIN}/walk_slave)
 set_tests_properties(runtime_mpi_bad_setting PROPERTIES PASS_REGULAR_EXPRESSION "MSSP_ROB='zero': expected an integer")
+
+# A slave that breaks the protocol: each way is one clear error from the master, non-zero exit.
+add_executable(rogue_slave mpi/rogue_slave.cpp)
+target_include_directories(rogue_slave PRIVATE ${MSSP_INTERNAL_INCLUDE})
+target_link_libraries(rogue_slave PRIVATE mssp::mssp)
+target_compile_options(rogue_slave PRIVATE -Wno-unknown-pragmas)
+foreach(mode_and_message
+    "wrong-tables|runs other program tables than the master"
+    "truncated-result|bad result from slave rank 1 for block 'advance' .0, 1. at walk_sequential.h:37:1: message truncated"
+    "unknown-tag|bad message from rank 1: unexpected message tag 999"
+    "foreign-run|bad message from rank 1: result for run [0-9]+, which it was not running")
+  string(REPLACE "|" ";" pair "${mode_and_message}")
+  list(GET pair 0 mode)
+  list(GET pair 1 message)
+  add_mpi_test(runtime_mpi_rogue_${mode} 30 ${MPIRUN_LIST} -np 1 ${BIN}/walk_master : -np 1 ${BIN}/rogue_slave ${mode})
+  set_tests_properties(runtime_mpi_rogue_${mode} PROPERTIES PASS_REGULAR_EXPRESSION "mssp: [^\n]*${message}")
+endforeach()

@@ -1,0 +1,48 @@
+// A slave that breaks the protocol on purpose, to check that the master turns every bad
+// message into one clear error and a non-zero exit instead of undefined behaviour.
+//   rogue_slave wrong-tables     hello with another program's fingerprint
+//   rogue_slave truncated-result answers its first run with a cut-off result
+//   rogue_slave unknown-tag      answers its first run with a message of an unknown tag
+//   rogue_slave foreign-run      answers its first run with the result of a run never sent
+#include <mpi.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
+#include "../walk/walk_generated.h"
+#include "protocol.h"
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  const std::string mode = argc > 1 ? argv[1] : "";
+  mssp::Buffer hello;
+  hello.put<std::int32_t>(static_cast<std::int32_t>(getpid()));
+  hello.put(mssp::fingerprint(walk_generated::program()) + (mode == "wrong-tables" ? 1 : 0));
+  mssp::put_string(hello, "rogue");
+  MPI_Send(hello.data(), static_cast<int>(hello.size()), MPI_BYTE, 0, mssp::kHello, MPI_COMM_WORLD);
+
+  MPI_Status status;
+  MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  std::vector<std::uint8_t> bytes(count);
+  MPI_Recv(bytes.data(), count, MPI_BYTE, 0, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  mssp::Buffer run(std::move(bytes));
+  const auto run_id = run.get<std::int64_t>();
+
+  mssp::Buffer reply;
+  int tag = mssp::kResult;
+  reply.put(mode == "foreign-run" ? run_id + 1000 : run_id);
+  if (mode == "truncated-result") {
+    reply.put(0.0);
+    reply.put<std::uint32_t>(2);  // announces two writes, carries none
+  } else if (mode == "unknown-tag") {
+    tag = 999;
+  }
+  MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD);
+  // Wait to be ended by the master's abort (or a shutdown if it wrongly carried on).
+  MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+  MPI_Finalize();
+  return 0;
+}
