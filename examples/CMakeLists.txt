@@ -7,11 +7,12 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 set(example_arguments_heat 1500)
 set(example_arguments_nbody 96 8)
 set(example_arguments_mandelbrot 96 48)
+set(example_arguments_shares 64 6)
 
 # The n-body example spans files: its state is in a header, its main in main.cpp.
 set(example_sources_nbody nbody/main.cpp)
 
-foreach(example heat nbody mandelbrot)
+foreach(example heat nbody mandelbrot shares)
   add_executable(${example}_sequential ${example}/${example}.cpp ${example_sources_${example}})
   target_compile_options(${example}_sequential PRIVATE -Wno-unknown-pragmas)
   if(example_sources_${example})

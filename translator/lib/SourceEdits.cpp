@@ -177,7 +177,8 @@ void planSourceEdits(ProgramContext& context, const std::vector<Directive>& dire
   ProgramModel& model = context.model;
   const clang::SourceManager& sources = context.sources();
   for (const Directive& directive : directives) {
-    if (!sources.isInMainFile(sources.getExpansionLoc(directive.hash))) continue;
+    // A _Pragma from a macro stays: commenting out its expansion site could hide code.
+    if (directive.hash.isMacroID() || !sources.isInMainFile(directive.hash)) continue;
     TextEdit comment;
     comment.range = {sources.getFileOffset(sources.getExpansionLoc(directive.hash)), 0, true};
     comment.text = "// ";
