@@ -148,11 +148,12 @@ void sweep(const LineElement* first, const LineElement* last, bool forward, cons
       case ElementKind::OwnWallNear:
       case ElementKind::OwnWallFar:
         if ((e.kind == ElementKind::OwnWallNear) == forward) {
+          if (e.inside) break;  // the wall's point is inside a solid: nothing enters here
           startRegion = e.a;
           ledger.emitEntry(e.a, entryShare, entryFresh);
         } else {
           ledger.depositOutgoing(e.a, carried);
-          ledger.returnEntry(startRegion, entryFresh);
+          if (startRegion >= 0) ledger.returnEntry(startRegion, entryFresh);
         }
         break;
       case ElementKind::Patch:
@@ -168,7 +169,9 @@ void sweep(const LineElement* first, const LineElement* last, bool forward, cons
         break;
       case ElementKind::InnerBox: {
         const std::int32_t entry = forward ? e.a : e.b, exit = forward ? e.b : e.a;
-        const double t = transmittance[entry];
+        if (entersInside(e, forward)) clear();  // the power meets the back of a solid's face
+        // Leaving inside a solid, this line is blocked whatever the region's transmittance.
+        const double t = leavesInside(e, forward) ? 0 : transmittance[entry];
         Power absorbed;
         for (int c = 0; c < channels; ++c) {
           absorbed[c] = (1 - t) * (carried[c] + entryShare[c] + entryFresh[c]);
@@ -177,7 +180,7 @@ void sweep(const LineElement* first, const LineElement* last, bool forward, cons
           entryFresh[c] *= t;
         }
         ledger.depositIncoming(entry, absorbed);
-        ledger.emitOutgoing(exit, carried);
+        if (!leavesInside(e, forward)) ledger.emitOutgoing(exit, carried);
         break;
       }
     }

@@ -146,10 +146,12 @@ class Clustering {
   const Node& node(int n) const { return nodes_[n]; }
 
  private:
-  // The padded box around a group of nodes. A large face in the padding (a floor under a
-  // table, a ceiling over a lamp) pulls the wall back to its near side, so no part of a
-  // virtual wall lies behind a room wall, where power spread over a region would be lost on
-  // the back of that wall; then the wall is pushed out wherever it would lie on a face.
+  // The padded box around a group of nodes. A large face in the padding (the floor under a
+  // table) pulls the wall back to the near side of that face: half-way to the group, or half
+  // a padding into the group when it touches the face (the feet of the legs stay outside).
+  // A box holding part of a room wall would pass power through it by its transmittance, out
+  // of the room: 1.3 % of the office's light when boxes reached under the floor. Then the
+  // wall is pushed out wherever it would lie on a face.
   Bounds boxOf(const std::vector<int>& group) const {
     Bounds inner;
     for (int n : group) inner.add(nodes_[n].bounds);

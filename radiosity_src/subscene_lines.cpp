@@ -13,6 +13,13 @@ struct InnerCrossing {
   std::int32_t box;
 };
 
+// Going from `from` along `direction` for at most `length`, is the first patch met from behind?
+bool meetsBackFirst(const EmbreeScene& bvh, const std::vector<Patch>& patches, const Vec3& from,
+                    const Vec3& direction, double length) {
+  const RayHit hit = bvh.firstHit(from, direction, length);
+  return hit.patch >= 0 && dot(patches[hit.patch].normal, direction) > 0;
+}
+
 // Appends the elements of one line of subscene `s`.
 void appendSubsceneLine(const EmbreeScene& bvh, const std::vector<Patch>& patches, const Hierarchy& h,
                         std::int32_t s, const Line& line, double tolerance, std::vector<LineElement>& out) {
@@ -49,20 +56,33 @@ void appendSubsceneLine(const EmbreeScene& bvh, const std::vector<Patch>& patche
   mergeCoincident(crossings, tolerance);
   if (s == 0 && crossings.empty() && inner.empty()) return;
 
-  out.push_back({ElementKind::LineStart, s, 0});
+  const size_t lineStart = out.size();
+  out.push_back({ElementKind::LineStart, 0, s, 0});
   if (s != 0)
-    out.push_back({ElementKind::OwnWallNear, regionAt(h, s, own.enterWall, at(own.enter), line.direction), 0});
+    out.push_back({ElementKind::OwnWallNear, 0, regionAt(h, s, own.enterWall, at(own.enter), line.direction), 0});
   auto pushInner = [&](const InnerCrossing& ic) {
-    out.push_back({ElementKind::InnerBox, regionAt(h, ic.box, ic.span.enterWall, at(ic.span.enter), line.direction),
+    const double depth = ic.span.exit - ic.span.enter;
+    const std::uint8_t inside =
+        (meetsBackFirst(bvh, patches, at(ic.span.enter), line.direction, depth) ? kNearInside : 0) |
+        (meetsBackFirst(bvh, patches, at(ic.span.exit), -line.direction, depth) ? kFarInside : 0);
+    out.push_back({ElementKind::InnerBox, inside,
+                   regionAt(h, ic.box, ic.span.enterWall, at(ic.span.enter), line.direction),
                    regionAt(h, ic.box, ic.span.exitWall, at(ic.span.exit), line.direction)});
   };
   size_t next = 0;
   for (const Crossing& c : crossings) {
     for (; next < inner.size() && inner[next].span.enter < c.distance; ++next) pushInner(inner[next]);
-    out.push_back({ElementKind::Patch, c.patch, c.leavesFront ? 1 : 0});
+    out.push_back({ElementKind::Patch, 0, c.patch, c.leavesFront ? 1 : 0});
   }
   for (; next < inner.size(); ++next) pushInner(inner[next]);
-  if (s != 0) out.push_back({ElementKind::OwnWallFar, regionAt(h, s, own.exitWall, at(own.exit), line.direction), 0});
+  if (s == 0) return;
+  out.push_back({ElementKind::OwnWallFar, 0, regionAt(h, s, own.exitWall, at(own.exit), line.direction), 0});
+  // Inward from an own wall, the first element past it tells whether a patch is met from
+  // behind (a front facing away from the wall).
+  const LineElement& first = out[lineStart + 2];
+  const LineElement& last = out[out.size() - 2];
+  if (first.kind == ElementKind::Patch && first.b == 1) out[lineStart + 1].inside = kNearInside;
+  if (last.kind == ElementKind::Patch && last.b == 0) out.back().inside = kNearInside;
 }
 
 }  // namespace
@@ -85,16 +105,20 @@ void countSubsceneCrossings(const std::vector<LineElement>& elements, const Hier
                             std::vector<double>& crossingWeight, std::vector<double>& entering,
                             std::vector<double>& leaving) {
   double weight = 0;
-  for (const LineElement& e : elements) switch (e.kind) {
+  for (const LineElement& e : elements) {
+    switch (e.kind) {
       case ElementKind::LineStart: weight = hierarchy.boxes[e.a].lineWeight; break;
       case ElementKind::Patch: crossingWeight[e.a] += weight; break;
       case ElementKind::InnerBox:
-        leaving[e.a] += 1;
-        leaving[e.b] += 1;
+        if (!(e.inside & kNearInside)) leaving[e.a] += 1;
+        if (!(e.inside & kFarInside)) leaving[e.b] += 1;
         break;
       case ElementKind::OwnWallNear:
-      case ElementKind::OwnWallFar: entering[e.a] += 1; break;
+      case ElementKind::OwnWallFar:
+        if (!e.inside) entering[e.a] += 1;
+        break;
     }
+  }
 }
 
 }  // namespace radiosity

@@ -12,7 +12,7 @@
 
 namespace radiosity {
 
-enum class ElementKind : std::int32_t {
+enum class ElementKind : std::uint8_t {
   LineStart = 0,    // a: the subscene, b: unused; starts each stored line
   Patch = 1,        // a: the patch, b: 1 when its front faces along the line, else 0
   InnerBox = 2,     // a: the region where the line enters the inner box, b: where it leaves
@@ -20,11 +20,29 @@ enum class ElementKind : std::int32_t {
   OwnWallFar = 4,   // a: the region of the subscene's wall at the line's end
 };
 
+// Where the first patch a line meets going into a box from a virtual wall is met from behind
+// (the wall's point is inside a solid, like a wall through the foot of a table leg, or faces
+// the back of an open plate), no power can come out of the box there, and power going in
+// meets the back of that face, where it is lost as in the flat solver. The parent's lines
+// record this per crossing (one first-hit query per wall crossed) and block such power line
+// by line; the box's own lines that start so shoot nothing and do not count in the
+// transmittance, which is then that of the lines that do not meet a back first.
+enum InsideFlags : std::uint8_t {
+  kNearInside = 1,  // OwnWallNear, OwnWallFar, or the entry (near) wall of an InnerBox
+  kFarInside = 2,   // the exit (far) wall of an InnerBox
+};
+
 struct LineElement {
   ElementKind kind;
+  std::uint8_t inside;  // InsideFlags
   std::int32_t a;
   std::int32_t b;
 };
+
+// Whether travelling forward (or backward) through an InnerBox element enters, or leaves,
+// it at such a point.
+inline bool entersInside(const LineElement& e, bool forward) { return e.inside & (forward ? kNearInside : kFarInside); }
+inline bool leavesInside(const LineElement& e, bool forward) { return e.inside & (forward ? kFarInside : kNearInside); }
 
 // The elements of global lines [firstLine, firstLine + count), in line order. A line that
 // misses its box, or meets nothing in the top box, is not stored.
@@ -35,7 +53,7 @@ std::vector<LineElement> castSubsceneLines(const EmbreeScene& bvh, const std::ve
 // What the iterations divide by, summed over stored lines: per patch the line weight of every
 // crossing (each crossing shoots once, in the direction its front faces); per region the lines
 // entering a box there (its own lines, one per direction) and the lines of the parent leaving
-// the box there.
+// the box there, both only where the wall's point is not inside a solid.
 void countSubsceneCrossings(const std::vector<LineElement>& elements, const Hierarchy& hierarchy,
                             std::vector<double>& crossingWeight, std::vector<double>& entering,
                             std::vector<double>& leaving);

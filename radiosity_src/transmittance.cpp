@@ -49,13 +49,14 @@ std::vector<std::int32_t> nearestUsable(const BoxFrames& frames, std::int32_t re
 }
 
 // Direct weight of one line in one direction: the product of the transmittances of the inner
-// boxes it crosses (entering each at `entryOf(element)`), zero once it meets a patch.
+// boxes it crosses, zero once it meets a patch or crosses a wall of an inner box inside a solid.
 double directWeightOf(const LineElement* first, const LineElement* last, bool forward,
                       const std::vector<double>& transmittance) {
   double weight = 1;
   for (const LineElement* e = first; e != last; ++e) {
     if (e->kind == ElementKind::Patch) return 0;
-    if (e->kind == ElementKind::InnerBox) weight *= transmittance[forward ? e->a : e->b];
+    if (e->kind == ElementKind::InnerBox)
+      weight *= e->inside ? 0 : transmittance[forward ? e->a : e->b];  // a solid blocks the way
   }
   return weight;
 }
@@ -76,8 +77,8 @@ void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<Line
         // Elements: LineStart, OwnWallNear, ..., OwnWallFar.
         const LineElement* inside = row.data() + begin + 2;
         const LineElement* far = row.data() + end - 1;
-        directWeight[row[begin + 1].a] += directWeightOf(inside, far, true, transmittance);
-        directWeight[far->a] += directWeightOf(inside, far, false, transmittance);
+        if (!row[begin + 1].inside) directWeight[row[begin + 1].a] += directWeightOf(inside, far, true, transmittance);
+        if (!far->inside) directWeight[far->a] += directWeightOf(inside, far, false, transmittance);
       }
       begin = end;
     }

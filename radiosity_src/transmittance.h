@@ -1,5 +1,6 @@
 // Transmittance per angular region, T_R = n_d / n: of the n lines of a box entering it through
-// region R, the weight n_d that crosses the box without meeting a patch (a line crossing a
+// region R (not counting those that meet a patch from behind first: see LineElement::inside),
+// the weight n_d that crosses the box without meeting a patch (a line crossing a
 // deeper box counts that box's transmittance, so levels are done deepest first). Where no line
 // entered (n = 0) T is interpolated from the nearest regions that have lines. A box with
 // nothing inside has T = 1 and casts no line.

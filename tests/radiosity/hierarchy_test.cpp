@@ -196,22 +196,43 @@ TEST(Transmittance, BoxFilledBySolidIsOpaque) {
 // (tan theta > 3) would have to run 1.5 sideways to climb that high, more than the box's
 // diagonal: all pass. Entering a side wall in ring 9, a line runs within 1/6 of that wall
 // while it crosses the plate's height, short of the plate: all pass.
-TEST(Transmittance, ThinPlateGivesTheExpectedFractionByDirection) {
+BoxTransmittance plateInUnitBox(bool twoSided) {
   Scene scene;
   const int m = addMaterial(scene, "m", 0.5, 1);
-  addFace(scene, {{0.25, 0.5, 0.25}, {0.75, 0.5, 0.25}, {0.75, 0.5, 0.75}, {0.25, 0.5, 0.75}}, {0, 1, 0}, m);
-  const auto t = transmittanceOfBox(patchesOf(scene, 1), {{0, 0, 0}, {1, 1, 1}, 0}, 1, 10, 400000);
-  for (int wall : {2, 3}) {  // floor and ceiling of the box
-    double lines = 0;
-    const double nearNormal = ringTransmittance(t, wall, 0, 0, lines);
-    EXPECT_NEAR(nearNormal, 0.75, 4 * std::sqrt(0.75 * 0.25 / lines)) << "wall " << wall << ", " << lines << " lines";
-    const double grazing = ringTransmittance(t, wall, 9, 9, lines);
-    EXPECT_GT(lines, 1000);
-    EXPECT_EQ(grazing, 1.0) << "wall " << wall;
-  }
+  const std::vector<Vec3> plate = {{0.25, 0.5, 0.25}, {0.75, 0.5, 0.25}, {0.75, 0.5, 0.75}, {0.25, 0.5, 0.75}};
+  addFace(scene, plate, {0, 1, 0}, m);
+  if (twoSided) addFace(scene, plate, {0, -1, 0}, m);
+  return transmittanceOfBox(patchesOf(scene, 1), {{0, 0, 0}, {1, 1, 1}, 0}, 1, 10, 400000);
+}
+
+void expectQuarterBlocked(const BoxTransmittance& t, int wall) {
   double lines = 0;
-  EXPECT_EQ(ringTransmittance(t, 0, 9, 9, lines), 1.0);
+  const double nearNormal = ringTransmittance(t, wall, 0, 0, lines);
+  EXPECT_NEAR(nearNormal, 0.75, 4 * std::sqrt(0.75 * 0.25 / lines)) << "wall " << wall << ", " << lines << " lines";
+}
+
+void expectAllPass(const BoxTransmittance& t, int wall, int ring) {
+  double lines = 0;
+  EXPECT_EQ(ringTransmittance(t, wall, ring, ring, lines), 1.0) << "wall " << wall << ", ring " << ring;
   EXPECT_GT(lines, 1000);
+}
+
+TEST(Transmittance, ThinPlateGivesTheExpectedFractionByDirection) {
+  const BoxTransmittance t = plateInUnitBox(true);
+  for (int wall : {2, 3}) {  // floor and ceiling of the box
+    expectQuarterBlocked(t, wall);
+    expectAllPass(t, wall, 9);
+  }
+  expectAllPass(t, 0, 9);
+}
+
+// A one-sided plate facing up: from above it blocks a quarter; from below the lines that meet
+// its back are blocked line by line (the power is lost there, as in the flat solver) and
+// leave the region's transmittance, which is that of the lines that miss it: 1.
+TEST(Transmittance, OneSidedPlateBlocksFromItsFrontAndLineByLineFromBehind) {
+  const BoxTransmittance t = plateInUnitBox(false);
+  expectQuarterBlocked(t, 3);
+  expectAllPass(t, 2, 0);
 }
 
 bool allFinite(const Solution& solution) {
