@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs the runtime benchmarks and prints them as Markdown rows for docs/PERFORMANCE.md.
 # Usage: bench/runtime/run_benchmarks.sh BUILD_DIR/bin [REPEATS]   (a 2-core machine assumed)
-# Each figure is the best of REPEATS runs (default 5): on a shared machine other processes
-# take the cores at random moments, and the best run is the one they disturbed least.
+# Each cost is the best of REPEATS runs (default 5): on a shared machine other processes take
+# the cores at random moments, and the best run is the one they disturbed least. The
+# throughput speed-up is the median over REPEATS back-to-back pairs (1 slave, 2 slaves).
 set -euo pipefail
 bin=${1:?usage: run_benchmarks.sh BIN_DIR [REPEATS]}
 repeats=${2:-5}
@@ -48,15 +49,16 @@ for _ in $(seq "$repeats"); do
   two+=("$(field seconds <<<"$json")")
   cpu+=("$(field master_cpu_fraction <<<"$json")")
 done
-read -r best_one best_two best_cpu ratios < <(python3 - "${one[*]}" "${two[*]}" "${cpu[*]}" <<'PY'
-import sys
+# Each pair ran back to back under about the same load: the median of the pairs' ratios.
+read -r median_one median_two median_cpu ratios median_ratio < <(python3 - "${one[*]}" "${two[*]}" "${cpu[*]}" <<'PY'
+import statistics, sys
 one, two, cpu = ([float(x) for x in a.split()] for a in sys.argv[1:4])
-print(min(one), min(two), cpu[two.index(min(two))],
-      ",".join(f"{a / b:.2f}" for a, b in zip(one, two)))
+ratios = [a / b for a, b in zip(one, two)]
+print(statistics.median(one), statistics.median(two), statistics.median(cpu),
+      ",".join(f"{r:.2f}" for r in ratios), f"{statistics.median(ratios):.2f}")
 PY
 )
-ratio=$(python3 -c "print(f'{$best_one / $best_two:.2f}')")
-echo "| 1000 instances of ~1 ms: 1 slave $best_one s, 2 slaves $best_two s (master CPU $best_cpu of wall); per-pair ratios $ratios | 2 / 3 | shm | auto | speed-up $ratio |"
+echo "| 1000 instances of ~1 ms: 1 slave $median_one s, 2 slaves $median_two s (medians; master CPU $median_cpu of wall); pair ratios $ratios | 2 / 3 | shm | auto | speed-up $median_ratio (median) |"
 
 cached=$(run "$shm" 3 --count 400 --geometry 100000 | field bytes_sent_per_instance)
 uncached=$(run "$shm MSSP_CACHE=off" 3 --count 400 --geometry 100000 | field bytes_sent_per_instance)
