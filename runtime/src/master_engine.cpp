@@ -64,6 +64,11 @@ Stats MasterEngine::run() {
 
   bool changed = true;  // dispatch decisions change only with messages, commits and issues
   for (;;) {
+    const double now = session_.now();  // a busy master checks its slaves too
+    if (now - last_fault_check_ > kFaultCheckSeconds) {
+      last_fault_check_ = now;
+      check_slaves();
+    }
     changed |= receive_messages();
     changed |= commit_head();
     changed |= feed_pending();
@@ -86,12 +91,7 @@ Stats MasterEngine::run() {
     session_.channel.progress();
     const double idle_from = session_.now();
     waiter_.pause();
-    const double idle_to = session_.now();
-    stats_.master_idle_seconds += idle_to - idle_from;
-    if (idle_to - last_fault_check_ > kFaultCheckSeconds) {
-      last_fault_check_ = idle_to;
-      check_slaves();
-    }
+    stats_.master_idle_seconds += session_.now() - idle_from;
   }
   session_.channel.flush();
   stats_.wall_seconds = session_.now() - started;
@@ -236,8 +236,13 @@ bool MasterEngine::older_writer_overlaps(const Entry& entry, int field, ElementR
   for (auto it = rob_.begin(); it != rob_.end(); ++it) {
     if (it->sequence >= entry.sequence) break;
     if (it->kind != EntryKind::Instance) continue;
-    for (const Access& a : program_.blocks[it->block].accesses)
-      if (writes(a) && a.field == field && overlaps(access_range(a, it->lo, it->hi, size), range)) return true;
+    for (const Access& a : program_.blocks[it->block].accesses) {
+      if (!writes(a) || a.field != field) continue;
+      // A whole write may give a vector field another length (an empty field filled by a
+      // block reads as the empty range [0, 0) until it commits): it conflicts with any read.
+      const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
+      if (whole || overlaps(access_range(a, it->lo, it->hi, size), range)) return true;
+    }
   }
   return false;
 }
