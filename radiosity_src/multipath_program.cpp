@@ -108,12 +108,13 @@ void solveMultipath(MultipathState& s) {
 
   if (s.settings.iterate && s.settings.hierarchical) {
     // Locally global lines of every subscene, numbered globally, cast once.
-#pragma mssp parallel_for cast_subscene_lines chunk(1) reduce(+: crossingWeight, entering, leaving, castSeconds)
+#pragma mssp parallel_for cast_subscene_lines chunk(1) reduce(+: crossingWeight, entering, leaving, directWeight, castSeconds)
     for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
       const Stopwatch watch;
       s.lineRows[b] = castSubsceneLines(sceneBvh(s), s.patches, s.hierarchy, s.settings.seed,
                                         b * s.settings.linesPerBundle,
-                                        bundleLength(s.settings.lines, s.settings.linesPerBundle, b));
+                                        bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering,
+                                        s.directWeight);
       countSubsceneCrossings(s.lineRows[b], s.hierarchy, s.crossingWeight, s.entering, s.leaving);
       s.castSeconds += watch.seconds();
       showProgress("casting lines", b + 1, s.settings.bundleCount);

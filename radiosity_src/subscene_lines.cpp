@@ -22,7 +22,8 @@ bool meetsBackFirst(const EmbreeScene& bvh, const std::vector<Patch>& patches, c
 
 // Appends the elements of one line of subscene `s`.
 void appendSubsceneLine(const EmbreeScene& bvh, const std::vector<Patch>& patches, const Hierarchy& h,
-                        std::int32_t s, const Line& line, double tolerance, std::vector<LineElement>& out) {
+                        std::int32_t s, const Line& line, double tolerance, std::vector<LineElement>& out,
+                        std::vector<double>& entering, std::vector<double>& directWeight) {
   const SubsceneBox& box = h.boxes[s];
   BoxSpan own{0, line.length, 0, 0};
   if (s != 0 && !spanThroughBox(line.origin, line.direction, box.lo, box.hi, own)) return;
@@ -54,7 +55,16 @@ void appendSubsceneLine(const EmbreeScene& bvh, const std::vector<Patch>& patche
     if (i < inner.size()) from = inner[i].span.exit;
   }
   mergeCoincident(crossings, tolerance);
-  if (s == 0 && crossings.empty() && inner.empty()) return;
+  if (crossings.empty() && inner.empty()) {
+    // Meets nothing: it carries no power, only counts as a direct line, both ways.
+    if (s != 0)
+      for (const auto& [wall, t] : {std::pair{own.enterWall, own.enter}, {own.exitWall, own.exit}}) {
+        const std::int32_t region = regionAt(h, s, wall, at(t), line.direction);
+        entering[region] += 1;
+        directWeight[region] += 1;
+      }
+    return;
+  }
 
   const size_t lineStart = out.size();
   out.push_back({ElementKind::LineStart, 0, s, 0});
@@ -89,14 +99,15 @@ void appendSubsceneLine(const EmbreeScene& bvh, const std::vector<Patch>& patche
 
 std::vector<LineElement> castSubsceneLines(const EmbreeScene& bvh, const std::vector<Patch>& patches,
                                            const Hierarchy& hierarchy, std::uint64_t seed, std::int64_t firstLine,
-                                           std::int64_t count) {
+                                           std::int64_t count, std::vector<double>& entering,
+                                           std::vector<double>& directWeight) {
   std::vector<LineElement> elements;
   const double tolerance = 1e-6 * hierarchy.boxes[0].sphere.radius;
   for (std::int64_t k = firstLine; k < firstLine + count; ++k) {
     const std::int32_t s = hierarchy.subsceneOfLine(k);
     const SubsceneBox& box = hierarchy.boxes[s];
     const Line line = subsceneLine(box.sphere, seed, s, static_cast<std::uint64_t>(k - box.firstLine));
-    appendSubsceneLine(bvh, patches, hierarchy, s, line, tolerance, elements);
+    appendSubsceneLine(bvh, patches, hierarchy, s, line, tolerance, elements, entering, directWeight);
   }
   return elements;
 }

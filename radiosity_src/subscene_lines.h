@@ -45,10 +45,12 @@ inline bool entersInside(const LineElement& e, bool forward) { return e.inside &
 inline bool leavesInside(const LineElement& e, bool forward) { return e.inside & (forward ? kFarInside : kNearInside); }
 
 // The elements of global lines [firstLine, firstLine + count), in line order. A line that
-// misses its box, or meets nothing in the top box, is not stored.
+// misses its box, or meets nothing in it, is not stored; one that crosses a box meeting
+// nothing adds 1 to `entering` and to `directWeight` at both its walls (a direct line each way).
 std::vector<LineElement> castSubsceneLines(const EmbreeScene& bvh, const std::vector<Patch>& patches,
                                            const Hierarchy& hierarchy, std::uint64_t seed, std::int64_t firstLine,
-                                           std::int64_t count);
+                                           std::int64_t count, std::vector<double>& entering,
+                                           std::vector<double>& directWeight);
 
 // What the iterations divide by, summed over stored lines: per patch the line weight of every
 // crossing (each crossing shoots once, in the direction its front faces); per region the lines

@@ -141,7 +141,7 @@ BoxTransmittance transmittanceOfBox(const std::vector<Patch>& patches, const Box
   std::vector<std::vector<LineElement>> rows(1);
   if (h.boxes[1].lineCount > 0) {
     const EmbreeScene bvh(patches);
-    rows[0] = castSubsceneLines(bvh, patches, h, 3, h.boxes[1].firstLine, h.boxes[1].lineCount);
+    rows[0] = castSubsceneLines(bvh, patches, h, 3, h.boxes[1].firstLine, h.boxes[1].lineCount, out.entering, direct);
   }
   countSubsceneCrossings(rows[0], h, crossing, out.entering, leaving);
   transmittanceOfLevel(1, rows, h, out.entering, leaving, direct, out.transmittance, incoming, outgoing);
