@@ -1,7 +1,8 @@
 # Example programs translated by msspc: each is built as the plain sequential program and,
 # through mssp_add_program, as master, slave and combined program. The tests run them
-# under mpirun with 1, 2 and 4 slaves in both launch styles and require exactly the output
-# of the sequential build.
+# under mpirun with 1, 2 and 4 slaves in both launch styles and require the output of the
+# sequential build (check_example.py: exact, but for values of floating-point reductions,
+# which must have the same bits for every slave count and be within 1e-12 of it).
 find_package(MPI REQUIRED COMPONENTS CXX)
 
 set(example_arguments_heat 1500)
@@ -20,17 +21,14 @@ foreach(example heat nbody mandelbrot shares)
   else()
     mssp_add_program(${example} ${example}/${example}.cpp)
   endif()
-  foreach(slaves 1 2 4)
-    foreach(launch mpmd combined)
-      set(test translator_example_${example}_${launch}_${slaves}_slaves)
-      add_test(NAME ${test}
-               COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DLAUNCH=${launch} -DSLAVES=${slaves}
-                       -DSEQUENTIAL=$<TARGET_FILE:${example}_sequential> -DMASTER=$<TARGET_FILE:${example}_master>
-                       -DSLAVE=$<TARGET_FILE:${example}_slave> -DCOMBINED=$<TARGET_FILE:${example}>
-                       "-DARGUMENTS=${example_arguments_${example}}"
-                       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_example.cmake)
-      set_tests_properties(${test} PROPERTIES TIMEOUT 120
-                           ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
-    endforeach()
+  foreach(launch mpmd combined)
+    set(test translator_example_${example}_${launch})
+    add_test(NAME ${test}
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py --mpiexec ${MPIEXEC_EXECUTABLE}
+                     --launch ${launch} --slaves 1,2,4 --sequential $<TARGET_FILE:${example}_sequential>
+                     --master $<TARGET_FILE:${example}_master> --slave $<TARGET_FILE:${example}_slave>
+                     --combined $<TARGET_FILE:${example}> -- ${example_arguments_${example}})
+    set_tests_properties(${test} PROPERTIES TIMEOUT 300
+                         ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
   endforeach()
 endforeach()

@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   double heat = 0;
   for (double c : rod.cells) heat += c;
   std::printf("sweeps %d\n", rod.sweeps);
-  std::printf("last change %.9e\n", rod.change);
+  std::printf("reduced change %a\n", rod.change);  // a reduce(+): same bits for any K
   std::printf("cells[1] %.17g cells[10] %.17g cells[100] %.17g\n", rod.cells[1], rod.cells[10], rod.cells[100]);
   std::printf("heat %.17g\n", heat);
   return 0;

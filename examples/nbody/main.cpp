@@ -27,6 +27,6 @@ int main(int argc, char** argv) {
   const Body& last = cluster.bodies.back();
   std::printf("first %.17g %.17g %.17g\n", first.x, first.y, first.z);
   std::printf("last %.17g %.17g %.17g\n", last.x, last.y, last.z);
-  std::printf("kinetic energy %.9e\n", cluster.energy);
+  std::printf("reduced kinetic_energy %a\n", cluster.energy);  // a reduce(+): same bits for any K
   return 0;
 }

@@ -75,6 +75,9 @@ int main(int argc, char** argv) {
   double left = 0;
   for (double u : s.unshot) left += u;
   std::printf("rounds %d\n", s.round);
-  std::printf("absorbed %.9e stranded %.9e left %.9e\n", s.absorbed, s.stranded, left);
+  // Computed from the reduce(+) of `received`: the same bits for any K.
+  std::printf("reduced absorbed %a\n", s.absorbed);
+  std::printf("reduced stranded %a\n", s.stranded);
+  std::printf("reduced left %a\n", left);
   return 0;
 }

@@ -169,6 +169,8 @@ void planCached(ProgramContext& context) {
     context.model.common_edits.push_back(rename);
     context.model.cached.push_back(std::move(cached));
   }
+  std::sort(context.model.cached.begin(), context.model.cached.end(),
+            [](const CachedFunction& a, const CachedFunction& b) { return a.insert_offset < b.insert_offset; });
 }
 
 }  // namespace

@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""Runs a translated example under mpirun with several slave counts and checks its output
+against the sequential build's, the promise of DESIGN.md section 3:
+
+- every line is identical, except
+- lines 'reduced NAME HEX' (values computed from floating-point reductions, printed with %a):
+  the same bits for every slave count, and within 1e-12 relative of the sequential value.
+
+usage: check_example.py --mpiexec MPIEXEC --launch mpmd|combined --slaves 1,2,4
+                        --sequential BIN --master BIN --slave BIN --combined BIN [-- ARGS...]
+"""
+import argparse
+import subprocess
+import sys
+
+
+def run(command):
+    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=300)
+    if done.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(command)} exited with {done.returncode}\n{done.stderr}\n{done.stdout}")
+    return done.stdout.splitlines()
+
+
+def split(lines):
+    """Exact lines, and the reduced values by name (as written, %a)."""
+    exact, reduced = [], {}
+    for line in lines:
+        words = line.split()
+        if len(words) == 3 and words[0] == "reduced":
+            reduced[words[1]] = words[2]
+        else:
+            exact.append(line)
+    return exact, reduced
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    for option in ("--mpiexec", "--launch", "--slaves", "--sequential", "--master", "--slave", "--combined"):
+        parser.add_argument(option, required=True)
+    parser.add_argument("arguments", nargs="*")
+    options = parser.parse_args()
+    expected_exact, expected_reduced = split(run([options.sequential] + options.arguments))
+    mpirun = [options.mpiexec, "--allow-run-as-root", "--oversubscribe"]
+    first_bits = None
+    for slaves in [int(k) for k in options.slaves.split(",")]:
+        if options.launch == "mpmd":
+            command = mpirun + ["-np", "1", options.master] + options.arguments + [":", "-np", str(slaves), options.slave]
+        else:
+            command = mpirun + ["-np", str(slaves + 1), options.combined] + options.arguments
+        exact, reduced = split(run(command))
+        label = f"{options.launch} with {slaves} slaves"
+        if exact != expected_exact:
+            sys.exit(f"FAIL: {label} printed\n" + "\n".join(exact) + "\nthe sequential program printed\n" +
+                     "\n".join(expected_exact))
+        if reduced.keys() != expected_reduced.keys():
+            sys.exit(f"FAIL: {label} printed the reduced values {sorted(reduced)}, expected {sorted(expected_reduced)}")
+        for name, bits in reduced.items():
+            value, reference = float.fromhex(bits), float.fromhex(expected_reduced[name])
+            if abs(value - reference) > 1e-12 * abs(reference):
+                sys.exit(f"FAIL: {label}: {name} = {value!r}, the sequential program's is {reference!r}")
+        if first_bits is None:
+            first_bits = reduced
+        elif reduced != first_bits:
+            sys.exit(f"FAIL: {label}: reduced values {reduced} differ in their bits from {first_bits}")
+        print(f"{label}: same output as the sequential program; reduced values {reduced or 'none'}")
+
+
+if __name__ == "__main__":
+    main()
