@@ -21,14 +21,20 @@ foreach(example heat nbody mandelbrot shares)
   else()
     mssp_add_program(${example} ${example}/${example}.cpp)
   endif()
-  foreach(launch mpmd combined)
+  # forced: every speculate() input predicted whatever the confidence (MSSP_PREDICT=always),
+  # so mispredictions, squashes and re-issues run through the generated code.
+  foreach(launch mpmd combined forced)
     set(test translator_example_${example}_${launch})
+    set(environment "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+    if(launch STREQUAL "forced")
+      set(launch mpmd)
+      list(APPEND environment MSSP_PREDICT=always)
+    endif()
     add_test(NAME ${test}
              COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py --mpiexec ${MPIEXEC_EXECUTABLE}
                      --launch ${launch} --slaves 1,2,4 --sequential $<TARGET_FILE:${example}_sequential>
                      --master $<TARGET_FILE:${example}_master> --slave $<TARGET_FILE:${example}_slave>
                      --combined $<TARGET_FILE:${example}> -- ${example_arguments_${example}})
-    set_tests_properties(${test} PROPERTIES TIMEOUT 300
-                         ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+    set_tests_properties(${test} PROPERTIES TIMEOUT 300 ENVIRONMENT "${environment}")
   endforeach()
 endforeach()
