@@ -28,8 +28,16 @@ endforeach()
 
 add_test(NAME translator_cli_help COMMAND msspc --help)
 set_tests_properties(translator_cli_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: msspc PROGRAM.cpp -o OUTDIR")
+# Bad command lines: one clear line each (and a non-zero exit, which the message implies).
 add_test(NAME translator_cli_no_output COMMAND msspc ${CMAKE_CURRENT_SOURCE_DIR}/golden/block_basic/block_basic.cpp)
-set_tests_properties(translator_cli_no_output PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(translator_cli_no_output PROPERTIES PASS_REGULAR_EXPRESSION "msspc: error: no output folder given")
+add_test(NAME translator_cli_missing_program COMMAND msspc ${CMAKE_CURRENT_BINARY_DIR}/no_such_file.cpp -o .)
+set_tests_properties(translator_cli_missing_program PROPERTIES PASS_REGULAR_EXPRESSION "msspc: error: cannot read")
+add_test(NAME translator_cli_unknown_option COMMAND msspc --output x.cpp)
+set_tests_properties(translator_cli_unknown_option PROPERTIES PASS_REGULAR_EXPRESSION "msspc: error: unknown option '--output'")
+add_test(NAME translator_cli_missing_folder
+         COMMAND msspc ${CMAKE_CURRENT_SOURCE_DIR}/golden/block_basic/block_basic.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder -- -std=c++17)
+set_tests_properties(translator_cli_missing_folder PROPERTIES PASS_REGULAR_EXPRESSION "output folder .* does not exist")
 
 # cmake --install and the mssp package, used from a project outside this tree.
 if(TARGET mandelbrot_sequential)
@@ -42,4 +50,12 @@ if(TARGET mandelbrot_sequential)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_package.cmake)
   set_tests_properties(translator_install_package PROPERTIES TIMEOUT 600
                        ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+endif()
+
+# -p: the flags come from this build's compile_commands.json (heat_sequential compiles heat.cpp).
+if(TARGET heat_sequential)
+  add_test(NAME translator_cli_compile_database
+           COMMAND msspc ${PROJECT_SOURCE_DIR}/examples/heat/heat.cpp -o ${CMAKE_CURRENT_BINARY_DIR}
+                   -p ${PROJECT_BINARY_DIR} --dump-blocks)
+  set_tests_properties(translator_cli_compile_database PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"sweep\"")
 endif()

@@ -1,5 +1,5 @@
 # One golden translation: msspc translates CASE/NAME.cpp; its master, slave and
-# --dump-blocks output must equal CASE/expected/*, and master (also as the combined
+# --dump-blocks output (valid JSON) must equal CASE/expected/*, and master (also as the combined
 # program) and slave must compile warning-free against the runtime's headers.
 # MSSPC_UPDATE_GOLDEN=1 in the environment rewrites the expected files instead.
 file(REMOVE_RECURSE ${WORK})
@@ -8,6 +8,11 @@ execute_process(COMMAND ${MSSPC} ${CASE}/${NAME}.cpp -o ${WORK} --dump-blocks --
                 RESULT_VARIABLE status OUTPUT_FILE ${WORK}/${NAME}.blocks.json ERROR_VARIABLE diagnostics)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "msspc failed (${status}):\n${diagnostics}")
+endif()
+file(READ ${WORK}/${NAME}.blocks.json blocks_json)
+string(JSON block_count ERROR_VARIABLE json_error LENGTH "${blocks_json}" blocks)
+if(json_error)
+  message(FATAL_ERROR "--dump-blocks printed invalid JSON: ${json_error}")
 endif()
 set(outputs ${NAME}_master.cpp ${NAME}_slave.cpp ${NAME}.blocks.json)
 if("$ENV{MSSPC_UPDATE_GOLDEN}" STREQUAL "1")
