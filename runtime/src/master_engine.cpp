@@ -301,6 +301,9 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
 int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
   const BlockInfo& block = program_.blocks[entry.block];
   const std::size_t n = session_.slaves.size();
+  const auto free_slaves = std::count_if(outstanding_.begin(), outstanding_.end(), [this](const auto& runs) {
+    return runs.size() < static_cast<std::size_t>(config_.slave_queue);
+  });
   int best = -1;
   std::int64_t best_cost = 0;
   std::size_t best_load = 0;
@@ -308,6 +311,10 @@ int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
     const int s = static_cast<int>((next_slave_ + k) % n);
     const std::size_t load = outstanding_[s].size();
     if (load >= static_cast<std::size_t>(config_.slave_queue)) continue;
+    if (best < 0 && free_slaves == 1) {  // no choice to make: spare the affinity scan
+      best = s;
+      break;
+    }
     // Affinity: the slave already holding the most of what the instance reads costs least.
     std::int64_t cost = 0;
     for (const Access& a : block.accesses) {
@@ -457,12 +464,10 @@ void MasterEngine::handle_message(Message& message) {
   for (Entry& entry : rob_) {
     if (entry.kind != EntryKind::Instance || entry.run != run || entry.status != InstanceStatus::Running) continue;
     entry.slave_seconds = message.body.get<double>();
-    std::vector<std::uint8_t> rest(message.body.data() + message.body.cursor(),
-                                   message.body.data() + message.body.size());
-    entry.result = Buffer(std::move(rest));
+    entry.result = std::move(message.body);  // read on from its cursor at commit
     entry.status = InstanceStatus::Done;
     entry.done_at = session_.now();
-    stats_.bytes_received += static_cast<std::int64_t>(message.body.size());
+    stats_.bytes_received += static_cast<std::int64_t>(entry.result.size());
     return;
   }
   stats_.bytes_received += static_cast<std::int64_t>(message.body.size());  // a squashed run's result

@@ -182,6 +182,9 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
     try {
       if (message->tag != kRun) throw ProtocolError("unexpected message tag " + std::to_string(message->tag));
       channel.send(kMaster, kResult, slave.run(message->body, heartbeat));
+      // A large result goes by rendezvous: it moves only while this slave calls MPI, so it
+      // must be through before the next block computes for milliseconds.
+      channel.flush();
     } catch (const std::exception& e) {
       heartbeat.set_busy(false);
       Buffer failure;

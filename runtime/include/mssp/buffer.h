@@ -26,9 +26,15 @@ class Buffer {
 
   void write(const void* data, std::size_t size) {
     if (size == 0) return;
-    const std::size_t end = bytes_.size();
-    bytes_.resize(end + size);
-    std::memcpy(bytes_.data() + end, data, size);
+    const auto* first = static_cast<const std::uint8_t*>(data);
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push  // g++ 12 wrongly sees an overflow in vector::insert of bytes
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
+#endif
+    bytes_.insert(bytes_.end(), first, first + size);
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
   }
   void read(void* data, std::size_t size) {
     if (size > remaining())
