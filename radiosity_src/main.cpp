@@ -80,6 +80,11 @@ int main(int argc, char** argv) {
   app.add_option("--ar-grid", options.hierarchy.arGrid,
                  "the hemisphere over each virtual patch is cut into N x N angular regions")
       ->capture_default_str()->check(CLI::Range(1, 64));
+  std::string sharingArg = "density";
+  app.add_option("--line-sharing", sharingArg,
+                 "how --lines is shared among subscenes: density (one density everywhere) or patches "
+                 "(R sqrt(patches held) per subscene: least area-weighted error for the lines)")
+      ->check(CLI::IsMember({"density", "patches"}))->capture_default_str();
   app.add_option("--out-csv", csvPath, "per-patch radiosity (CSV)");
   app.add_option("--out-png", pngPath, "image of the solution from the scene's camera (PNG)");
   app.add_option("--out-json", jsonPath, "run summary (JSON)");
@@ -102,6 +107,8 @@ int main(int argc, char** argv) {
     options.shareBy = shareByArg == "expected" ? ShareBy::ExpectedCrossings : ShareBy::ActualCrossings;
     options.firstShotLines = static_cast<std::int64_t>(firstShotLines);
     options.hierarchy.mode = parseHierarchyMode(hierarchyArg, options.hierarchy.levels);
+    options.hierarchy.sharing =
+        sharingArg == "patches" ? HierarchyRequest::Sharing::Patches : HierarchyRequest::Sharing::Density;
     int width = 0, height = 0;
     char x = 0;
     std::istringstream size(imageSize);

@@ -245,8 +245,8 @@ HierarchyPlan chooseHierarchy(const Scene& scene, const std::vector<Patch>& patc
   return plan;
 }
 
-void allocateHierarchy(MultipathState& s, HierarchyPlan& plan, std::int64_t lines) {
-  shareLines(plan.hierarchy, lines);
+void allocateHierarchy(MultipathState& s, HierarchyPlan& plan, std::int64_t lines, HierarchyRequest::Sharing sharing) {
+  shareLines(plan.hierarchy, lines, sharing);
   s.hierarchy = plan.hierarchy;
   s.settings.hierarchical = 1;
   s.lineRows.resize(s.settings.bundleCount);
@@ -304,7 +304,7 @@ MultipathState initialState(const Scene& scene, const SolverOptions& options, Hi
     plan.hierarchical = false;
     plan.reason = "no indirect light, so no lines and no hierarchy";
   }
-  if (plan.hierarchical) allocateHierarchy(s, plan, settings.lines);
+  if (plan.hierarchical) allocateHierarchy(s, plan, settings.lines, options.hierarchy.sharing);
   else s.bundles.resize(settings.bundleCount);
   s.crossings.assign(patchCount, 0);
   for (auto* field : {&s.power, &s.unshot, &s.received, &s.sharePerCrossing}) field->assign(patchCount * channels, 0);
@@ -369,7 +369,10 @@ RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOp
     const HierarchySummary& h = summary.hierarchy;
     effects.push_back("hierarchy: " + plan.reason + "; " + std::to_string(h.virtualPatches) + " virtual patches, " +
                       std::to_string(h.regions) + " angular regions (" + std::to_string(h.regionsWithoutLines) +
-                      " crossed by no line: transmittance interpolated), lines shared at one density");
+                      " crossed by no line: transmittance interpolated), lines shared " +
+                      (options.hierarchy.sharing == HierarchyRequest::Sharing::Density
+                           ? "at one density"
+                           : "by patches held (R sqrt(n) per subscene)"));
   } else {
     effects.push_back("flat multipath: " + plan.reason);
   }

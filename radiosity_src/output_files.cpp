@@ -147,7 +147,9 @@ void writeJsonSummary(const std::string& path, const Solution& solution, const S
     hierarchy["angular_regions"] = h.regions;
     hierarchy["regions_without_lines"] = h.regionsWithoutLines;
     hierarchy["mean_transmittance"] = h.meanTransmittance;
-    hierarchy["line_sharing"] = "one density: lines per subscene in proportion to the cross-section of its sphere";
+    hierarchy["line_sharing"] = options.hierarchy.sharing == HierarchyRequest::Sharing::Density
+                                    ? "density: lines per subscene in proportion to R^2 (one density everywhere)"
+                                    : "patches: lines per subscene in proportion to R sqrt(patches held)";
     nlohmann::ordered_json subscenes = nlohmann::ordered_json::array();
     for (const auto& sub : h.subscenes)
       subscenes.push_back({{"level", sub.level},

@@ -410,16 +410,23 @@ HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patche
   return plan;
 }
 
-void shareLines(Hierarchy& hierarchy, std::int64_t lines) {
+void shareLines(Hierarchy& hierarchy, std::int64_t lines, HierarchyRequest::Sharing sharing) {
   constexpr double kTwoPi = 6.283185307179586;
+  const int virtualPatchesPerBox = 6 * hierarchy.vpGrid * hierarchy.vpGrid;
+  std::vector<double> share(hierarchy.boxes.size(), 0.0);
   double total = 0;
-  for (const SubsceneBox& box : hierarchy.boxes)
-    if (!box.empty) total += box.sphere.radius * box.sphere.radius;
+  for (size_t b = 0; b < hierarchy.boxes.size(); ++b) {
+    const SubsceneBox& box = hierarchy.boxes[b];
+    if (box.empty) continue;
+    const double r = box.sphere.radius;
+    const double holds = double(box.patchCount) + double(box.childCount) * virtualPatchesPerBox;
+    share[b] = sharing == HierarchyRequest::Sharing::Density ? r * r : r * std::sqrt(holds);
+    total += share[b];
+  }
   std::int64_t given = 0;
   for (size_t b = 1; b < hierarchy.boxes.size(); ++b) {
     SubsceneBox& box = hierarchy.boxes[b];
-    const double r2 = box.sphere.radius * box.sphere.radius;
-    box.lineCount = box.empty ? 0 : static_cast<std::int64_t>(std::floor(double(lines) * r2 / total));
+    box.lineCount = static_cast<std::int64_t>(std::floor(double(lines) * share[b] / total));
     given += box.lineCount;
   }
   hierarchy.boxes[0].lineCount = lines - given;

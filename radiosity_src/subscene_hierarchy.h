@@ -57,6 +57,8 @@ struct HierarchyRequest {
   int levels = 0;  // Mode::Levels: levels including the whole scene (1 = flat)
   int vpGrid = 2;
   int arGrid = 4;
+  // How --lines is shared among subscenes (see shareLines).
+  enum class Sharing { Density, Patches } sharing = Sharing::Density;
 };
 
 // The decision and the hierarchy it led to; flat when the scene does not call for one.
@@ -78,9 +80,13 @@ HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patche
 Hierarchy hierarchyFromBoxes(const std::vector<Patch>& patches, const std::vector<BoxSpec>& boxes, int vpGrid,
                              int arGrid);
 
-// Shares `lines` among the subscenes at one density: each non-empty box gets lines in
-// proportion to the cross-section pi R^2 of its sphere (the top box takes the rounding
-// remainder), so a patch is crossed by as many lines per unit area wherever it is.
-void shareLines(Hierarchy& hierarchy, std::int64_t lines);
+// Shares `lines` among the non-empty subscenes (the top box takes the rounding remainder):
+//  - Density: in proportion to the cross-section pi R^2 of each one's sphere, so a patch is
+//    crossed by as many lines per unit area wherever it is;
+//  - Patches: in proportion to R sqrt(n), n the patches a subscene holds plus the virtual
+//    patches of its inner boxes. With a patch's relative variance 1 / (density x area), the
+//    area-weighted mean square error is sum n_S / d_S, and for a given number of lines
+//    (sum d_S R_S^2) it is least when d_S is proportional to sqrt(n_S) / R_S.
+void shareLines(Hierarchy& hierarchy, std::int64_t lines, HierarchyRequest::Sharing sharing);
 
 }  // namespace radiosity

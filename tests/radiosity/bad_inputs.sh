@@ -42,6 +42,7 @@ expect hierarchy_word "--hierarchy: expected off, auto or a number of levels fro
 expect hierarchy_zero "--hierarchy: expected off, auto or a number of levels from 1 to 16, got '0'" -- --hierarchy 0
 expect vp_grid "--vp-grid: Value 0 not in range 1 to 64" -- --vp-grid 0
 expect ar_grid "--ar-grid: Value 100 not in range 1 to 64" -- --ar-grid 100
+expect line_sharing "--line-sharing" -- --line-sharing evenly
 
 # And a good run writes all three outputs.
 "$multipath" --scene "$work/lamp.obj" --lines 1000 --out-csv "$work/good.csv" --out-json "$work/good.json" \

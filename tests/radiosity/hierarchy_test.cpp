@@ -132,7 +132,7 @@ BoxTransmittance transmittanceOfBox(const std::vector<Patch>& patches, const Box
   BoxTransmittance out;
   Hierarchy& h = out.hierarchy;
   h = hierarchyFromBoxes(patches, {box}, vpGrid, arGrid);
-  shareLines(h, lines);
+  shareLines(h, lines, HierarchyRequest::Sharing::Density);
   const size_t regions = h.regionCount;
   std::vector<double> crossing(patches.size()), leaving(regions), direct(regions);
   out.entering.assign(regions, 0);
@@ -327,6 +327,30 @@ TEST(HierarchyDecisions, AutoClustersTheOfficeFurniture) {
   EXPECT_EQ(lines, options.lines);
   EXPECT_EQ(solution.summary.linesCast, options.lines);
   EXPECT_NE(solution.summary.effects.back().find("hierarchy: auto"), std::string::npos);
+}
+
+TEST(HierarchyLineSharing, EveryLineIsGivenAndTheRulesDiffer) {
+  const Scene scene = separatedClusters(2, 0.5);
+  const auto patches = meshScene(scene, 0.2);
+  HierarchyRequest request;
+  request.mode = HierarchyRequest::Mode::Levels;
+  request.levels = 2;
+  Hierarchy density = planHierarchy(scene, patches, request).hierarchy;
+  Hierarchy byPatches = density;
+  shareLines(density, 100000, HierarchyRequest::Sharing::Density);
+  shareLines(byPatches, 100000, HierarchyRequest::Sharing::Patches);
+  ASSERT_EQ(density.boxes.size(), 5u);
+  EXPECT_EQ(density.lineCount, 100000);
+  EXPECT_EQ(byPatches.lineCount, 100000);
+  const SubsceneBox &top = byPatches.boxes[0], &box = byPatches.boxes[1];
+  // Density: lines in proportion to R^2, to within the rounding of one line.
+  const double r2 = std::pow(density.boxes[1].sphere.radius / density.boxes[0].sphere.radius, 2);
+  EXPECT_NEAR(double(density.boxes[1].lineCount) / density.boxes[0].lineCount, r2, 1e-3);
+  // Patches: in proportion to R sqrt(n), the top box holding its patches and 4 boxes' walls.
+  const double topHolds = top.patchCount + 4 * 6 * 4;
+  const double expected = box.sphere.radius * std::sqrt(box.patchCount) / (top.sphere.radius * std::sqrt(topHolds));
+  EXPECT_NEAR(double(box.lineCount) / top.lineCount, expected, 1e-3);
+  EXPECT_GT(box.lineCount, density.boxes[1].lineCount);  // small boxes full of patches get denser lines
 }
 
 bool sameBits(const Solution& a, const Solution& b) {
