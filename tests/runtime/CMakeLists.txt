@@ -46,6 +46,8 @@ add_mpi_test(runtime_mpi_two_runs 60
   ${MPIRUN_LIST} -np 1 ${BIN}/walk_master --runs 2 --limit 9 : -np 2 ${BIN}/walk_slave)
 add_mpi_test(runtime_mpi_killed_slave 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lost_slave.sh "${MPIRUN}" ${BIN} KILL)
 add_mpi_test(runtime_mpi_stopped_slave 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lost_slave.sh "${MPIRUN}" ${BIN} STOP)
+add_mpi_test(runtime_mpi_version_cache_saves_bytes 60
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpi/version_cache_saves_bytes.sh "${MPIRUN}" ${BIN})
 add_mpi_test(runtime_mpi_trace_and_stats 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/trace_and_stats.sh "${MPIRUN}" ${BIN})
 # Bad launches: one clear line, non-zero exit.
 add_mpi_test(runtime_mpi_no_slaves 30 ${MPIRUN_LIST} -np 1 ${BIN}/walk_master)
