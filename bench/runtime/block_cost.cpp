@@ -1,5 +1,6 @@
 // bench_block_cost: what one block instance costs the runtime.
 //   mpirun -np K+1 bench_block_cost --chain N          N dependent empty instances
+//   ... --chain N --predicted 1 [--work-us U]          the chain with speculate(token: stride)
 //   mpirun -np K+1 bench_block_cost --count N --work-us U --geometry D
 //                                          N independent instances of U us of computation
 //                                          that each read a field of D doubles
@@ -34,7 +35,7 @@ std::int64_t calibrate(double us) {
 
 int main(int argc, char** argv) {
   mssp::start_combined(argc, argv, block_cost::program());
-  std::int64_t chain = 0, count = 0, geometry = 0, work_iterations = -1;
+  std::int64_t chain = 0, count = 0, geometry = 0, work_iterations = -1, predicted = 0;
   double work_us = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i];
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     else if (arg == "--work-us") work_us = std::atof(argv[i + 1]);
     else if (arg == "--geometry") geometry = std::atoll(argv[i + 1]);
     else if (arg == "--work-iterations") work_iterations = std::atoll(argv[i + 1]);
+    else if (arg == "--predicted") predicted = std::atoll(argv[i + 1]);
     else {
       std::fprintf(stderr, "bench_block_cost: unknown argument '%s'\n", argv[i]);
       return 2;
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
   block_cost::Bench s;
   s.work = work_iterations >= 0 ? work_iterations : calibrate(work_us);
   s.token = chain;
+  s.predicted = predicted != 0;
   s.geometry.assign(geometry, 1.0);
   s.out.assign(count, 0.0);
   rusage before, after;

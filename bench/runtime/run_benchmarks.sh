@@ -60,6 +60,17 @@ PY
 )
 echo "| 1000 instances of ~1 ms: 1 slave $median_one s, 2 slaves $median_two s (medians; master CPU $median_cpu of wall); pair ratios $ratios | 2 / 3 | shm | auto | speed-up $median_ratio (median) |"
 
+# What value speculation buys: a chain of ~1 ms blocks, each reading the token the previous
+# one wrote, with speculate(token: stride), 2 slaves; MSSP_SPECULATION=off against on.
+ratios=()
+for _ in $(seq "$repeats"); do
+  off=$(run "$shm MSSP_SPECULATION=off" 3 --chain 300 --predicted 1 --work-iterations "$iterations" | field seconds)
+  on=$(run "$shm" 3 --chain 300 --predicted 1 --work-iterations "$iterations" | field seconds)
+  ratios+=("$(python3 -c "print(f'{$off / $on:.2f}')")")
+done
+median=$(printf '%s\n' "${ratios[@]}" | sort -g | sed -n "$(( (repeats + 1) / 2 ))p")
+echo "| chain of 300 predictable ~1 ms blocks, speculation off / on; pair ratios ${ratios[*]} | 3 | shm | auto | speed-up $median (median) |"
+
 cached=$(run "$shm" 3 --count 400 --geometry 100000 | field bytes_sent_per_instance)
 uncached=$(run "$shm MSSP_CACHE=off" 3 --count 400 --geometry 100000 | field bytes_sent_per_instance)
 echo "| bytes sent per instance reading an 800 kB field: version cache on / off | 3 | shm | auto | $cached / $uncached |"
