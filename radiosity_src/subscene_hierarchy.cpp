@@ -386,8 +386,9 @@ HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patche
   }
 
   std::vector<int> roots = clustering.mergeTouching(leaves, true);
-  const size_t deepestBoxes = roots.size();
-  const int wanted = request.mode == HierarchyRequest::Mode::Levels ? request.levels : (deepestBoxes >= 8 ? 3 : 2);
+  // auto: one level of boxes. A middle level averages power over two sets of regions on its
+  // way in and out: on the office (1e6 lines) it raised the error from 0.070 to 0.075.
+  const int wanted = request.mode == HierarchyRequest::Mode::Levels ? request.levels : 2;
   for (int level = 2; level < wanted && roots.size() > 1; ++level) roots = clustering.mergeClosestPairs(roots);
 
   std::vector<BoxSpec> specs;
@@ -405,8 +406,7 @@ HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patche
   if (request.mode == HierarchyRequest::Mode::Levels && got < wanted)
     plan.reason += " (" + std::to_string(wanted) + " levels asked: there were too few boxes to merge further)";
   else if (request.mode == HierarchyRequest::Mode::Auto)
-    plan.reason += deepestBoxes >= 8 ? " (8 or more clusters: a middle level groups them)"
-                                     : " (fewer than 8 clusters: one level of boxes)";
+    plan.reason += " (auto takes one level of boxes: a middle level only adds averaging)";
   return plan;
 }
 

@@ -32,7 +32,7 @@ struct SubsceneBox {
 struct Hierarchy {
   std::vector<SubsceneBox> boxes;      // parents before children (ordered by level)
   std::vector<std::int32_t> children;  // each box's inner boxes, contiguous
-  std::int32_t vpGrid = 2, arGrid = 4;
+  std::int32_t vpGrid = 4, arGrid = 8;
   std::int32_t levels = 1;             // levels of boxes, the whole scene included
   std::int32_t regionCount = 0;
   std::int64_t lineCount = 0;
@@ -55,8 +55,11 @@ struct BoxSpec {
 struct HierarchyRequest {
   enum class Mode { Off, Auto, Levels } mode = Mode::Off;
   int levels = 0;  // Mode::Levels: levels including the whole scene (1 = flat)
-  int vpGrid = 2;
-  int arGrid = 4;
+  // Defaults measured at 1e6 lines: on the Cornell box (--patch-area 0.002) the error was
+  // 0.178 with 2 x 2 virtual patches and 4 x 4 regions, 0.073 with 4 and 8, 0.063 with 8 and
+  // 8 (flat: 0.051); on the office 0.070, 0.067, 0.070.
+  int vpGrid = 4;
+  int arGrid = 8;
   // How --lines is shared among subscenes (see shareLines).
   enum class Sharing { Density, Patches } sharing = Sharing::Density;
 };

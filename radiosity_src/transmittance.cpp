@@ -27,14 +27,17 @@ struct BoxFrames {
   }
 };
 
-// Regions of the box that satisfy `usable`, nearest to `region` first: those on the same
-// wall, or (none there) on the whole box.
+// Regions of the box that satisfy `usable`, nearest to `region` first: those over the same
+// virtual patch, or (none there) on the same wall, or on the whole box.
 std::vector<std::int32_t> nearestUsable(const BoxFrames& frames, std::int32_t region, size_t count,
                                         const std::function<bool(std::int32_t)>& usable) {
   const SubsceneBox& b = frames.b;
-  const std::int32_t perWall = frames.h.regionsPerWall();
-  const std::int32_t wallStart = b.firstRegion + (region - b.firstRegion) / perWall * perWall;
-  for (auto [first, last] : {std::pair{wallStart, wallStart + perWall}, {b.firstRegion, b.firstRegion + b.regionCount}}) {
+  const std::int32_t perWall = frames.h.regionsPerWall(), perVp = frames.h.arGrid * frames.h.arGrid;
+  const std::int32_t local = region - b.firstRegion;
+  const std::int32_t wallStart = b.firstRegion + local / perWall * perWall;
+  const std::int32_t vpStart = b.firstRegion + local / perVp * perVp;
+  for (auto [first, last] : {std::pair{vpStart, vpStart + perVp}, {wallStart, wallStart + perWall},
+                             {b.firstRegion, b.firstRegion + b.regionCount}}) {
     std::vector<std::pair<double, std::int32_t>> found;
     for (std::int32_t r = first; r < last; ++r)
       if (usable(r)) found.push_back({frames.distance(region, r), r});

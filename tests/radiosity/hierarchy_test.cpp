@@ -320,7 +320,8 @@ TEST(HierarchyDecisions, AutoClustersTheOfficeFurniture) {
   const Solution solution = solve(office, options);
   const HierarchySummary& h = solution.summary.hierarchy;
   ASSERT_TRUE(h.hierarchical) << h.reason;
-  EXPECT_EQ(h.levels, 3);
+  EXPECT_EQ(h.levels, 2);
+  EXPECT_EQ(h.boxes, 10);  // four tables, five chairs, the desk (the lamp is flat: not a box)
   EXPECT_EQ(h.subscenes[0].level, 0);
   std::int64_t lines = 0;
   for (const auto& sub : h.subscenes) lines += sub.lines;
@@ -335,6 +336,7 @@ TEST(HierarchyLineSharing, EveryLineIsGivenAndTheRulesDiffer) {
   HierarchyRequest request;
   request.mode = HierarchyRequest::Mode::Levels;
   request.levels = 2;
+  request.vpGrid = 2;
   Hierarchy density = planHierarchy(scene, patches, request).hierarchy;
   Hierarchy byPatches = density;
   shareLines(density, 100000, HierarchyRequest::Sharing::Density);
@@ -347,7 +349,7 @@ TEST(HierarchyLineSharing, EveryLineIsGivenAndTheRulesDiffer) {
   const double r2 = std::pow(density.boxes[1].sphere.radius / density.boxes[0].sphere.radius, 2);
   EXPECT_NEAR(double(density.boxes[1].lineCount) / density.boxes[0].lineCount, r2, 1e-3);
   // Patches: in proportion to R sqrt(n), the top box holding its patches and 4 boxes' walls.
-  const double topHolds = top.patchCount + 4 * 6 * 4;
+  const double topHolds = top.patchCount + 4 * 6 * 4;  // 4 boxes of 6 walls of 2 x 2 virtual patches
   const double expected = box.sphere.radius * std::sqrt(box.patchCount) / (top.sphere.radius * std::sqrt(topHolds));
   EXPECT_NEAR(double(box.lineCount) / top.lineCount, expected, 1e-3);
   EXPECT_GT(box.lineCount, density.boxes[1].lineCount);  // small boxes full of patches get denser lines
