@@ -486,6 +486,10 @@ bool MasterEngine::predictions_hold(const Entry& entry) {
   for (const ConsumedPrediction& p : entry.predictions) {
     if (field_bytes(p.field) == p.bytes) continue;
     ++stats_.value_mispredictions;
+    if (!config_.trace_path.empty())
+      session_.trace.mark(std::string("value misprediction: ") + program_.fields[p.field].name + " for " +
+                              range_text(program_.blocks[entry.block], entry.lo, entry.hi),
+                          session_.now());
     hold = false;
   }
   return hold;
@@ -586,7 +590,7 @@ void MasterEngine::trace_run(const Entry& entry, const char* outcome, double end
   if (config_.trace_path.empty()) return;
   const BlockInfo& block = program_.blocks[entry.block];
   session_.trace.add({std::string(block.name) + " [" + std::to_string(entry.lo) + "," + std::to_string(entry.hi) + ")",
-                      session_.slaves[entry.slave].rank, entry.sent_at, end, entry.issued_at, outcome,
+                      session_.slaves[entry.slave].rank, entry.sent_at, end, entry.issued_at, session_.now(), outcome,
                       !entry.predictions.empty(), entry.sequence, entry.bytes_sent,
                       static_cast<std::int64_t>(entry.result.size()), entry.slave_seconds});
 }
@@ -625,6 +629,10 @@ void MasterEngine::squash_with_dependents(Entry& entry) {
 
 void MasterEngine::recover_from_branch(Entry& branch, bool outcome) {
   ++stats_.branch_mispredictions;
+  if (!config_.trace_path.empty())
+    session_.trace.mark(std::string("branch misprediction at ") + program_.branch_sites[branch.site] +
+                            (outcome ? ": taken" : ": not taken"),
+                        session_.now());
   std::vector<Entry> dropped = rob_.drop_younger_than(branch.sequence);
   for (Entry& e : dropped) abandon(e);
   frame_ = branch.restart_frame;

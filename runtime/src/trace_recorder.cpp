@@ -9,6 +9,9 @@ namespace mssp {
 void TraceRecorder::write(const std::string& path) const {
   nlohmann::json events = nlohmann::json::array();
   events.push_back({{"name", "process_name"}, {"ph", "M"}, {"pid", 0}, {"args", {{"name", "mssp slaves"}}}});
+  events.push_back({{"name", "thread_name"}, {"ph", "M"}, {"pid", 0}, {"tid", 0}, {"args", {{"name", "master"}}}});
+  for (const Mark& m : marks_)
+    events.push_back({{"name", m.what}, {"ph", "i"}, {"s", "t"}, {"pid", 0}, {"tid", 0}, {"ts", m.seconds * 1e6}});
   for (int rank : slave_ranks_)
     events.push_back({{"name", "thread_name"},
                       {"ph", "M"},
@@ -28,6 +31,7 @@ void TraceRecorder::write(const std::string& path) const {
                         {"predicted", s.predicted},
                         {"sequence", s.sequence},
                         {"issued_us", s.issued_seconds * 1e6},
+                        {"ended_us", s.ended_seconds * 1e6},
                         {"slave_run_us", s.slave_seconds * 1e6},
                         {"bytes_sent", s.bytes_sent},
                         {"bytes_received", s.bytes_received}}}});

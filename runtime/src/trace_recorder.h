@@ -1,6 +1,7 @@
 // MSSP_TRACE=FILE: a Chrome/Perfetto trace (open it in chrome://tracing or ui.perfetto.dev).
 // One row per slave; one slice per run of an instance, from its send to its result, named
 // after the block and its range, with how it ended (committed or squashed) and its bytes.
+// A "master" row marks each misprediction (value or branch) at the moment it was found.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +15,7 @@ struct TraceSlice {
   int slave_rank;
   double start_seconds, end_seconds;   // on the master's clock, since the runtime started
   double issued_seconds;               // when it entered the reorder buffer
+  double ended_seconds;                // when it committed or was squashed
   const char* outcome;                 // "committed" or "squashed"
   bool predicted;
   std::int64_t sequence, bytes_sent, bytes_received;
@@ -24,11 +26,17 @@ class TraceRecorder {
  public:
   void add(TraceSlice slice) { slices_.push_back(std::move(slice)); }
   void note_slave(int rank) { slave_ranks_.push_back(rank); }
+  void mark(std::string what, double seconds) { marks_.push_back({std::move(what), seconds}); }
   // Throws std::runtime_error if the file cannot be written.
   void write(const std::string& path) const;
 
  private:
+  struct Mark {
+    std::string what;
+    double seconds;
+  };
   std::vector<TraceSlice> slices_;
+  std::vector<Mark> marks_;
   std::vector<int> slave_ranks_;
 };
 
