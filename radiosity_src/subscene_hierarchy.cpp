@@ -101,23 +101,28 @@ class Clustering {
   // merged box is larger) and returns the new roots; a group of one keeps its node unless
   // `boxEveryGroup` (the first level turns every cluster of units into a box).
   std::vector<int> mergeTouching(std::vector<std::vector<int>> groups, bool boxEveryGroup) {
+    std::vector<Bounds> boxes;  // boxOf each group, kept up to date as groups merge
+    for (const auto& group : groups) boxes.push_back(boxOf(group));
     for (bool merged = true; merged;) {
       merged = false;
       for (size_t i = 0; i < groups.size() && !merged; ++i)
         for (size_t j = i + 1; j < groups.size() && !merged; ++j)
-          if (boxOf(groups[i]).near(boxOf(groups[j]), 2 * pad_)) {
+          if (boxes[i].near(boxes[j], 2 * pad_)) {
             groups[i].insert(groups[i].end(), groups[j].begin(), groups[j].end());
             groups.erase(groups.begin() + static_cast<long>(j));
+            boxes.erase(boxes.begin() + static_cast<long>(j));
+            boxes[i] = boxOf(groups[i]);
             merged = true;
           }
     }
     std::vector<int> roots;
-    for (const auto& group : groups) {
+    for (size_t g = 0; g < groups.size(); ++g) {
+      const auto& group = groups[g];
       if (group.size() == 1 && !boxEveryGroup) {
         roots.push_back(group[0]);
         continue;
       }
-      nodes_.push_back({boxOf(group), group, true});
+      nodes_.push_back({boxes[g], group, true});
       roots.push_back(static_cast<int>(nodes_.size()) - 1);
     }
     return roots;
