@@ -299,13 +299,19 @@ Hierarchy layOut(const std::vector<Patch>& patches, const std::vector<BoxSpec>& 
   return h;
 }
 
-// The nodes below `node` as specs, parents first.
-void collectSpecs(const Clustering& clustering, int node, int parentBox, std::vector<BoxSpec>& specs) {
-  for (int child : clustering.node(node).children) {
-    const Node& n = clustering.node(child);
-    if (!n.isBox) continue;
-    specs.push_back({n.bounds.lo, n.bounds.hi, parentBox});
-    collectSpecs(clustering, child, static_cast<int>(specs.size()), specs);
+// The box nodes below `root` (whose spec is number `rootBox`, 0 being the whole scene) as
+// specs, each after its parent; an explicit stack, as everywhere in the solver.
+void collectSpecs(const Clustering& clustering, int root, int rootBox, std::vector<BoxSpec>& specs) {
+  std::vector<std::pair<int, int>> pending = {{root, rootBox}};  // a node and its spec number
+  while (!pending.empty()) {
+    const auto [node, box] = pending.back();
+    pending.pop_back();
+    for (int child : clustering.node(node).children) {
+      const Node& n = clustering.node(child);
+      if (!n.isBox) continue;
+      specs.push_back({n.bounds.lo, n.bounds.hi, box});
+      pending.push_back({child, static_cast<int>(specs.size())});
+    }
   }
 }
 
@@ -405,7 +411,8 @@ HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patche
   plan.hierarchical = true;
   const int got = plan.hierarchy.levels;
   plan.reason = std::string(request.mode == HierarchyRequest::Mode::Auto ? "auto: " : "") + std::to_string(got) +
-                " levels, " + std::to_string(plan.hierarchy.boxes.size() - 1) + " boxes around " +
+                " levels, " + std::to_string(plan.hierarchy.boxes.size() - 1) +
+                (plan.hierarchy.boxes.size() == 2 ? " box around " : " boxes around ") +
                 std::to_string(leaves.size()) + " small " + units + " holding " +
                 std::to_string(int(std::lround(100 * clusteredFraction))) + " % of the patches";
   if (request.mode == HierarchyRequest::Mode::Levels && got < wanted)
