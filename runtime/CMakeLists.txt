@@ -8,6 +8,8 @@ add_library(mssp
   src/field_versions.cpp
   src/idle_waiter.cpp
   src/launch.cpp
+  src/master_commit.cpp
+  src/master_dispatch.cpp
   src/master_engine.cpp
   src/master_session.cpp
   src/mpi_channel.cpp

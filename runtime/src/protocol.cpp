@@ -4,6 +4,14 @@
 
 namespace mssp {
 
+void load_checked_range(const FieldInfo& field, void* state, std::int64_t lo, std::int64_t hi, Buffer& data) {
+  const std::int64_t size = field.size(state);
+  if (lo < 0 || lo > hi || hi > size)
+    throw ProtocolError("elements [" + std::to_string(lo) + ", " + std::to_string(hi) + ") of field '" + field.name +
+                        "', which has " + std::to_string(size));
+  field.load_range(state, lo, hi, data);
+}
+
 void put_bytes(Buffer& b, const Buffer& bytes) {
   b.put<std::uint64_t>(bytes.size());
   b.write(bytes.data(), bytes.size());

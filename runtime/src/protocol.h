@@ -26,6 +26,33 @@ enum class UpdateKind : std::uint8_t { Resize, Whole, Range };
 // Whole: the field as written. Range: elements [lo, hi). Partial: a reduce(+) partial sum.
 enum class WriteKind : std::uint8_t { Whole, Range, Partial };
 
+// The head of one field record of a Run (an Update) or a Result (a Write).
+template <class Kind>
+struct FieldRecord {
+  std::int32_t field;
+  Kind kind;
+  std::int64_t a, b;  // a range [a, b), or a length in a
+};
+template <class Kind>
+void put_record(Buffer& buffer, const FieldRecord<Kind>& record) {
+  buffer.put(record.field);
+  buffer.put(record.kind);
+  buffer.put(record.a);
+  buffer.put(record.b);
+}
+template <class Kind>
+FieldRecord<Kind> get_record(Buffer& buffer) {
+  FieldRecord<Kind> record;
+  record.field = buffer.get<std::int32_t>();
+  record.kind = buffer.get<Kind>();
+  record.a = buffer.get<std::int64_t>();
+  record.b = buffer.get<std::int64_t>();
+  return record;
+}
+
+// Loads elements [lo, hi) of a field from `data`; a range outside the field is a ProtocolError.
+void load_checked_range(const FieldInfo& field, void* state, std::int64_t lo, std::int64_t hi, Buffer& data);
+
 void put_bytes(Buffer& b, const Buffer& bytes);
 Buffer get_bytes(Buffer& b);
 void put_string(Buffer& b, const std::string& s);

@@ -54,8 +54,8 @@ class Heartbeat {
 
 class Slave {
  public:
-  Slave(const Program& program, MpiChannel& channel)
-      : program_(program), channel_(channel), state_(program.state.create(), program.state.destroy) {}
+  explicit Slave(const Program& program)
+      : program_(program), state_(program.state.create(), program.state.destroy) {}
 
   Buffer run(Buffer& message, Heartbeat& heartbeat) {
     run_ = message.get<std::int64_t>();
@@ -86,11 +86,8 @@ class Slave {
   void apply_updates(Buffer& message) {
     const auto count = message.get<std::uint32_t>();
     for (std::uint32_t i = 0; i < count; ++i) {
-      const auto id = message.get<std::int32_t>();
+      const auto [id, kind, a, b] = get_record<UpdateKind>(message);
       const FieldInfo& f = field_at(program_, id);
-      const auto kind = message.get<UpdateKind>();
-      const auto a = message.get<std::int64_t>();
-      const auto b = message.get<std::int64_t>();
       if (kind == UpdateKind::Resize) {
         if (a < 0) throw ProtocolError("negative length for field '" + std::string(f.name) + "'");
         f.resize(state_.get(), a);
@@ -101,10 +98,7 @@ class Slave {
       if (kind == UpdateKind::Whole) {
         f.load(state_.get(), data);
       } else if (kind == UpdateKind::Range) {
-        if (a < 0 || a > b || b > f.size(state_.get()))
-          throw ProtocolError("elements [" + std::to_string(a) + ", " + std::to_string(b) + ") of field '" + f.name +
-                              "', which has " + std::to_string(f.size(state_.get())));
-        f.load_range(state_.get(), a, b, data);
+        load_checked_range(f, state_.get(), a, b, data);
       } else {
         throw ProtocolError("unknown update kind " + std::to_string(static_cast<int>(kind)));
       }
@@ -134,10 +128,7 @@ class Slave {
         range = access_range(a, lo, hi, size);
         f.save_range(state_.get(), range.first, range.second, data);
       }
-      writes.put<std::int32_t>(a.field);
-      writes.put(kind);
-      writes.put(range.first);
-      writes.put(range.second);
+      put_record(writes, FieldRecord<WriteKind>{a.field, kind, range.first, range.second});
       put_bytes(writes, data);
       bump_field_generation(a.field);
       ++count;
@@ -151,7 +142,6 @@ class Slave {
   }
 
   const Program& program_;
-  MpiChannel& channel_;
   std::unique_ptr<void, void (*)(void*)> state_;
   std::int64_t run_ = 0;
 };
@@ -166,7 +156,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
   put_string(hello, world.host);
   channel.send(kMaster, kHello, std::move(hello));
 
-  Slave slave(program, channel);
+  Slave slave(program);
   Heartbeat heartbeat;
   IdleWaiter waiter(world.idle_policy);
   int status = 0;

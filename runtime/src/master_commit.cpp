@@ -1,0 +1,220 @@
+// Results and commit: in order at the head, predictions checked, writes applied; squash of
+// wrong guesses and their dependents, recovery from a wrong branch.
+#include <algorithm>
+
+#include "field_generation.h"
+#include "instance_access.h"
+#include "master_engine.h"
+#include "protocol.h"
+#include "scalar_value.h"
+
+namespace mssp {
+
+// ---- results ------------------------------------------------------------------------------
+
+bool MasterEngine::receive_messages() {
+  bool received = false;
+  while (auto message = session_.channel.try_receive()) {
+    received = true;
+    try {
+      handle_message(*message);
+    } catch (const ProtocolError& e) {
+      session_.fail("bad message from rank " + std::to_string(message->source) + ": " + e.what());
+    }
+  }
+  return received;
+}
+
+void MasterEngine::handle_message(Message& message) {
+  const int slave = session_.slave_index(message.source);
+  session_.slaves[slave].last_heard = session_.now();
+  if (message.tag == kHeartbeat) return;
+  if (message.tag != kResult && message.tag != kFailure)
+    throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
+  const auto run = message.body.get<std::int64_t>();
+  auto& runs = outstanding_[slave];
+  const auto it = std::find_if(runs.begin(), runs.end(), [run](const OutstandingRun& r) { return r.run == run; });
+  if (it == runs.end()) throw ProtocolError("result for run " + std::to_string(run) + ", which it was not running");
+  const OutstandingRun finished = *it;
+  runs.erase(it);
+  if (message.tag == kFailure)
+    session_.fail("slave rank " + std::to_string(message.source) + " failed in " +
+                  describe_instance(program_.blocks[finished.block], finished.lo, finished.hi) + ": " +
+                  get_string(message.body));
+  for (Entry& entry : rob_) {
+    if (entry.kind != EntryKind::Instance || entry.run != run || entry.status != InstanceStatus::Running) continue;
+    entry.slave_seconds = message.body.get<double>();
+    entry.result = std::move(message.body);  // read on from its cursor at commit
+    entry.status = InstanceStatus::Done;
+    entry.done_at = session_.now();
+    stats_.bytes_received += static_cast<std::int64_t>(entry.result.size());
+    return;
+  }
+  stats_.bytes_received += static_cast<std::int64_t>(message.body.size());  // a squashed run's result
+}
+
+// ---- commit -------------------------------------------------------------------------------
+
+std::vector<std::uint8_t> MasterEngine::field_bytes(int field) const {
+  Buffer b;
+  program_.fields[field].save(state_, b);
+  return b.bytes();
+}
+
+bool MasterEngine::predictions_hold(const Entry& entry) {
+  bool hold = true;
+  for (const ConsumedPrediction& p : entry.predictions) {
+    if (field_bytes(p.field) == p.bytes) continue;
+    ++stats_.value_mispredictions;
+    if (!config_.trace_path.empty())
+      session_.trace.mark(std::string("value misprediction: ") + program_.fields[p.field].name + " for " +
+                              describe_instance(program_.blocks[entry.block], entry.lo, entry.hi),
+                          session_.now());
+    hold = false;
+  }
+  return hold;
+}
+
+void MasterEngine::train_predictors(const Entry& entry) {
+  // Chunks of one parallel_for read the same inputs: the predictor sees each occurrence once.
+  auto& last = last_trained_occurrence_[entry.block];
+  if (last == entry.occurrence) return;
+  last = entry.occurrence;
+  for (const Speculation& s : program_.blocks[entry.block].speculate) {
+    const FieldInfo& f = field_at(program_, s.field);
+    if (f.scalar == ScalarKind::None) continue;
+    predictor(entry.block, s).train(scalar_from_bytes(f, field_bytes(s.field)));
+  }
+}
+
+void MasterEngine::apply_writes(Entry& entry, std::int64_t version) {
+  const BlockInfo& block = program_.blocks[entry.block];
+  Buffer& result = entry.result;
+  const auto count = result.get<std::uint32_t>();
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const auto [id, kind, lo, hi] = get_record<WriteKind>(result);
+    const FieldInfo& f = field_at(program_, id);
+    Buffer data = get_bytes(result);
+    const bool declared = std::any_of(block.accesses.begin(), block.accesses.end(),
+                                      [id = id](const Access& a) { return a.field == id && writes(a); });
+    if (!declared) throw ProtocolError(std::string("write to field '") + f.name + "', which the block does not write");
+    switch (kind) {
+      case WriteKind::Whole:
+        f.load(state_, data);
+        versions_.resize(id, f.size(state_), version);
+        versions_.commit(id, {0, f.size(state_)}, version, entry.slave, entry.run);
+        break;
+      case WriteKind::Range:
+        load_checked_range(f, state_, lo, hi, data);
+        versions_.commit(id, {lo, hi}, version, entry.slave, entry.run);
+        break;
+      case WriteKind::Partial:
+        if (!f.add) throw ProtocolError(std::string("reduce partial for field '") + f.name + "', which is not reducible");
+        f.add(state_, data);
+        versions_.commit(id, {0, f.size(state_)}, version, -1, entry.run);  // the slave holds a partial
+        break;
+      default:
+        throw ProtocolError("unknown write kind " + std::to_string(static_cast<int>(kind)));
+    }
+    if (data.remaining() != 0)
+      throw ProtocolError(std::string("write to field '") + f.name + "' has " + std::to_string(data.remaining()) +
+                          " bytes too many");
+    bump_field_generation(id);
+  }
+  if (result.remaining() != 0) throw ProtocolError("result has trailing bytes");
+}
+
+bool MasterEngine::commit_head() {
+  bool progressed = false;
+  while (!rob_.empty()) {
+    Entry& head = rob_.head();
+    if (head.kind == EntryKind::Branch) {
+      const bool outcome = head.condition(state_, head.condition_frame.data());
+      btb_.update(head.site, outcome);
+      if (outcome != head.predicted_outcome) {
+        recover_from_branch(head, outcome);
+        return true;
+      }
+      rob_.pop_head();
+      progressed = true;
+      continue;
+    }
+    if (head.status != InstanceStatus::Done) break;
+    if (!predictions_hold(head)) {
+      squash_with_dependents(head);  // it is the oldest: it goes again with committed inputs
+      return true;
+    }
+    train_predictors(head);
+    try {
+      apply_writes(head, ++commit_version_);
+    } catch (const ProtocolError& e) {
+      session_.fail("bad result from slave rank " + std::to_string(session_.slaves[head.slave].rank) + " for " +
+                    describe_instance(program_.blocks[head.block], head.lo, head.hi) + ": " + e.what());
+    }
+    trace_run(head, "committed", head.done_at);
+    ++stats_.instances_committed;
+    rob_.pop_head();
+    step_blocked_ = false;
+    progressed = true;
+  }
+  return progressed;
+}
+
+void MasterEngine::trace_run(const Entry& entry, const char* outcome, double end) {
+  if (config_.trace_path.empty()) return;
+  const BlockInfo& block = program_.blocks[entry.block];
+  session_.trace.add({std::string(block.name) + " [" + std::to_string(entry.lo) + "," + std::to_string(entry.hi) + ")",
+                      session_.slaves[entry.slave].rank, entry.sent_at, end, entry.issued_at, session_.now(), outcome,
+                      !entry.predictions.empty(), entry.sequence, entry.bytes_sent,
+                      static_cast<std::int64_t>(entry.result.size()), entry.slave_seconds});
+}
+
+void MasterEngine::abandon(Entry& entry) {
+  if (entry.kind != EntryKind::Instance || entry.status == InstanceStatus::Waiting) return;
+  trace_run(entry, "squashed", entry.status == InstanceStatus::Done ? entry.done_at : session_.now());
+  ++stats_.instances_squashed;
+  entry.status = InstanceStatus::Waiting;
+  entry.predictions.clear();
+  entry.result = Buffer();
+}
+
+void MasterEngine::squash_with_dependents(Entry& entry) {
+  // Fields the squashed runs write; a younger run that guessed one of them guessed from them.
+  std::vector<int> tainted;
+  auto taint = [&](const Entry& e) {
+    for (const Access& a : program_.blocks[e.block].accesses)
+      if (writes(a)) tainted.push_back(a.field);
+  };
+  taint(entry);
+  abandon(entry);
+  for (Entry& younger : rob_) {
+    if (younger.sequence <= entry.sequence || younger.kind != EntryKind::Instance ||
+        younger.status == InstanceStatus::Waiting)
+      continue;
+    const bool guessed_from_squashed =
+        std::any_of(younger.predictions.begin(), younger.predictions.end(), [&](const ConsumedPrediction& p) {
+          return std::find(tainted.begin(), tainted.end(), p.field) != tainted.end();
+        });
+    if (!guessed_from_squashed) continue;
+    taint(younger);
+    abandon(younger);
+  }
+}
+
+void MasterEngine::recover_from_branch(Entry& branch, bool outcome) {
+  ++stats_.branch_mispredictions;
+  if (!config_.trace_path.empty())
+    session_.trace.mark(std::string("branch misprediction at ") + program_.branch_sites[branch.site] +
+                            (outcome ? ": taken" : ": not taken"),
+                        session_.now());
+  std::vector<Entry> dropped = rob_.drop_younger_than(branch.sequence);
+  for (Entry& e : dropped) abandon(e);
+  frame_ = branch.restart_frame;
+  forced_outcomes_[branch.site] = outcome;
+  rob_.pop_head();
+  pending_.active = false;
+  ended_ = false;
+  step_blocked_ = false;
+}
+
+}  // namespace mssp

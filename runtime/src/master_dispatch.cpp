@@ -1,0 +1,208 @@
+// Dispatch: when an instance may go (inputs committed or predictable), to which slave
+// (affinity), and what it carries (the stale fields or ranges, the guesses).
+#include <algorithm>
+
+#include "instance_access.h"
+#include "master_engine.h"
+#include "protocol.h"
+#include "scalar_value.h"
+
+namespace mssp {
+
+bool MasterEngine::older_writer_overlaps(const Entry& entry, int field, ElementRange range) const {
+  const std::int64_t size = versions_.size(field);
+  for (auto it = rob_.begin(); it != rob_.end(); ++it) {
+    if (it->sequence >= entry.sequence) break;
+    if (it->kind != EntryKind::Instance) continue;
+    for (const Access& a : program_.blocks[it->block].accesses) {
+      if (!writes(a) || a.field != field) continue;
+      // A whole write may give a vector field another length (an empty field filled by a
+      // block reads as the empty range [0, 0) until it commits): it conflicts with any read.
+      const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
+      if (whole || overlaps(access_range(a, it->lo, it->hi, size), range)) return true;
+    }
+  }
+  return false;
+}
+
+std::int64_t MasterEngine::prediction_distance(const Entry& entry) const {
+  // Older occurrences of the same block still uncommitted: their inputs come first.
+  std::int64_t distance = 1, last_occurrence = -1;
+  for (auto it = rob_.begin(); it != rob_.end(); ++it) {
+    if (it->sequence >= entry.sequence) break;
+    if (it->kind == EntryKind::Instance && it->block == entry.block && it->occurrence != entry.occurrence &&
+        it->occurrence != last_occurrence) {
+      ++distance;
+      last_occurrence = it->occurrence;
+    }
+  }
+  return distance;
+}
+
+ValuePredictor& MasterEngine::predictor(int block, const Speculation& speculation) {
+  auto& slot = predictors_[{block, speculation.field}];
+  if (!slot)
+    slot = make_predictor(speculation.predictor, field_at(program_, speculation.field).scalar, config_.context_order);
+  return *slot;
+}
+
+MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
+  const BlockInfo& block = program_.blocks[entry.block];
+  if (block.kind == BlockKind::SequentialFor) {
+    for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it)
+      if (it->kind == EntryKind::Instance && it->block == entry.block) return {false, {}};
+  }
+  // First every input produced in flight must be predictable; only then are guesses made.
+  std::vector<const Speculation*> to_predict;
+  for (const Access& a : block.accesses) {
+    if (a.mode != Mode::Read) continue;
+    const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
+    if (!older_writer_overlaps(entry, a.field, range)) continue;
+    const auto speculation = std::find_if(block.speculate.begin(), block.speculate.end(),
+                                          [&a](const Speculation& s) { return s.field == a.field; });
+    if (!config_.speculation || speculation == block.speculate.end() ||
+        program_.fields[a.field].scalar == ScalarKind::None)
+      return {false, {}};
+    if (!config_.predict_always && !predictor(entry.block, *speculation).confident()) return {false, {}};
+    to_predict.push_back(&*speculation);
+  }
+  Readiness r;
+  const std::int64_t distance = to_predict.empty() ? 0 : prediction_distance(entry);
+  for (const Speculation* speculation : to_predict) {
+    const auto guess = predictor(entry.block, *speculation).predict_ahead(distance);
+    if (!guess) return {false, {}};
+    r.predictions.push_back({speculation->field, scalar_to_bytes(program_.fields[speculation->field], *guess)});
+  }
+  return r;
+}
+
+int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
+  const BlockInfo& block = program_.blocks[entry.block];
+  const std::size_t n = session_.slaves.size();
+  const auto free_slaves = std::count_if(outstanding_.begin(), outstanding_.end(), [this](const auto& runs) {
+    return runs.size() < static_cast<std::size_t>(config_.slave_queue);
+  });
+  int best = -1;
+  std::int64_t best_cost = 0;
+  std::size_t best_load = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const int s = static_cast<int>((next_slave_ + k) % n);
+    const std::size_t load = outstanding_[s].size();
+    if (load >= static_cast<std::size_t>(config_.slave_queue)) continue;
+    if (best < 0 && free_slaves == 1) {  // no choice to make: spare the affinity scan
+      best = s;
+      break;
+    }
+    // Affinity: the slave already holding the most of what the instance reads costs least.
+    std::int64_t cost = 0;
+    for (const Access& a : block.accesses) {
+      if (a.mode != Mode::Read) continue;
+      const bool predicted = std::any_of(readiness.predictions.begin(), readiness.predictions.end(),
+                                         [&a](const ConsumedPrediction& p) { return p.field == a.field; });
+      if (!predicted)
+        cost += versions_.stale_count(s, a.field, access_range(a, entry.lo, entry.hi, versions_.size(a.field)));
+    }
+    if (best < 0 || cost < best_cost || (cost == best_cost && load < best_load)) {
+      best = s;
+      best_cost = cost;
+      best_load = load;
+    }
+  }
+  if (best >= 0) next_slave_ = (best + 1) % n;
+  return best;
+}
+
+bool MasterEngine::slave_free() const {
+  return std::any_of(outstanding_.begin(), outstanding_.end(), [this](const std::vector<OutstandingRun>& runs) {
+    return runs.size() < static_cast<std::size_t>(config_.slave_queue);
+  });
+}
+
+bool MasterEngine::dispatch() {
+  bool sent = false;
+  for (Entry& entry : rob_) {
+    if (!slave_free()) break;
+    if (entry.kind != EntryKind::Instance || entry.status != InstanceStatus::Waiting) continue;
+    Readiness r = readiness(entry);
+    if (!r.ready) continue;
+    const int slave = choose_slave(entry, r);
+    if (slave < 0) break;  // every slave is full
+    send_run(entry, slave, std::move(r));
+    sent = true;
+  }
+  return sent;
+}
+
+void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
+  const BlockInfo& block = program_.blocks[entry.block];
+  const std::int64_t run = next_run_++;
+  Buffer updates;
+  std::uint32_t count = 0;
+  auto add_update = [&](int field, UpdateKind kind, std::int64_t a, std::int64_t b) {
+    put_record(updates, FieldRecord<UpdateKind>{field, kind, a, b});
+    ++count;
+  };
+  // Vector fields first get their length, so ranges and partitioned writes land in place.
+  std::vector<int> sized;
+  for (const Access& a : block.accesses) {
+    const FieldInfo& f = program_.fields[a.field];
+    if (f.shape == FieldShape::Whole || std::find(sized.begin(), sized.end(), a.field) != sized.end()) continue;
+    sized.push_back(a.field);
+    add_update(a.field, UpdateKind::Resize, versions_.size(a.field), 0);
+  }
+  for (const Access& a : block.accesses) {
+    if (a.mode != Mode::Read) continue;
+    const FieldInfo& f = program_.fields[a.field];
+    const auto predicted = std::find_if(readiness.predictions.begin(), readiness.predictions.end(),
+                                        [&a](const ConsumedPrediction& p) { return p.field == a.field; });
+    if (predicted != readiness.predictions.end()) {
+      add_update(a.field, UpdateKind::Whole, 0, 1);
+      put_bytes(updates, Buffer(predicted->bytes));
+      versions_.mark_rewriting(slave, a.field, {0, 1}, run);  // the slave's copy is a guess now
+      continue;
+    }
+    const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
+    const std::vector<ElementRange> to_send =
+        config_.version_cache ? versions_.stale(slave, a.field, range) : std::vector<ElementRange>{range};
+    for (const ElementRange& stale : to_send) {
+      if (stale.first >= stale.second) continue;
+      Buffer data;
+      if (f.shape == FieldShape::Whole) {
+        add_update(a.field, UpdateKind::Whole, 0, 1);
+        f.save(state_, data);
+      } else {
+        add_update(a.field, UpdateKind::Range, stale.first, stale.second);
+        f.save_range(state_, stale.first, stale.second, data);
+      }
+      put_bytes(updates, data);
+      versions_.mark_sent(slave, a.field, stale);
+    }
+  }
+  for (const Access& a : block.accesses)
+    if (writes(a))
+      versions_.mark_rewriting(slave, a.field, access_range(a, entry.lo, entry.hi, versions_.size(a.field)), run);
+
+  Buffer message;
+  message.put(run);
+  message.put<std::int32_t>(entry.block);
+  message.put(entry.lo);
+  message.put(entry.hi);
+  put_bytes(message, entry.locals);
+  message.put(count);
+  message.write(updates.data(), updates.size());
+
+  entry.status = InstanceStatus::Running;
+  entry.slave = slave;
+  entry.run = run;
+  entry.predictions = std::move(readiness.predictions);
+  entry.sent_at = session_.now();
+  entry.bytes_sent = static_cast<std::int64_t>(message.size());
+  ++stats_.instances_issued;
+  stats_.bytes_sent += entry.bytes_sent;
+  stats_.value_predictions += static_cast<std::int64_t>(entry.predictions.size());
+  if (outstanding_[slave].empty()) session_.slaves[slave].last_heard = entry.sent_at;  // silence counts from now
+  outstanding_[slave].push_back({run, entry.block, entry.lo, entry.hi});
+  session_.channel.send(session_.slaves[slave].rank, kRun, std::move(message));
+}
+
+}  // namespace mssp
