@@ -45,8 +45,9 @@ bool matchCountedLoop(const clang::ForStmt* loop, CountedLoop& out) {
 
 namespace {
 
-/// How an lvalue expression is used by what contains it.
-enum class Use { Read, Write, Add, PassedMutable };
+/// How an lvalue expression is used by what contains it. Assign is a plain `=` (or
+/// operator=) of the whole lvalue: it leaves nothing of the old value.
+enum class Use { Read, Write, Assign, Add, PassedMutable };
 
 class UseClassifier {
  public:
@@ -88,6 +89,7 @@ class UseClassifier {
     if (auto* binary = llvm::dyn_cast<clang::BinaryOperator>(statement)) {
       if (!binary->isAssignmentOp() || binary->getLHS()->IgnoreParens() != expression->IgnoreParens())
         return Use::Read;
+      if (binary->getOpcode() == clang::BO_Assign) return Use::Assign;
       return binary->getOpcode() == clang::BO_AddAssign ? Use::Add : Use::Write;
     }
     if (auto* unary = llvm::dyn_cast<clang::UnaryOperator>(statement)) {
@@ -104,6 +106,7 @@ class UseClassifier {
       auto* method = llvm::dyn_cast_or_null<clang::CXXMethodDecl>(callee);
       if (method && call->getNumArgs() > 0 && call->getArg(0)->IgnoreParens() == expression->IgnoreParens()) {
         if (call->getOperator() == clang::OO_PlusEqual) return Use::Add;
+        if (call->getOperator() == clang::OO_Equal) return Use::Assign;
         return method->isConst() ? Use::Read : Use::Write;
       }
       return argumentUse(call, expression, method ? 1 : 0, context);
@@ -171,6 +174,8 @@ class BlockAnalyzer {
   }
 
   void analyzeRegion(const clang::Stmt* region) {
+    region_ = region;
+    checkJumps(region);
     aliases_.insert(context_.state_parameter);
     walk(region, /*top_level=*/true);
   }
@@ -257,20 +262,75 @@ class BlockAnalyzer {
       offset = inductionOffset(index);
       path = uses_.climbTransparent(llvm::cast<clang::Expr>(uses_.parentStatement(path)));
     }
+    bool deeper = false;  // a member, element or row inside f or f[index]
     for (;;) {
       const clang::Stmt* up = uses_.parentStatement(path);
       auto* sub_member = llvm::dyn_cast_or_null<clang::MemberExpr>(up);
       if (sub_member && llvm::isa<clang::FieldDecl>(sub_member->getMemberDecl())) {
         path = uses_.climbTransparent(sub_member);
+        deeper = true;
         continue;
       }
       if (subscriptIndex(path)) {
         path = uses_.climbTransparent(llvm::cast<clang::Expr>(up));
+        deeper = true;
         continue;
       }
       break;
     }
-    record(field, uses_.classify(path, context_), indexed, offset, path->getExprLoc());
+    Use use = uses_.classify(path, context_);
+    // Only an unconditional `s.f = ...` (or `s.f[i] = ...` in a parallel_for) replaces all
+    // of what the block sends back; any other assignment leaves some of the old value.
+    if (use == Use::Assign && (deeper || !unconditional(path))) use = Use::Write;
+    record(field, use, indexed, offset, path->getExprLoc());
+  }
+
+  /// A block runs as a function on a slave: it cannot return from the program function,
+  /// nor break out of a loop around it. `continue` in a loop's body ends its iteration.
+  void checkJumps(const clang::Stmt* statement) {
+    if (!statement || llvm::isa<clang::LambdaExpr>(statement)) return;
+    bool is_break = llvm::isa<clang::BreakStmt>(statement);
+    if (llvm::isa<clang::ReturnStmt>(statement) || llvm::isa<clang::GotoStmt>(statement) ||
+        ((is_break || llvm::isa<clang::ContinueStmt>(statement)) && escapesRegion(statement, is_break))) {
+      bool continues = llvm::isa<clang::ContinueStmt>(statement);
+      if (continues && block_.kind != BlockKind::Block) {
+        block_.continues = true;  // ends this iteration, as in the source
+      } else {
+        std::string what = llvm::isa<clang::ReturnStmt>(statement) ? "return" : llvm::isa<clang::GotoStmt>(statement) ? "goto"
+                           : is_break ? "break" : "continue";
+        context_.reporter.error(statement->getBeginLoc(),
+                                std::string(kindWord(block_.kind)) + " '" + block_.name + "' " +
+                                    (what == "return" || what == "goto" ? "uses '" + what + "'" : "has a '" + what + "' that leaves it") +
+                                    "; a block runs to its end on a slave, so control cannot leave it early: set a state "
+                                    "field and test it in the program function's control flow");
+      }
+    }
+    for (const clang::Stmt* child : statement->children()) checkJumps(child);
+  }
+
+  /// A break or continue whose loop (or, for break, switch) is outside the region.
+  bool escapesRegion(const clang::Stmt* jump, bool is_break) const {
+    for (const clang::Stmt* at = uses_.parentStatement(jump); at && at != region_; at = uses_.parentStatement(at)) {
+      if (llvm::isa<clang::ForStmt>(at) || llvm::isa<clang::WhileStmt>(at) || llvm::isa<clang::DoStmt>(at) ||
+          llvm::isa<clang::CXXForRangeStmt>(at))
+        return false;
+      if (is_break && llvm::isa<clang::SwitchStmt>(at)) return false;
+    }
+    return true;
+  }
+
+  /// The assignment whose left side is `target` runs whenever the block runs: it is a
+  /// statement of the block's region itself, not inside a branch, loop or lambda.
+  bool unconditional(const clang::Expr* target) const {
+    const clang::Stmt* assignment = uses_.parentStatement(target);
+    for (const clang::Stmt* at = assignment; at;) {
+      if (at == region_) return true;
+      const clang::Stmt* up = uses_.parentStatement(at);
+      if (up == region_) return true;
+      if (!up || !(llvm::isa<clang::CompoundStmt>(up) || llvm::isa<clang::ExprWithCleanups>(up))) return false;
+      at = up;
+    }
+    return false;
   }
 
   /// The index when `expression` is the base of a subscript (built-in or operator[]).
@@ -363,14 +423,15 @@ class BlockAnalyzer {
                        "chunk starts from zero and the partial sums are added at commit");
       return;
     }
-    // Every write reads what it writes too: a slave sends back what the block changed,
-    // so it must hold the current value of what the block may leave unchanged.
-    if (partitioned) {
+    // A write reads what it writes too, unless it replaces all of it: a slave sends back
+    // what the block wrote, so it must hold the current value of what the block may leave.
+    bool replaces_all = use == Use::Assign && (!indexed || (partitioned && *offset == 0));
+    if (!replaces_all && partitioned) {
       if (!access.read_partitioned) access.offset_min = access.offset_max = *offset;
       access.read_partitioned = true;
       access.offset_min = std::min(access.offset_min, *offset);
       access.offset_max = std::max(access.offset_max, *offset);
-    } else {
+    } else if (!replaces_all) {
       access.read_whole = true;
     }
     if (use == Use::Read) return;
@@ -452,6 +513,7 @@ class BlockAnalyzer {
   ProgramContext& context_;
   BlockModel& block_;
   const Directive& directive_;
+  const clang::Stmt* region_ = nullptr;
   const clang::VarDecl* induction_;
   UseClassifier uses_;
   std::set<int> reduced_;

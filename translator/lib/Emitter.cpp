@@ -224,10 +224,12 @@ class ProgramEmitter {
       const std::string& type = block.induction_type;
       out += "  for (" + type + " " + i + " = static_cast<" + type + ">(mssp_lo); " + i + " < static_cast<" + type +
              ">(mssp_hi); ++" + i + ") ";
+    } else if (block.continues) {
+      out += "  do ";  // `continue` in the body ends this iteration, as in the loop it came from
     } else {
       out += "  ";
     }
-    out += reindent(block.body, block.body_indent, "  ") + "\n}\n\n";
+    out += reindent(block.body, block.body_indent, "  ") + (!ranged && block.continues ? " while (false);" : "") + "\n}\n\n";
     return out;
   }
 

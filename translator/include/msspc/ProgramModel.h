@@ -84,6 +84,7 @@ struct BlockModel {
   SourcePlace body_place;
   unsigned body_indent = 0;  // leading spaces of the source line where the body begins
   bool uses_state = false;  // the body names the state parameter
+  bool continues = false;   // a loop body with `continue`: it ends the iteration
 };
 
 /// One step of the master's state machine. A pc state holds plain code and at most one

@@ -12,6 +12,7 @@ void iterate(Series& s) {
   const int rounds = 10;
 #pragma mssp sequential_for newton
   for (int k = 0; k < rounds; ++k) {
+    if (k % 4 == 3) continue;  // ends this iteration: the slave runs the body in a do-while
     s.value = 0.5 * (s.value + 2.0 / s.value);
   }
 #pragma mssp sequential_for halve

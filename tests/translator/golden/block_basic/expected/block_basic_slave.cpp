@@ -39,7 +39,6 @@ static const mssp::Program& mssp_program() {
        mssp::field<&Counter::value>("value")},
       {{"add", mssp::BlockKind::Block, 1,
         {{mssp_field::start, mssp::Mode::Read},
-         {mssp_field::value, mssp::Mode::Read},
          {mssp_field::value, mssp::Mode::Write}},
         {},
         "block_basic.cpp:12:1", &mssp_run_add}},

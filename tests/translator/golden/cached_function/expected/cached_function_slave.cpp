@@ -62,7 +62,6 @@ static const mssp::Program& mssp_program() {
       {{"lookup", mssp::BlockKind::ParallelFor, 4,
         {{mssp_field::weights, mssp::Mode::Read},
          {mssp_field::queries, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
-         {mssp_field::answers, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
          {mssp_field::answers, mssp::Mode::Write, mssp::Extent::Partitioned}},
         {},
         "cached_function.cpp:27:1", &mssp_run_lookup}},

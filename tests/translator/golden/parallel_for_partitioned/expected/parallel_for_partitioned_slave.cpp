@@ -39,7 +39,6 @@ static const mssp::Program& mssp_program() {
        mssp::field<&Grid::out>("out")},
       {{"average", mssp::BlockKind::ParallelFor, 32,
         {{mssp_field::cells, mssp::Mode::Read, mssp::Extent::Partitioned, -1, 1},
-         {mssp_field::out, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
          {mssp_field::out, mssp::Mode::Write, mssp::Extent::Partitioned}},
         {},
         "parallel_for_partitioned.cpp:14:1", &mssp_run_average}},

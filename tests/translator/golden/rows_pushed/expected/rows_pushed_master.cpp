@@ -59,7 +59,6 @@ static const mssp::Program& mssp_program() {
         "rows_pushed.cpp:14:1", &mssp_run_cast},
        {"total", mssp::BlockKind::ParallelFor, 8,
         {{mssp_field::hits, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
-         {mssp_field::sums, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
          {mssp_field::sums, mssp::Mode::Write, mssp::Extent::Partitioned}},
         {},
         "rows_pushed.cpp:19:1", &mssp_run_total}},

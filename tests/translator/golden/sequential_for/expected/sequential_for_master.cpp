@@ -22,18 +22,21 @@ enum : int { newton, halve };
 }  // namespace mssp_block
 
 // sequential_for newton, from sequential_for.cpp:13
-static void mssp_run_newton(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
+static void mssp_run_newton(void* mssp_state, mssp::Buffer& mssp_locals, std::int64_t, std::int64_t) {
   Series& s = *static_cast<Series*>(mssp_state);
+  int k;
+  mssp::unpack(mssp_locals, k);
   // from sequential_for.cpp:14
-  {
+  do {
+    if (k % 4 == 3) continue;  // ends this iteration: the slave runs the body in a do-while
     s.value = 0.5 * (s.value + 2.0 / s.value);
-  }
+  } while (false);
 }
 
-// sequential_for halve, from sequential_for.cpp:17
+// sequential_for halve, from sequential_for.cpp:18
 static void mssp_run_halve(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   Series& s = *static_cast<Series*>(mssp_state);
-  // from sequential_for.cpp:18
+  // from sequential_for.cpp:19
   {
     s.value /= 2;
     s.steps += 1;
@@ -58,8 +61,8 @@ static const mssp::Program& mssp_program() {
          {mssp_field::steps, mssp::Mode::Read},
          {mssp_field::steps, mssp::Mode::Write}},
         {},
-        "sequential_for.cpp:17:1", &mssp_run_halve}},
-      {"sequential_for.cpp:18:10 (while)"}};
+        "sequential_for.cpp:18:1", &mssp_run_halve}},
+      {"sequential_for.cpp:19:10 (while)"}};
   return program;
 }
 
@@ -70,7 +73,7 @@ struct MsspFrame {
   int k;
 };
 
-// branch site 0, from sequential_for.cpp:18
+// branch site 0, from sequential_for.cpp:19
 static bool mssp_condition_0(const void* mssp_state, const void*) {
   const Series& s = *static_cast<const Series*>(mssp_state);
   return s.value > 0.01;
@@ -90,18 +93,18 @@ static bool mssp_step(mssp::Master& mssp_master, Series&, MsspFrame& mssp_frame)
       mssp_frame.pc = (mssp_frame.k < mssp_frame.rounds) ? 2 : 3;
       return true;
     case 2:  // from sequential_for.cpp:13
-      mssp_master.issue(mssp_block::newton, mssp::pack());
+      mssp_master.issue(mssp_block::newton, mssp::pack(mssp_frame.k));
       ++mssp_frame.k;
       mssp_frame.pc = 1;
       return true;
-    case 3:  // from sequential_for.cpp:17
+    case 3:  // from sequential_for.cpp:18
       if (!mssp_master.wait_for({mssp_field::value, mssp_field::steps})) return true;
       mssp_frame.pc = 4;
       return true;
-    case 4:  // from sequential_for.cpp:18
+    case 4:  // from sequential_for.cpp:19
       mssp_frame.pc = mssp_master.branch(0, {mssp_field::value}, &mssp_condition_0) ? 5 : 6;
       return true;
-    case 5:  // from sequential_for.cpp:17
+    case 5:  // from sequential_for.cpp:18
       mssp_master.issue(mssp_block::halve, mssp::pack());
       mssp_frame.pc = 3;
       return true;

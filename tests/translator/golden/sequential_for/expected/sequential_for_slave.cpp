@@ -21,18 +21,21 @@ enum : int { newton, halve };
 }  // namespace mssp_block
 
 // sequential_for newton, from sequential_for.cpp:13
-static void mssp_run_newton(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
+static void mssp_run_newton(void* mssp_state, mssp::Buffer& mssp_locals, std::int64_t, std::int64_t) {
   Series& s = *static_cast<Series*>(mssp_state);
+  int k;
+  mssp::unpack(mssp_locals, k);
   // from sequential_for.cpp:14
-  {
+  do {
+    if (k % 4 == 3) continue;  // ends this iteration: the slave runs the body in a do-while
     s.value = 0.5 * (s.value + 2.0 / s.value);
-  }
+  } while (false);
 }
 
-// sequential_for halve, from sequential_for.cpp:17
+// sequential_for halve, from sequential_for.cpp:18
 static void mssp_run_halve(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   Series& s = *static_cast<Series*>(mssp_state);
-  // from sequential_for.cpp:18
+  // from sequential_for.cpp:19
   {
     s.value /= 2;
     s.steps += 1;
@@ -57,8 +60,8 @@ static const mssp::Program& mssp_program() {
          {mssp_field::steps, mssp::Mode::Read},
          {mssp_field::steps, mssp::Mode::Write}},
         {},
-        "sequential_for.cpp:17:1", &mssp_run_halve}},
-      {"sequential_for.cpp:18:10 (while)"}};
+        "sequential_for.cpp:18:1", &mssp_run_halve}},
+      {"sequential_for.cpp:19:10 (while)"}};
   return program;
 }
 
