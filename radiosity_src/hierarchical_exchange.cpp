@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <numeric>
+#include <type_traits>
 
 namespace radiosity {
 namespace {
@@ -18,14 +19,16 @@ void depositInRegion(std::int32_t target, const Power& amount, int channels, std
 }
 
 // Shoots the shares of the iteration (the deferred part of both forms) and collects arrivals.
+// The channel count is a template parameter so the per-channel loops unroll.
+template <int kChannels>
 class DeferredLedger {
  public:
   DeferredLedger(const RegionRouting& routing, const std::vector<double>& patchShare,
                  const std::vector<double>& incomingShare, const std::vector<double>& outgoingShare,
-                 const std::vector<double>& reflectance, int channels, std::vector<double>& received,
+                 const std::vector<double>& reflectance, std::vector<double>& received,
                  std::vector<double>& incomingReceived, std::vector<double>& outgoingReceived, double& stranded)
       : routing_(routing), patchShare_(patchShare), incomingShare_(incomingShare), outgoingShare_(outgoingShare),
-        reflectance_(reflectance), channels_(channels), received_(received), incomingReceived_(incomingReceived),
+        reflectance_(reflectance), received_(received), incomingReceived_(incomingReceived),
         outgoingReceived_(outgoingReceived), stranded_(stranded) {}
 
   void emitPatch(std::int32_t p, double weight, Power& carried) {
@@ -56,22 +59,23 @@ class DeferredLedger {
 
   const RegionRouting& routing_;
   const std::vector<double>&patchShare_, &incomingShare_, &outgoingShare_, &reflectance_;
-  const int channels_;
+  static constexpr int channels_ = kChannels;
   std::vector<double>&received_, &incomingReceived_, &outgoingReceived_;
   double& stranded_;
 };
 
 // The immediate form: arrivals go into fresh power (and patches' reflected power), which
 // later crossings shoot at a fixed fraction each, besides the shares of the iteration.
+template <int kChannels>
 class ImmediateLedger {
  public:
   ImmediateLedger(const RegionRouting& routing, const FreshDivisors& divisors, const std::vector<double>& patchShare,
                   const std::vector<double>& incomingShare, const std::vector<double>& outgoingShare,
-                  const std::vector<double>& reflectance, int channels, std::vector<double>& fresh,
+                  const std::vector<double>& reflectance, std::vector<double>& fresh,
                   std::vector<double>& incomingFresh, std::vector<double>& outgoingFresh, std::vector<double>& power,
                   double& stranded)
       : routing_(routing), divisors_(divisors), patchShare_(patchShare), incomingShare_(incomingShare),
-        outgoingShare_(outgoingShare), reflectance_(reflectance), channels_(channels), fresh_(fresh),
+        outgoingShare_(outgoingShare), reflectance_(reflectance), fresh_(fresh),
         incomingFresh_(incomingFresh), outgoingFresh_(outgoingFresh), power_(power), stranded_(stranded) {}
 
   void emitPatch(std::int32_t p, double weight, Power& carried) {
@@ -127,15 +131,15 @@ class ImmediateLedger {
   const RegionRouting& routing_;
   const FreshDivisors& divisors_;
   const std::vector<double>&patchShare_, &incomingShare_, &outgoingShare_, &reflectance_;
-  const int channels_;
+  static constexpr int channels_ = kChannels;
   std::vector<double>&fresh_, &incomingFresh_, &outgoingFresh_, &power_;
   double& stranded_;
 };
 
 // One direction of one line [first, last) (first is its LineStart).
-template <class Ledger>
+template <int channels, class Ledger>
 void sweep(const LineElement* first, const LineElement* last, bool forward, const Hierarchy& hierarchy,
-           const std::vector<double>& transmittance, int channels, Ledger& ledger) {
+           const std::vector<double>& transmittance, Ledger& ledger) {
   const double weight = hierarchy.boxes[first->a].lineWeight;
   Power carried{}, entryShare{}, entryFresh{};
   std::int32_t startRegion = -1;
@@ -187,14 +191,14 @@ void sweep(const LineElement* first, const LineElement* last, bool forward, cons
   }
 }
 
-template <class Ledger>
+template <int channels, class Ledger>
 void sweepRow(const std::vector<LineElement>& row, const Hierarchy& hierarchy, const std::vector<double>& transmittance,
-              int channels, Ledger& ledger) {
+              Ledger& ledger) {
   for (size_t begin = 0; begin < row.size();) {
     size_t end = begin + 1;
     while (end < row.size() && row[end].kind != ElementKind::LineStart) ++end;
-    sweep(row.data() + begin, row.data() + end, true, hierarchy, transmittance, channels, ledger);
-    sweep(row.data() + begin, row.data() + end, false, hierarchy, transmittance, channels, ledger);
+    sweep<channels>(row.data() + begin, row.data() + end, true, hierarchy, transmittance, ledger);
+    sweep<channels>(row.data() + begin, row.data() + end, false, hierarchy, transmittance, ledger);
     begin = end;
   }
 }
@@ -233,9 +237,14 @@ void exchangeDeferred(const std::vector<LineElement>& elements, const Hierarchy&
                       const std::vector<double>& outgoingShare, const std::vector<double>& reflectance, int channels,
                       std::vector<double>& received, std::vector<double>& incomingReceived,
                       std::vector<double>& outgoingReceived, double& stranded) {
-  DeferredLedger ledger(routing, patchShare, incomingShare, outgoingShare, reflectance, channels, received,
-                        incomingReceived, outgoingReceived, stranded);
-  sweepRow(elements, hierarchy, routing.transmittance, channels, ledger);
+  auto run = [&](auto channelCount) {
+    constexpr int kChannels = decltype(channelCount)::value;
+    DeferredLedger<kChannels> ledger(routing, patchShare, incomingShare, outgoingShare, reflectance, received,
+                                     incomingReceived, outgoingReceived, stranded);
+    sweepRow<kChannels>(elements, hierarchy, routing.transmittance, ledger);
+  };
+  if (channels == 1) run(std::integral_constant<int, 1>{});
+  else run(std::integral_constant<int, 3>{});
 }
 
 double exchangeImmediate(const std::vector<std::vector<LineElement>>& rows, const Hierarchy& hierarchy,
@@ -246,9 +255,14 @@ double exchangeImmediate(const std::vector<std::vector<LineElement>>& rows, cons
                          std::vector<double>& outgoingUnshot, std::vector<double>& power, double& stranded) {
   std::vector<double> fresh(unshot.size(), 0.0), incomingFresh(incomingUnshot.size(), 0.0),
       outgoingFresh(outgoingUnshot.size(), 0.0);
-  ImmediateLedger ledger(routing, divisors, patchShare, incomingShare, outgoingShare, reflectance, channels, fresh,
-                         incomingFresh, outgoingFresh, power, stranded);
-  for (const auto& row : rows) sweepRow(row, hierarchy, routing.transmittance, channels, ledger);
+  auto run = [&](auto channelCount) {
+    constexpr int kChannels = decltype(channelCount)::value;
+    ImmediateLedger<kChannels> ledger(routing, divisors, patchShare, incomingShare, outgoingShare, reflectance, fresh,
+                                      incomingFresh, outgoingFresh, power, stranded);
+    for (const auto& row : rows) sweepRow<kChannels>(row, hierarchy, routing.transmittance, ledger);
+  };
+  if (channels == 1) run(std::integral_constant<int, 1>{});
+  else run(std::integral_constant<int, 3>{});
   unshot = std::move(fresh);
   incomingUnshot = std::move(incomingFresh);
   outgoingUnshot = std::move(outgoingFresh);
