@@ -1,0 +1,10 @@
+# The generated cluster solver under mpirun against the sequential solver.
+find_package(MPI REQUIRED COMPONENTS CXX)
+foreach(case
+    "cornell_flat;cornell_box;--lines;60000;--patch-area;0.01;--hierarchy;off"
+    "office_hierarchical;office;--lines;30000;--hierarchy;auto")
+  list(POP_FRONT case name scene)
+  add_test(NAME cluster_matches_sequential_${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster_matches_sequential.sh $<TARGET_FILE_DIR:multipath> ${scene} ${case})
+  set_tests_properties(cluster_matches_sequential_${name} PROPERTIES TIMEOUT 300)
+endforeach()

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The generated cluster solver gives the sequential solver's answer (deferred form, same
+# scene, seed and options): within 1e-12 relative per patch, and the same bits for 1, 2, 3
+# and 5 slaves, for the combined program, and with speculation off.
+# Usage: cluster_matches_sequential.sh BIN_DIR SCENE [solver options...]
+set -euo pipefail
+bin=$1 scene=$2; shift 2
+here="$(cd "$(dirname "$0")" && pwd)"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+options=(--scene "$scene" --unshot deferred "$@")
+export OMPI_MCA_btl=self,vader,tcp OMPI_MCA_btl_vader_single_copy_mechanism=none
+mpirun=(mpirun --oversubscribe)
+[ "$(id -u)" -eq 0 ] && mpirun+=(--allow-run-as-root)
+compare() { python3 "$here/compare_radiosity.py" "$@"; }
+
+"$bin/multipath" "${options[@]}" --out-csv "$work/sequential.csv" 2>/dev/null
+"${mpirun[@]}" -np 1 "$bin/multipath_master" "${options[@]}" --out-csv "$work/k1.csv" : -np 1 "$bin/multipath_slave" 2>/dev/null
+echo -n "sequential against 1 slave: "; compare "$work/sequential.csv" "$work/k1.csv" --relative 1e-12
+for k in 2 3 5; do
+  MSSP_PREDICT=always "${mpirun[@]}" -np 1 "$bin/multipath_master" "${options[@]}" --out-csv "$work/k$k.csv" \
+    : -np "$k" "$bin/multipath_slave" 2>/dev/null
+  echo -n "$k slaves (every prediction forced) against 1: "; compare "$work/k1.csv" "$work/k$k.csv" --identical
+done
+"${mpirun[@]}" -np 3 "$bin/multipath_cluster" "${options[@]}" --out-csv "$work/combined.csv" 2>/dev/null
+echo -n "combined program, 2 slaves: "; compare "$work/k1.csv" "$work/combined.csv" --identical
+MSSP_SPECULATION=off "${mpirun[@]}" -np 1 "$bin/multipath_master" "${options[@]}" --out-csv "$work/off.csv" \
+  : -np 2 "$bin/multipath_slave" 2>/dev/null
+echo -n "speculation off: "; compare "$work/k1.csv" "$work/off.csv" --identical
