@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--first-shot-lines", firstShotLines, "rays shot from the emitters for direct light (default: --lines)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--lines-per-bundle", options.linesPerBundle,
+                 "lines (and first-shot rays) per unit of work: a row of stored transfers, one cluster chunk")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--seed", options.seed, "seed of the counter-based random numbers")->capture_default_str();
   app.add_option("--patch-area", options.patchArea, "largest patch area, in scene units squared")
       ->capture_default_str()->check(CLI::PositiveNumber);

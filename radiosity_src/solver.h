@@ -27,7 +27,7 @@ struct SolverOptions {
   ShareBy shareBy = ShareBy::ActualCrossings;
   double tolerance = 1e-3;      // of the emitted power
   std::int64_t maxIterations = 100000;
-  std::int64_t linesPerBundle = 16384;  // the unit of work of casting and of each iteration
+  std::int64_t linesPerBundle = 65536;  // the unit of work of casting and of each iteration
   HierarchyRequest hierarchy;           // off by default: the flat solver
   std::vector<BoxSpec> explicitBoxes;   // when given (and the hierarchy is not off): these boxes
 };
