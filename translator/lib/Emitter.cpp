@@ -325,7 +325,8 @@ class ProgramEmitter {
   std::string frame() const {
     std::string out = "// The program function's locals and the pc state it is in: what the master checkpoints.\n"
                       "struct MsspFrame {\n  int pc;\n";
-    for (const FrameVariable& variable : model_.frame) out += "  " + variable.type + " " + variable.frame_name + ";\n";
+    for (const FrameVariable& variable : model_.frame)
+      out += "  " + variable.type + " " + variable.frame_name + ";  // from " + variable.place.str() + "\n";
     return out + "};\n\n";
   }
 

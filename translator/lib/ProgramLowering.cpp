@@ -139,6 +139,7 @@ class Lowering {
     for (int suffix = 2; usedFrameName(frame.frame_name); ++suffix)
       frame.frame_name = frame.name + "_" + std::to_string(suffix);
     frame.type = type.getUnqualifiedType().getAsString(context_.ast.getPrintingPolicy());
+    frame.place = context_.places.place(variable->getLocation());
     context_.frame_slots[variable] = static_cast<int>(model_.frame.size());
     model_.frame.push_back(frame);
   }

@@ -67,6 +67,7 @@ struct FrameVariable {
   std::string name;        // name in the source
   std::string frame_name;  // member of Frame (differs when two scopes reuse a name)
   std::string type;        // unqualified type spelling
+  SourcePlace place;       // its declaration
 };
 
 struct BlockModel {

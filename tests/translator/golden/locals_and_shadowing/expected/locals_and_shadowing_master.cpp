@@ -69,10 +69,10 @@ static const mssp::Program& mssp_program() {
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  double scale;
-  int n;
-  int k;
-  int k_2;
+  double scale;  // from locals_and_shadowing.cpp:14
+  int n;  // from locals_and_shadowing.cpp:15
+  int k;  // from locals_and_shadowing.cpp:16
+  int k_2;  // from locals_and_shadowing.cpp:23
 };
 
 // The program function as a restartable state machine: each call runs pc state

@@ -67,7 +67,7 @@ static const mssp::Program& mssp_program() {
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  int round;
+  int round;  // from loop_exits.cpp:13
 };
 
 // branch site 0, from loop_exits.cpp:20

@@ -54,8 +54,8 @@ static const mssp::Program& mssp_program() {
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  int r;
-  int c;
+  int r;  // from nested_loops.cpp:14
+  int c;  // from nested_loops.cpp:15
 };
 
 // branch site 0, from nested_loops.cpp:14

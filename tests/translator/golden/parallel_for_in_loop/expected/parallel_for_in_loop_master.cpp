@@ -77,8 +77,8 @@ static const mssp::Program& mssp_program() {
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  double tolerance;
-  int n;
+  double tolerance;  // from parallel_for_in_loop.cpp:16
+  int n;  // from parallel_for_in_loop.cpp:17
 };
 
 // branch site 0, from parallel_for_in_loop.cpp:18

@@ -50,7 +50,7 @@ static const mssp::Program& mssp_program() {
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  int n;
+  int n;  // from parallel_for_partitioned.cpp:13
 };
 
 // The program function as a restartable state machine: each call runs pc state

@@ -69,8 +69,8 @@ static const mssp::Program& mssp_program() {
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  int rounds;
-  int k;
+  int rounds;  // from sequential_for.cpp:12
+  int k;  // from sequential_for.cpp:14
 };
 
 // branch site 0, from sequential_for.cpp:19

@@ -88,7 +88,7 @@ static const mssp::Program& mssp_program() {
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  int step;
+  int step;  // from speculate_predictors.cpp:16
 };
 
 // The program function as a restartable state machine: each call runs pc state

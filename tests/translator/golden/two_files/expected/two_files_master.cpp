@@ -69,8 +69,8 @@ static const mssp::Program& mssp_program() {
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  double dt;
-  int step;
+  double dt;  // from two_files.cpp:16
+  int step;  // from two_files.cpp:17
 };
 
 // The program function as a restartable state machine: each call runs pc state

@@ -71,8 +71,8 @@ static const mssp::Program& mssp_program() {
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  int year;
-  double target;
+  int year;  // from while_with_locals.cpp:14
+  double target;  // from while_with_locals.cpp:15
 };
 
 // The program function as a restartable state machine: each call runs pc state
