@@ -187,12 +187,15 @@ class BlockAnalyzer {
   }
 
  private:
+  /// Visits the block's code (top_level), a callee that received the state, or (without
+  /// accesses) a callee searched for recursion only.
   class Walker : public clang::RecursiveASTVisitor<Walker> {
    public:
-    Walker(BlockAnalyzer& analyzer, bool top_level) : analyzer_(analyzer), top_level_(top_level) {}
+    Walker(BlockAnalyzer& analyzer, bool top_level, bool accesses = true)
+        : analyzer_(analyzer), top_level_(top_level), accesses_(accesses) {}
     bool shouldVisitLambdaBody() const { return true; }
     bool VisitDeclRefExpr(clang::DeclRefExpr* reference) {
-      analyzer_.reference(reference, top_level_);
+      if (accesses_) analyzer_.reference(reference, top_level_);
       return true;
     }
     bool VisitCallExpr(clang::CallExpr* call) {
@@ -207,6 +210,7 @@ class BlockAnalyzer {
    private:
     BlockAnalyzer& analyzer_;
     bool top_level_;
+    bool accesses_;
   };
 
   void walk(const clang::Stmt* region, bool top_level) {
@@ -489,26 +493,10 @@ class BlockAnalyzer {
     if (explored_.count(definition)) return;
     explored_.insert(definition);
     chain_.push_back(definition);
-    RecursionWalker walker(*this);
+    Walker walker(*this, /*top_level=*/false, /*accesses=*/false);
     walker.TraverseStmt(definition->getBody());
     chain_.pop_back();
   }
-
-  class RecursionWalker : public clang::RecursiveASTVisitor<RecursionWalker> {
-   public:
-    explicit RecursionWalker(BlockAnalyzer& analyzer) : analyzer_(analyzer) {}
-    bool VisitCallExpr(clang::CallExpr* call) {
-      analyzer_.call(call);
-      return true;
-    }
-    bool VisitCXXConstructExpr(clang::CXXConstructExpr* construct) {
-      analyzer_.enter(construct->getConstructor(), construct->getBeginLoc());
-      return true;
-    }
-
-   private:
-    BlockAnalyzer& analyzer_;
-  };
 
   ProgramContext& context_;
   BlockModel& block_;
