@@ -194,7 +194,9 @@ class Lowering {
     if (auto* unary = llvm::dyn_cast<clang::UnaryOperator>(expression->IgnoreParens()))
       if (unary->isIncrementDecrementOp()) target = unary->getSubExpr();
     if (!target || !isLocal(target)) {
-      outsideBlock(expression, "this expression");
+      auto* call = llvm::dyn_cast<clang::CallExpr>(expression->IgnoreParenImpCasts());
+      const clang::FunctionDecl* callee = call ? call->getDirectCallee() : nullptr;
+      outsideBlock(expression, callee ? "this call of '" + callee->getNameAsString() + "'" : "this expression");
       return;
     }
     if (!checkMasterExpression(expression)) return;
