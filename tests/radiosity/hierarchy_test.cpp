@@ -297,6 +297,12 @@ TEST(HierarchyHardCases, RegionsNoLineCrosses) {
   expectPowerConserved(scene, rho, 16, options);
 }
 
+bool sameBits(const Solution& a, const Solution& b) {
+  return a.radiosity.size() == b.radiosity.size() &&
+         std::memcmp(a.radiosity.data(), b.radiosity.data(), a.radiosity.size() * sizeof a.radiosity[0]) == 0;
+}
+
+// A scene that does not call for a hierarchy runs the flat solver: the same bits as off.
 void expectAutoRunsFlat(double patchArea, const std::string& because) {
   SolverOptions options;
   options.lines = 20000;
@@ -305,6 +311,8 @@ void expectAutoRunsFlat(double patchArea, const std::string& because) {
   const Solution solution = solve(unitCube(0.5), options);
   EXPECT_FALSE(solution.summary.hierarchy.hierarchical);
   EXPECT_NE(solution.summary.hierarchy.reason.find(because), std::string::npos) << solution.summary.hierarchy.reason;
+  options.hierarchy.mode = HierarchyRequest::Mode::Off;
+  EXPECT_TRUE(sameBits(solution, solve(unitCube(0.5), options)));
 }
 
 TEST(HierarchyDecisions, AutoRunsSmallScenesFlat) { expectAutoRunsFlat(0.05, "too small"); }
@@ -353,11 +361,6 @@ TEST(HierarchyLineSharing, EveryLineIsGivenAndTheRulesDiffer) {
   const double expected = box.sphere.radius * std::sqrt(box.patchCount) / (top.sphere.radius * std::sqrt(topHolds));
   EXPECT_NEAR(double(box.lineCount) / top.lineCount, expected, 1e-3);
   EXPECT_GT(box.lineCount, density.boxes[1].lineCount);  // small boxes full of patches get denser lines
-}
-
-bool sameBits(const Solution& a, const Solution& b) {
-  return a.radiosity.size() == b.radiosity.size() &&
-         std::memcmp(a.radiosity.data(), b.radiosity.data(), a.radiosity.size() * sizeof a.radiosity[0]) == 0;
 }
 
 TEST(HierarchyDeterminism, OneLevelIsTheFlatSolverAndBundlesDoNotMatter) {
