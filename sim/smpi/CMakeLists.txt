@@ -1,0 +1,40 @@
+# The combined cluster solver built for SimGrid's SMPI: a project of its own, configured with
+# smpicxx as the C++ compiler (SMPI_PRETEND_CC=1 while configuring, so smpicxx acts as a plain
+# compiler for CMake's checks). It reuses the runtime's and the solver's own CMakeLists.txt and
+# builds one program, multipath_cluster_smpi: the generated master compiled with -DMSSP_COMBINED
+# (rank 0 is the master, the others are slaves), as generated/CMakeLists.txt builds
+# multipath_cluster. The runtime sees smpicxx's mpi.h (SMPI_H) and waits with blocking MPI
+# calls, without a heartbeat thread (runtime/src/simulated_mpi.h).
+cmake_minimum_required(VERSION 3.25)
+project(mssp_smpi LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_compile_options(-Wall -Wextra)
+
+get_filename_component(top ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+add_subdirectory(${top}/runtime runtime)
+add_subdirectory(${top}/radiosity_src radiosity_src)
+# radiosity_src/CMakeLists.txt finds the built-in scenes under PROJECT_SOURCE_DIR, which is
+# sim/smpi here: point it at the repository's scenes/ (its only compile definition).
+set_target_properties(radiosity PROPERTIES COMPILE_DEFINITIONS "RADIOSITY_SCENES_DIR=\"${top}/scenes\"")
+
+add_library(multipath_smpi_cli OBJECT ${top}/radiosity_src/main.cpp)
+target_compile_definitions(multipath_smpi_cli PRIVATE main=mssp_user_main)
+target_link_libraries(multipath_smpi_cli PRIVATE radiosity)
+target_compile_options(multipath_smpi_cli PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/cli11_under_smpi.h)
+
+add_library(multipath_smpi_master OBJECT ${top}/generated/multipath_program_master.cpp)
+target_compile_definitions(multipath_smpi_master PRIVATE MSSP_COMBINED main=mssp_generated_main)
+target_include_directories(multipath_smpi_master PRIVATE ${top}/radiosity_src)
+target_link_libraries(multipath_smpi_master PRIVATE radiosity mssp::mssp)
+target_compile_options(multipath_smpi_master PRIVATE -Wno-unknown-pragmas)
+
+add_executable(multipath_cluster_smpi simulated_main.cpp)
+target_include_directories(multipath_cluster_smpi PRIVATE ${MSSP_INTERNAL_INCLUDE})
+target_link_libraries(multipath_cluster_smpi PRIVATE multipath_smpi_master multipath_smpi_cli radiosity mssp::mssp)
