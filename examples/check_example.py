@@ -6,16 +6,25 @@ against the sequential build's, the promise of DESIGN.md section 3:
 - lines 'reduced NAME HEX' (values computed from floating-point reductions, printed with %a):
   the same bits for every slave count, and within 1e-12 relative of the sequential value.
 
+With --expect-squashes, the runtime's statistics (MSSP_STATS) must show squashed instances
+(in one run at least: timing decides how many): mispredictions went through the generated
+code and were recovered.
+
 usage: check_example.py --mpiexec MPIEXEC --launch mpmd|combined --slaves 1,2,4
-                        --sequential BIN --master BIN --slave BIN --combined BIN [-- ARGS...]
+                        --sequential BIN --master BIN --slave BIN --combined BIN
+                        [--expect-squashes] [-- ARGS...]
 """
 import argparse
+import json
+import os
 import subprocess
 import sys
+import tempfile
 
 
-def run(command):
-    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=300)
+def run(command, environment=None):
+    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=300,
+                          env=environment)
     if done.returncode != 0:
         sys.exit(f"FAIL: {' '.join(command)} exited with {done.returncode}\n{done.stderr}\n{done.stdout}")
     return done.stdout.splitlines()
@@ -37,18 +46,24 @@ def main():
     parser = argparse.ArgumentParser()
     for option in ("--mpiexec", "--launch", "--slaves", "--sequential", "--master", "--slave", "--combined"):
         parser.add_argument(option, required=True)
+    parser.add_argument("--expect-squashes", action="store_true")
     parser.add_argument("arguments", nargs="*")
     options = parser.parse_args()
     expected_exact, expected_reduced = split(run([options.sequential] + options.arguments))
     mpirun = [options.mpiexec, "--allow-run-as-root", "--oversubscribe"]
     first_bits = None
+    total_squashed = 0
     for slaves in [int(k) for k in options.slaves.split(",")]:
         if options.launch == "mpmd":
             command = mpirun + ["-np", "1", options.master] + options.arguments + [":", "-np", str(slaves), options.slave]
         else:
             command = mpirun + ["-np", str(slaves + 1), options.combined] + options.arguments
-        exact, reduced = split(run(command))
         label = f"{options.launch} with {slaves} slaves"
+        with tempfile.TemporaryDirectory() as folder:
+            stats_file = os.path.join(folder, "stats.json")
+            exact, reduced = split(run(command, dict(os.environ, MSSP_STATS=stats_file)))
+            squashed = json.load(open(stats_file))["instances_squashed"] if options.expect_squashes else 0
+        total_squashed += squashed
         if exact != expected_exact:
             sys.exit(f"FAIL: {label} printed\n" + "\n".join(exact) + "\nthe sequential program printed\n" +
                      "\n".join(expected_exact))
@@ -62,7 +77,10 @@ def main():
             first_bits = reduced
         elif reduced != first_bits:
             sys.exit(f"FAIL: {label}: reduced values {reduced} differ in their bits from {first_bits}")
-        print(f"{label}: same output as the sequential program; reduced values {reduced or 'none'}")
+        print(f"{label}: same output as the sequential program; reduced values {reduced or 'none'}" +
+              (f"; {squashed} instances squashed" if options.expect_squashes else ""))
+    if options.expect_squashes and total_squashed == 0:
+        sys.exit("FAIL: no instance was squashed in any run, so no misprediction was recovered")
 
 
 if __name__ == "__main__":

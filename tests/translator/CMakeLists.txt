@@ -59,3 +59,22 @@ if(TARGET heat_sequential)
                    -p ${PROJECT_BINARY_DIR} --dump-blocks)
   set_tests_properties(translator_cli_compile_database PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"sweep\"")
 endif()
+
+# Value speculation end to end: the speculate_predictors program (a predictor of each kind)
+# translated and run with every speculate() input predicted (MSSP_PREDICT=always); the
+# mispredictions must be squashed and recovered, the output must be the sequential one.
+if(COMMAND mssp_add_program AND TARGET mssp)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(walker_source ${CMAKE_CURRENT_SOURCE_DIR}/golden/speculate_predictors/speculate_predictors.cpp)
+  add_executable(translator_walker_sequential ${walker_source})
+  target_compile_options(translator_walker_sequential PRIVATE -Wno-unknown-pragmas)
+  mssp_add_program(translator_walker ${walker_source})
+  add_test(NAME translator_speculation_recovered
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/examples/check_example.py --mpiexec ${MPIEXEC_EXECUTABLE}
+                   --launch mpmd --slaves 1,3 --expect-squashes
+                   --sequential $<TARGET_FILE:translator_walker_sequential>
+                   --master $<TARGET_FILE:translator_walker_master> --slave $<TARGET_FILE:translator_walker_slave>
+                   --combined $<TARGET_FILE:translator_walker>)
+  set_tests_properties(translator_speculation_recovered PROPERTIES TIMEOUT 300 ENVIRONMENT
+                       "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none;MSSP_PREDICT=always")
+endif()
