@@ -7,6 +7,7 @@
 #include "field_generation.h"
 #include "instance_access.h"
 #include "protocol.h"
+#include "simulated_mpi.h"
 #include "stats_file.h"
 
 namespace mssp {
@@ -80,7 +81,7 @@ Stats MasterEngine::run() {
     }
     session_.channel.progress();
     const double idle_from = session_.now();
-    waiter_.pause();
+    session_.channel.idle(waiter_);
     stats_.master_idle_seconds += session_.now() - idle_from;
   }
   session_.channel.flush();
@@ -234,7 +235,8 @@ void MasterEngine::check_slaves() {
     if (!session_.slave_alive(slave))
       session_.fail("slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) + " on " +
                     slave.host + ") died " + describe_runs_of(static_cast<int>(s)));
-    if (!outstanding_[s].empty() && now - slave.last_heard > config_.slave_timeout)
+    // Simulated time passes in jumps as long as a block's computation: silence means nothing.
+    if (!kSimulatedMpi && !outstanding_[s].empty() && now - slave.last_heard > config_.slave_timeout)
       session_.fail("slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) + " on " +
                     slave.host + ") stopped answering for " + std::to_string(now - slave.last_heard) + " s " +
                     describe_runs_of(static_cast<int>(s)));
@@ -246,8 +248,14 @@ Stats run_program(void* state, const void* initial_frame, std::size_t frame_size
   MasterSession* session = MasterSession::current();
   if (!session)
     throw std::logic_error("mssp::run_program before mssp::start_master or mssp::start_combined");
+  if (session->is_shut_down())
+    throw std::logic_error("mssp::run_program called again on simulated MPI, where the first run ends the slaves");
   MasterEngine engine(*session, state, initial_frame, frame_size, step);
-  return engine.run();
+  const Stats stats = engine.run();
+  // SMPI runs the ranks' mains as actors and atexit() only after the simulation: the slaves
+  // must be released (and MPI finalized) while the master's actor still runs.
+  if constexpr (kSimulatedMpi) session->shutdown();
+  return stats;
 }
 }  // namespace detail
 

@@ -61,7 +61,7 @@ void MasterSession::handshake() {
       if (now() > kHandshakeSeconds)
         fail("only " + std::to_string(greeted) + " of " + std::to_string(expected) +
              " slaves said hello within " + std::to_string(int(kHandshakeSeconds)) + " s");
-      waiter.pause();
+      channel.idle(waiter);
       continue;
     }
     try {

@@ -30,6 +30,7 @@ class MasterSession {
   void handshake();
   // Sends shutdown, writes the trace, finalizes MPI. Safe to call more than once.
   void shutdown();
+  bool is_shut_down() const { return shut_down_; }
 
   // Prints "mssp: <message>" and ends the whole job with a non-zero status.
   [[noreturn]] void fail(const std::string& message);

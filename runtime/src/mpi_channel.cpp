@@ -3,15 +3,27 @@
 #include <climits>
 #include <thread>
 
+#include "simulated_mpi.h"
+
 namespace mssp {
 
-std::mutex& MpiChannel::mpi_mutex() {
+std::unique_lock<std::mutex> MpiChannel::lock_mpi() {
   static std::mutex mutex;
-  return mutex;
+  if constexpr (kSimulatedMpi) return std::unique_lock<std::mutex>(mutex, std::defer_lock);
+  return std::unique_lock<std::mutex>(mutex);
+}
+
+void MpiChannel::idle(IdleWaiter& waiter, int source) {
+  if constexpr (kSimulatedMpi) {
+    MPI_Status status;
+    MPI_Probe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+  } else {
+    waiter.pause();
+  }
 }
 
 std::optional<Message> MpiChannel::try_receive(int source) {
-  std::lock_guard<std::mutex> lock(mpi_mutex());
+  const auto lock = lock_mpi();
   int flag = 0;
   MPI_Status status;
   MPI_Iprobe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
@@ -28,13 +40,13 @@ void MpiChannel::send(int destination, Tag tag, Buffer body) {
     throw ProtocolError("message of " + std::to_string(body.size()) + " bytes exceeds MPI's int count");
   outbox_.push_back(Outgoing{MPI_REQUEST_NULL, std::move(body)});
   Outgoing& out = outbox_.back();
-  std::lock_guard<std::mutex> lock(mpi_mutex());
+  const auto lock = lock_mpi();
   MPI_Isend(out.body.data(), static_cast<int>(out.body.size()), MPI_BYTE, destination, tag, MPI_COMM_WORLD,
             &out.request);
 }
 
 void MpiChannel::progress() {
-  std::lock_guard<std::mutex> lock(mpi_mutex());
+  const auto lock = lock_mpi();
   for (auto it = outbox_.begin(); it != outbox_.end();) {
     int done = 0;
     MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
@@ -43,6 +55,10 @@ void MpiChannel::progress() {
 }
 
 void MpiChannel::flush() {
+  if constexpr (kSimulatedMpi) {
+    for (Outgoing& out : outbox_) MPI_Wait(&out.request, MPI_STATUS_IGNORE);
+    outbox_.clear();
+  }
   while (!outbox_.empty()) {
     progress();
     if (!outbox_.empty()) std::this_thread::yield();

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 
+#include "idle_waiter.h"
 #include "mssp/buffer.h"
 #include "protocol.h"
 
@@ -30,8 +31,12 @@ class MpiChannel {
   // Completes what it can of the sends started; flush() waits for all of them.
   void progress();
   void flush();
+  // Nothing to do until a message from `source` comes: pause (real MPI) or block in
+  // MPI_Probe (simulated MPI).
+  void idle(IdleWaiter& waiter, int source = MPI_ANY_SOURCE);
 
-  static std::mutex& mpi_mutex();
+  // Every MPI call holds it (not taken on simulated MPI, which runs no second thread).
+  static std::unique_lock<std::mutex> lock_mpi();
 
  private:
   struct Outgoing {

@@ -14,6 +14,7 @@
 #include "idle_waiter.h"
 #include "mpi_channel.h"
 #include "protocol.h"
+#include "simulated_mpi.h"
 
 namespace mssp {
 namespace {
@@ -21,17 +22,20 @@ namespace {
 constexpr int kMaster = 0;
 constexpr auto kHeartbeatPeriod = std::chrono::milliseconds(1000);
 
-// While a block runs, tells the master every second that this slave is alive.
+// While a block runs, tells the master every second that this slave is alive (not on
+// simulated MPI, where a slave is never lost and a second thread may not call MPI).
 class Heartbeat {
  public:
-  Heartbeat() : thread_([this] { beat(); }) {}
+  Heartbeat() {
+    if constexpr (!kSimulatedMpi) thread_ = std::thread([this] { beat(); });
+  }
   ~Heartbeat() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stopping_ = true;
     }
     wake_.notify_all();
-    thread_.join();
+    if (thread_.joinable()) thread_.join();
   }
   void set_busy(bool busy) { busy_ = busy; }
 
@@ -164,7 +168,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
     auto message = channel.try_receive(kMaster);
     if (!message) {
       channel.progress();
-      waiter.pause();
+      channel.idle(waiter, kMaster);
       continue;
     }
     waiter.progressed();
