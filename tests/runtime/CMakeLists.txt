@@ -72,3 +72,24 @@ foreach(mode_and_message
   add_mpi_test(runtime_mpi_rogue_${mode} 30 ${MPIRUN_LIST} -np 1 ${BIN}/walk_master : -np 1 ${BIN}/rogue_slave ${mode})
   set_tests_properties(runtime_mpi_rogue_${mode} PROPERTIES PASS_REGULAR_EXPRESSION "mssp: [^\n]*${message}")
 endforeach()
+
+# The runtime on SimGrid's SMPI, which the simulation study uses: the combined walk program
+# built with smpicxx (all of libmssp's sources with it), run by smpirun.
+find_program(SMPICXX smpicxx)
+find_program(SMPIRUN smpirun)
+if(SMPICXX AND SMPIRUN)
+  file(GLOB mssp_sources ${PROJECT_SOURCE_DIR}/runtime/src/*.cpp)
+  set(walk_smpi ${CMAKE_CURRENT_BINARY_DIR}/smpi/walk_combined)
+  add_custom_command(
+    OUTPUT ${walk_smpi}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/smpi
+    COMMAND ${SMPICXX} -std=c++17 -O1 -w -I${PROJECT_SOURCE_DIR}/runtime/include -I${PROJECT_SOURCE_DIR}/runtime/src
+            ${CMAKE_CURRENT_SOURCE_DIR}/walk/walk_combined.cpp ${mssp_sources} -o ${walk_smpi}
+    DEPENDS ${mssp_sources} walk/walk_combined.cpp walk/walk_driver.h walk/walk_generated.h walk/walk_sequential.h
+    COMMENT "smpicxx: the walk program on simulated MPI"
+    VERBATIM)
+  add_custom_target(walk_smpi ALL DEPENDS ${walk_smpi})
+  add_mpi_test(runtime_smpi_same_bits 300
+    ${CMAKE_CURRENT_SOURCE_DIR}/mpi/simulated_same_bits.sh ${SMPIRUN} ${walk_smpi}
+    ${CMAKE_CURRENT_SOURCE_DIR}/mpi/cluster_16.xml "${MPIRUN}" ${BIN}/walk_combined)
+endif()
