@@ -83,6 +83,8 @@ Stats run_program(void* state, const void* initial_frame, std::size_t frame_size
 // Replaces the body of the program function in the translated master:
 //   void solve(Scene& s) { mssp::run_program<Scene, Frame>(s, &step); }
 // Returns when every instance has committed; the state then holds the sequential result.
+// It may run any number of times, except on SimGrid SMPI, where the first return releases
+// the slaves (SMPI runs atexit handlers only after the simulation).
 template <class State, class Frame>
 Stats run_program(State& state, bool (*step)(Master&, State&, Frame&)) {
   static_assert(std::is_trivially_copyable_v<Frame>, "the Frame must be trivially copyable");
