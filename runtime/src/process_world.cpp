@@ -59,9 +59,12 @@ const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
       world.idle_policy = IdlePolicy::Sleep;
       break;
   }
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
-  world.host = host;
+  // MPI's name of the node (the host name on a real cluster; the simulated node's name under
+  // SMPI, where every rank is an actor of one process, so a slave's pid is no process to ask).
+  char host[MPI_MAX_PROCESSOR_NAME] = {};
+  int length = 0;
+  MPI_Get_processor_name(host, &length);
+  world.host.assign(host, length);
   IdleWaiter::tighten_timer_slack();
   return world;
 }
