@@ -385,7 +385,6 @@ static const mssp::Program& mssp_program() {
          {mssp_field::unshot, mssp::Mode::Write},
          {mssp_field::received, mssp::Mode::Read},
          {mssp_field::received, mssp::Mode::Write},
-         {mssp_field::unshotLeft, mssp::Mode::Read},
          {mssp_field::unshotLeft, mssp::Mode::Write}},
         {},
         "radiosity_src/multipath_program.cpp:106:1", &mssp_run_accept_first_shot},
@@ -421,12 +420,10 @@ static const mssp::Program& mssp_program() {
        {"hierarchy_divisors", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::patches, mssp::Mode::Read},
-         {mssp_field::shareDivisor, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Write},
          {mssp_field::crossingWeight, mssp::Mode::Read},
          {mssp_field::entering, mssp::Mode::Read},
          {mssp_field::directWeight, mssp::Mode::Read},
-         {mssp_field::incomingDivisor, mssp::Mode::Read},
          {mssp_field::incomingDivisor, mssp::Mode::Write}},
         {},
         "radiosity_src/multipath_program.cpp:130:1", &mssp_run_hierarchy_divisors},
@@ -434,7 +431,6 @@ static const mssp::Program& mssp_program() {
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Read},
          {mssp_field::unshot, mssp::Mode::Read},
-         {mssp_field::sharePerCrossing, mssp::Mode::Read},
          {mssp_field::sharePerCrossing, mssp::Mode::Write},
          {mssp_field::strandedPower, mssp::Mode::Read},
          {mssp_field::strandedPower, mssp::Mode::Write},
@@ -473,7 +469,6 @@ static const mssp::Program& mssp_program() {
          {mssp_field::unshot, mssp::Mode::Write},
          {mssp_field::received, mssp::Mode::Read},
          {mssp_field::received, mssp::Mode::Write},
-         {mssp_field::unshotLeft, mssp::Mode::Read},
          {mssp_field::unshotLeft, mssp::Mode::Write},
          {mssp_field::strandedPower, mssp::Mode::Read},
          {mssp_field::strandedPower, mssp::Mode::Write},
@@ -500,7 +495,6 @@ static const mssp::Program& mssp_program() {
          {mssp_field::unshot, mssp::Mode::Read},
          {mssp_field::unshot, mssp::Mode::Write},
          {mssp_field::sharePerCrossing, mssp::Mode::Read},
-         {mssp_field::unshotLeft, mssp::Mode::Read},
          {mssp_field::unshotLeft, mssp::Mode::Write},
          {mssp_field::strandedPower, mssp::Mode::Read},
          {mssp_field::strandedPower, mssp::Mode::Write},
@@ -539,7 +533,6 @@ static const mssp::Program& mssp_program() {
          {mssp_field::patches, mssp::Mode::Read},
          {mssp_field::sphere, mssp::Mode::Read},
          {mssp_field::crossings, mssp::Mode::Read},
-         {mssp_field::shareDivisor, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Write}},
         {},
         "radiosity_src/multipath_program.cpp:188:1", &mssp_run_share_divisors},
@@ -547,7 +540,6 @@ static const mssp::Program& mssp_program() {
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Read},
          {mssp_field::unshot, mssp::Mode::Read},
-         {mssp_field::sharePerCrossing, mssp::Mode::Read},
          {mssp_field::sharePerCrossing, mssp::Mode::Write},
          {mssp_field::strandedPower, mssp::Mode::Read},
          {mssp_field::strandedPower, mssp::Mode::Write}},
@@ -569,7 +561,6 @@ static const mssp::Program& mssp_program() {
          {mssp_field::unshot, mssp::Mode::Write},
          {mssp_field::received, mssp::Mode::Read},
          {mssp_field::received, mssp::Mode::Write},
-         {mssp_field::unshotLeft, mssp::Mode::Read},
          {mssp_field::unshotLeft, mssp::Mode::Write},
          {mssp_field::iterations, mssp::Mode::Read},
          {mssp_field::iterations, mssp::Mode::Write}},
@@ -586,7 +577,6 @@ static const mssp::Program& mssp_program() {
          {mssp_field::unshot, mssp::Mode::Write},
          {mssp_field::sharePerCrossing, mssp::Mode::Read},
          {mssp_field::sharePerCrossing, mssp::Mode::Write},
-         {mssp_field::unshotLeft, mssp::Mode::Read},
          {mssp_field::unshotLeft, mssp::Mode::Write},
          {mssp_field::strandedPower, mssp::Mode::Read},
          {mssp_field::strandedPower, mssp::Mode::Write},
@@ -603,7 +593,7 @@ static const mssp::Program& mssp_program() {
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  std::int32_t level;
+  std::int32_t level;  // from radiosity_src/multipath_program.cpp:126
 };
 
 // branch site 0, from radiosity_src/multipath_program.cpp:109
