@@ -1,5 +1,18 @@
 """docs/SCALING.md from the scaling study's measurements (sim/scaling_study.py)."""
+import datetime
 import math
+import os
+import platform as host_platform
+
+
+def _machine():
+    model = host_platform.processor() or "unknown processor"
+    try:
+        with open("/proc/cpuinfo") as f:
+            model = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    return f"{model}, {os.cpu_count()} cores"
 
 
 def _by(rows, **keys):
@@ -40,7 +53,68 @@ def _peak(rows, platform, chunk):
     return min(on, key=lambda r: r["seconds"]) if on else None
 
 
-def write_report(path, lines, chunk, sequential, rows, validation, models, slowdown, link, chunks, predict, elapsed):
+def _efficiency(rows, platform, chunk, nodes):
+    on = _by(rows, platform=platform, chunk=chunk, speculation=True)
+    at = [r for r in on if r["slaves"] == nodes]
+    return on[0]["seconds"] / (nodes / on[0]["slaves"] * at[0]["seconds"]) if at and on else None
+
+
+def _findings(rows, chunk, sequential, slowdown, link, models):
+    out = ["## Findings", ""]
+    for platform in ("modern", "paper"):
+        on = _by(rows, platform=platform, chunk=chunk, speculation=True)
+        if not on:
+            continue
+        peak = _peak(rows, platform, chunk)
+        last = on[-1]
+        before = on[-2] if len(on) > 1 else on[-1]
+        e32 = _efficiency(rows, platform, chunk, 32)
+        e32 = "-" if e32 is None else f"{e32:.2f}"
+        growing = "still grows" if last["seconds"] < before["seconds"] else "falls"
+        sent = f"{on[0]['bytes_sent'] / 1e6:.1f} MB with 1 slave, {last['bytes_sent'] / 1e6:.1f} MB with {last['slaves']}"
+        out.append(f"- {platform}: the speed-up peaks at {peak['slaves']} nodes"
+                   f" ({sequential * slowdown[platform] / peak['seconds']:.2f}); relative efficiency at 32 nodes"
+                   f" {e32}; from {before['slaves']} to {last['slaves']} nodes the"
+                   f" speed-up {growing}. The master is busy {_master_busy(peak):.0%} of the time at the peak and"
+                   f" {_master_busy(last):.0%} at {last['slaves']} nodes, while its link carries"
+                   f" {last['bytes_received'] / (last['wall_seconds'] * link[platform]):.0%}"
+                   f" of its bandwidth: the master's processing bends the curve, not the network. It sends {sent}"
+                   " (each slave's copy of the fields brought up to date), and its time per block grows"
+                   " with the slaves.")
+    for platform, model in models.items():
+        sweep = [r for r in rows if r.get("sweep") and r["platform"] == platform]
+        if model and sweep:
+            best = {min((r for r in sweep if r["slaves"] == n), key=lambda r: r["seconds"])["chunk"]
+                    for n in {r["slaves"] for r in sweep}}
+            out.append(f"- Model, {platform}: {model['t_block'] * 1e3:.3f} ms of master time per block and"
+                       f" {model['t_slave'] * 1e3:.3f} ms per slave and pass; what moves the peak out is less master"
+                       " work per slave and pass (a sub-master, or slaves that merge and forward each other's"
+                       f" partials) and fewer, larger blocks (the chunk table: the fastest chunk is"
+                       f" {', '.join(str(c) for c in sorted(best))} lines against the {chunk} of the node series).")
+    gains = []
+    for platform in ("modern", "paper"):
+        on = {r["slaves"]: r for r in _by(rows, platform=platform, chunk=chunk, speculation=True)}
+        off = {r["slaves"]: r for r in _by(rows, platform=platform, chunk=chunk, speculation=False)}
+        gains += [(platform, n, off[n]["seconds"] / on[n]["seconds"] - 1) for n in on if n in off]
+    if gains:
+        mean = sum(g for _, _, g in gains) / len(gains)
+        spread = math.sqrt(sum((g - mean) ** 2 for _, _, g in gains) / max(1, len(gains) - 1))
+        squashed = sum(r["instances_squashed"] for r in rows if r["speculation"] and not r.get("sweep"))
+        mispredicted = sum(r["branch_mispredictions"] for r in rows if r["speculation"] and not r.get("sweep"))
+        predicted = sum(r["branch_predictions"] for r in rows if r["speculation"] and not r.get("sweep"))
+        values = sum(r["value_predictions"] for r in rows if r["speculation"] and not r.get("sweep"))
+        out.append(f"- Speculation on against off: mean gain {mean * 100:+.1f} % (standard deviation"
+                   f" {spread * 100:.1f} %, {len(gains)} pairs of single runs; per node count in the tables). Over"
+                   f" those runs {mispredicted} of {predicted} branch predictions missed, {values} values were"
+                   f" predicted and {squashed} blocks squashed: the office scene's blocks are independent within"
+                   " a pass, so speculation only overlaps the convergence test with the next pass, and the gain"
+                   " is within the noise of the master's measured processing time.")
+    out.append("")
+    return out
+
+
+def write_report(path, lines, chunk, sequential, rows, validation, models, slowdown, link, chunks, predict, passes_of,
+                 elapsed):
     out = ["# Scaling study: the cluster solver on simulated clusters (SimGrid SMPI)", "",
            "Written by `scripts/scaling-study` (sim/scaling_study.py); do not edit by hand. How the",
            "simulation works, the platforms and the calibration: sim/README.md.", "",
@@ -51,7 +125,8 @@ def write_report(path, lines, chunk, sequential, rows, validation, models, slowd
            "Speed-up = sequential time / simulated time; relative efficiency = T(1) / (N T(N)), against",
            "the run with one slave. 'master busy' = the share of the master's run not spent waiting for",
            "a message; 'master link busy' = bytes the master received / its link's bandwidth / run time.",
-           f"The whole study took {elapsed / 60:.1f} minutes on this machine.", ""]
+           f"The whole study took {elapsed / 60:.1f} minutes on this machine ({_machine()}, shared with",
+           f"other builds; report written {datetime.date.today().isoformat()}).", ""]
     for platform, title in (("modern", "Modern cluster (many-core nodes, 100 Gb/s, 1 us)"),
                             ("paper", "The paper's cluster (Pentium IV 3 GHz, 1 Gb Ethernet)")):
         out += [f"## {title}", ""]
@@ -62,6 +137,7 @@ def write_report(path, lines, chunk, sequential, rows, validation, models, slowd
                     f" {sequential * slowdown[platform] / peak['seconds']:.2f}; master busy"
                     f" {_master_busy(peak):.0%} there."]
         out.append("")
+    out += _findings(rows, chunk, sequential, slowdown, link, models)
     out += ["![running time](scaling-time.png)", "", "![speed-up](scaling-speedup.png)", "",
             "![relative efficiency](scaling-efficiency.png)", "", "## The chunk size", "",
             "Simulated seconds (speculation on) for each chunk size:", ""]
@@ -88,28 +164,34 @@ def write_report(path, lines, chunk, sequential, rows, validation, models, slowd
         out.append(f"| {slaves} | {simulated:.3f} | {real:.3f} | {gap} |" if real else
                    f"| {slaves} | {simulated:.3f} | - | {gap} |")
     out += ["", "## The analytic model", "",
-            "T(N, c) = T_serial + max(W / min(N, K_pass) + K t_slave / N, K t_master), with K = the blocks",
-            "issued (K_pass = ceil(lines / c) per pass, the same number of passes for every c), W the",
-            "parallel work, t_slave a block's fixed cost on its slave, t_master the master's busy time per",
-            "block (receiving the result and committing it). Fitted by least squares to each platform's",
-            "runs (speculation on):", "",
-            "| platform | T_serial (s) | W (s) | t_slave (ms) | t_master (ms) | rms relative error |",
+            "T(N, c) = T_serial + max(W / min(N, K_pass), K t_block + P N t_slave): W the parallel work",
+            "(the one-slave run, where the slaves' side binds), K the blocks issued (K_pass = ceil(lines / c)",
+            "of them a pass, P passes: first shot, casting, the iterations), the master's busy time a",
+            "fixed cost t_block per block (receiving and committing a result) and a cost t_slave per",
+            "slave and pass (bringing each slave's fields up to date), fitted by least squares to the",
+            "runs where the master waits less than 5 % of the time (speculation on, every chunk size):", "",
+            "| platform | T_serial (s) | W (s) | t_block (ms) | t_slave (ms per slave and pass) | rms relative error |",
             "|---|---:|---:|---:|---:|---:|"]
     for platform, model in models.items():
         if model:
-            out.append(f"| {platform} | {model['serial']:.3f} | {model['work']:.3f} | {model['t_slave'] * 1e3:.3f} |"
-                       f" {model['t_master'] * 1e3:.3f} | {model['rms_relative_error']:.1%} |")
-    out += ["", "The model's bound: the master caps the speed-up at (T_serial + W) / (T_serial + K t_master);",
-            "for N slaves the best chunk makes the slaves' side W / N equal to the master's K t_master,",
-            "c* = lines x passes x t_master x N / W, as long as that leaves at least N blocks a pass.", ""]
-    for platform, model in models.items():
+            out.append(f"| {platform} | {model['serial']:.3f} | {model['work']:.3f} | {model['t_block'] * 1e3:.3f} |"
+                       f" {model['t_slave'] * 1e3:.3f} | {model['rms_relative_error']:.1%} |")
+    out += ["", "Where it bends: the slaves' side W / N falls while the master's side K t_block + P N t_slave",
+            "rises, so the run is fastest where they cross, N* ~ sqrt(W / (P t_slave)) when K t_block is",
+            "small; a larger chunk lowers K t_block but leaves only K_pass blocks a pass for the slaves.",
+            "The model's predictions, against the simulation:", "",
+            "| platform | nodes | chunk | simulated (s) | model (s) |", "|---|---:|---:|---:|---:|"]
+    for r in sorted((r for r in rows if not r.get("sweep") and r["speculation"]),
+                    key=lambda r: (r["platform"], r["chunk"], r["slaves"])):
+        model = models.get(r["platform"])
         if model:
-            example = next(r for r in rows if r["platform"] == platform)
-            passes = example["instances_issued"] / max(1, math.ceil(example["lines"] / example["chunk"]))
-            for n in (16, 64, 128):
-                best = lines * passes * model["t_master"] * n / model["work"] if model["work"] > 0 else math.inf
-                out.append(f"- {platform}, {n} nodes: c* = {best:.0f} lines ({math.ceil(lines / best) if best > 0 else 0}"
-                           f" blocks a pass)")
+            out.append(f"| {r['platform']} | {r['slaves']} | {r['chunk']} | {r['seconds']:.3f} | {predict(model, r):.3f} |")
+    for platform, model in models.items():
+        if not model:
+            continue
+        peak = math.sqrt(model["work"] / (model["passes"] * model["t_slave"])) if model["t_slave"] > 0 else math.inf
+        out += ["", f"{platform}: {model['passes']:.1f} passes; the master spends {model['t_block'] * 1e3:.3f} ms per"
+                f" block and {model['t_slave'] * 1e3:.3f} ms per slave and pass; the model's peak N* = {peak:.0f} nodes."]
     out.append("")
     with open(path, "w") as f:
         f.write("\n".join(out))

@@ -107,66 +107,47 @@ def real_cluster_seconds(slaves, lines, chunk):
     return best
 
 
+def passes_of(row):
+    """Passes over the lines (first shot, casting, the iterations): blocks issued per pass."""
+    return row["instances_issued"] / max(1, math.ceil(row["lines"] / row["chunk"]))
+
+
 def fit_model(rows, platform):
-    """The analytic model T(N, K) = T_serial + max(W / min(N, K_pass) + K t_slave / N, K t_master)
-    fitted to one platform's runs (sim/README.md): W the parallel work, K the blocks issued,
-    K_pass the blocks of one pass, t_master the master's cost per block (its busy time per
-    result: receiving it over its link and committing it), t_slave a block's fixed cost on a
-    slave (the run message and the result crossing the network). Least squares over a grid of
-    t_master, with the others solved linearly for each."""
+    """The analytic model of sim/README.md fitted to one platform's runs (speculation on):
+        T(N, c) = T_serial + max(W / min(N, K_pass), K t_block + P N t_slave)
+    W the parallel work (the one-slave run, where the slaves' side binds), K the blocks issued
+    (K_pass = ceil(lines / c) of them a pass, P passes), the master's busy time a fixed cost
+    per block (receiving and committing a result) and a cost per slave and pass (bringing each
+    slave's fields up to date): least squares over the runs where the master waits less than
+    5 % of the time."""
     chosen = [r for r in rows if r["platform"] == platform and r["speculation"]]
     one = [r for r in chosen if r["slaves"] == 1]
     if not one:
         return None
-    # The master's busy time per block where the master never waits: the most slaves.
-    busy = [(r["wall_seconds"] - r["master_idle_seconds"]) / r["instances_issued"] for r in chosen]
-    t_master = min(busy) if busy else 0.0
     base = min(one, key=lambda r: r["seconds"])
     serial = base["seconds"] - base["wall_seconds"]  # scene setup and output, outside the runtime
-    best = None
-    for scale in [0.5 + 0.05 * i for i in range(31)]:
-        tm = t_master * scale
-        # T - serial = max(a, b); where the slave side binds, T - serial = W x + t_slave y.
-        xs, ys, ts = [], [], []
-        for r in chosen:
-            if r["instances_issued"] * tm < r["seconds"] - serial:
-                passes = r["instances_issued"] / max(1, math.ceil(r["lines"] / r["chunk"]))
-                per_pass = r["instances_issued"] / passes
-                xs.append(1.0 / min(r["slaves"], per_pass))
-                ys.append(r["instances_issued"] / r["slaves"])
-                ts.append(r["seconds"] - serial)
-        if len(xs) < 2:
-            continue
-        sxx = sum(x * x for x in xs); syy = sum(y * y for y in ys); sxy = sum(x * y for x, y in zip(xs, ys))
-        sxt = sum(x * t for x, t in zip(xs, ts)); syt = sum(y * t for y, t in zip(ys, ts))
-        det = sxx * syy - sxy * sxy
-        if abs(det) < 1e-30:
-            continue
-        work = (sxt * syy - syt * sxy) / det
-        t_slave = max(0.0, (sxx * syt - sxy * sxt) / det)
-        model = {"serial": serial, "work": work, "t_slave": t_slave, "t_master": tm}
-        error = sum((predict(model, r) - r["seconds"]) ** 2 for r in chosen)
-        if best is None or error < best[0]:
-            best = (error, model)
-    if best is None:
+    bound = [r for r in chosen if r["master_idle_seconds"] <= 0.05 * r["wall_seconds"]]
+    xs = [r["instances_issued"] for r in bound]
+    ys = [passes_of(r) * r["slaves"] for r in bound]
+    ts = [r["wall_seconds"] for r in bound]
+    sxx = sum(x * x for x in xs); syy = sum(y * y for y in ys); sxy = sum(x * y for x, y in zip(xs, ys))
+    det = sxx * syy - sxy * sxy
+    if len(bound) < 2 or abs(det) < 1e-12:
         return None
-    model = best[1]
+    sxt = sum(x * t for x, t in zip(xs, ts)); syt = sum(y * t for y, t in zip(ys, ts))
+    model = {"serial": serial, "work": base["wall_seconds"], "passes": passes_of(base),
+             "t_block": (sxt * syy - syt * sxy) / det, "t_slave": (sxx * syt - sxy * sxt) / det}
     model["rms_relative_error"] = math.sqrt(
         sum(((predict(model, r) - r["seconds"]) / r["seconds"]) ** 2 for r in chosen) / len(chosen))
     return model
 
 
-def blocks(lines, chunk, passes):
-    per_pass = math.ceil(lines / chunk)
-    return per_pass, per_pass * passes
-
-
 def predict(model, row, chunk=None):
-    chunk = chunk or row["chunk"]
-    passes = row["instances_issued"] / max(1, math.ceil(row["lines"] / row["chunk"]))
-    per_pass, total = blocks(row["lines"], chunk, passes)
-    slave_side = model["work"] / min(row["slaves"], per_pass) + total * model["t_slave"] / row["slaves"]
-    return model["serial"] + max(slave_side, total * model["t_master"])
+    """The model's running time for the row's slaves and lines, at the row's or another chunk."""
+    per_pass = math.ceil(row["lines"] / (chunk or row["chunk"]))
+    slave_side = model["work"] / min(row["slaves"], per_pass)
+    master_side = per_pass * model["passes"] * model["t_block"] + model["passes"] * row["slaves"] * model["t_slave"]
+    return model["serial"] + max(slave_side, master_side)
 
 
 def gnuplot(script):
@@ -206,7 +187,7 @@ def plots(rows, sequential, chunk, docs, work):
             f"set title 'Office scene: running time (chunk {chunk} lines)'\nplot {lines}, {seq_lines}\n")
     lines = ", ".join(f"'{p}' using 1:3 with linespoints title '{pl}, speculation {'on' if s else 'off'}'"
                       for pl, s, p, _ in series)
-    gnuplot(common + f"set output '{docs}/scaling-speedup.png'\nset ylabel 'speed-up over the sequential solver'\n"
+    gnuplot(common + f"set output '{docs}/scaling-speedup.png'\nset logscale y 2\nset ylabel 'speed-up over the sequential solver'\n"
             f"set title 'Office scene: speed-up (chunk {chunk} lines)'\nplot {lines}, x with lines dashtype 3 title 'linear'\n")
     lines = ", ".join(f"'{p}' using 1:4 with linespoints title '{pl}, speculation {'on' if s else 'off'}'"
                       for pl, s, p, _ in series)
@@ -272,10 +253,9 @@ def main():
     for n in (1, 2):
         simulated = simulate("workstation", n, lines, options.chunk)
         validation.append((n, simulated["seconds"], real_cluster_seconds(n, lines, options.chunk)))
-    models = {p: fit_model(rows, p) for p in ("modern", "paper")}
     elapsed = time.monotonic() - started
     results = {"lines": lines, "chunk": options.chunk, "sequential": sequential, "rows": rows,
-               "validation": validation, "models": models, "chunks": chunks, "elapsed": elapsed}
+               "validation": validation, "chunks": chunks, "elapsed": elapsed}
     with open(options.out_json, "w") as f:
         json.dump(results, f, indent=1)
     report(options, **results)
@@ -289,14 +269,15 @@ def load_results(path):
         fail(f"{path}: {e}")
 
 
-def report(options, lines, chunk, sequential, rows, validation, models, chunks, elapsed):
+def report(options, lines, chunk, sequential, rows, validation, chunks, elapsed, models=None):
+    models = {p: fit_model(rows, p) for p in ("modern", "paper")}  # refitted: the model may change
     docs = os.path.dirname(os.path.abspath(options.out_md))
     os.makedirs(docs, exist_ok=True)
     with tempfile.TemporaryDirectory() as work:
         plots(rows, sequential, chunk, docs, work)
         chunk_plot(rows, chunks, docs, work)
     write_report(options.out_md, lines, chunk, sequential, rows, validation, models, SLOWDOWN,
-                 LINK_BYTES_PER_SECOND, chunks, predict, elapsed)
+                 LINK_BYTES_PER_SECOND, chunks, predict, passes_of, elapsed)
     print(f"wrote {options.out_md} and its plots (study: {elapsed:.0f} s)")
 
 
