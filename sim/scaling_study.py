@@ -215,8 +215,8 @@ def chunk_plot(rows, chunks, docs, work):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="1, 4 and 16 nodes, one chunk sweep point")
-    parser.add_argument("--lines", type=float, default=2e6)
-    parser.add_argument("--chunk", type=int, default=32768)
+    parser.add_argument("--lines", type=float, default=4e6)
+    parser.add_argument("--chunk", type=int, default=65536)
     parser.add_argument("--out-md", default=os.path.join(TOP, "docs", "SCALING.md"))
     parser.add_argument("--out-json", default=os.path.join(TOP, "sim", "scaling-results.json"))
     parser.add_argument("--report-only", action="store_true",
