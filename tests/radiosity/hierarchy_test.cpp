@@ -95,16 +95,7 @@ TEST(Hierarchy, WhiteWorldStillHoldsWithTheHierarchy) {
     options.tolerance = 1e-5;
     const Solution solution = solve(scene, options);
     ASSERT_EQ(solution.summary.hierarchy.boxes, 2) << solution.summary.hierarchy.reason;
-    const BoundingSphere sphere = boundingSphere(solution.patches);
-    double weighted = 0, area = 0;
-    for (size_t p = 0; p < solution.patches.size(); ++p) {
-      const double a = solution.patches[p].area;
-      const double n = expectedCrossings(double(options.lines), a, sphere);
-      EXPECT_NEAR(solution.radiosity[p][0], 1.0, 6 / std::sqrt(n) / (1 - 0.9)) << "patch " << p;
-      weighted += a * solution.radiosity[p][0];
-      area += a;
-    }
-    EXPECT_NEAR(weighted / area, 1.0, 2e-3) << (mode == UnshotMode::Deferred ? "deferred" : "immediate");
+    expectRadiosityOneEverywhere(solution, options);
   }
 }
 

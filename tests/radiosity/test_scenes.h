@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "global_lines.h"
 #include "scene.h"
 #include "solver.h"
 
@@ -106,6 +109,21 @@ inline double totalReflectedPlusEmitted(const Solution& solution) {
   double sum = 0;
   for (size_t p = 0; p < solution.patches.size(); ++p) sum += solution.patches[p].area * solution.radiosity[p][0];
   return sum;
+}
+
+// The white world's answer, B = 1 on every patch, within the noise of the lines crossing it
+// (the iterations add a factor up to 1/(1 - rho) = 10), and area-weighted to 2e-3.
+inline void expectRadiosityOneEverywhere(const Solution& solution, const SolverOptions& options) {
+  const BoundingSphere sphere = boundingSphere(solution.patches);
+  double weighted = 0, area = 0;
+  for (size_t p = 0; p < solution.patches.size(); ++p) {
+    const double a = solution.patches[p].area;
+    const double n = expectedCrossings(double(options.lines), a, sphere);
+    EXPECT_NEAR(solution.radiosity[p][0], 1.0, 6 / std::sqrt(n) / (1 - 0.9)) << "patch " << p;
+    weighted += a * solution.radiosity[p][0];
+    area += a;
+  }
+  EXPECT_NEAR(weighted / area, 1.0, 2e-3) << (options.unshot == UnshotMode::Deferred ? "deferred" : "immediate");
 }
 
 }  // namespace radiosity::testing
