@@ -38,6 +38,7 @@ struct Directive {
   std::vector<NameRef> reduce;
   std::vector<SpeculateClause> speculate;
   std::vector<NameRef> cached_fields;
+  std::vector<NameRef> scratch;  // program: fields whose rows stay on the slaves
 };
 
 const char* directiveSpelling(Directive::Kind kind);

@@ -7,6 +7,7 @@
 #include "clang/Lex/Preprocessor.h"
 
 #include <limits>
+#include <set>
 
 namespace msspc {
 
@@ -73,38 +74,43 @@ class DirectiveParser {
 
  private:
   bool parseClauses(Directive& out, const std::string& directive) {
-    bool seen_chunk = false, seen_reduce = false, seen_speculate = false;
+    std::set<std::string> seen;
     while (!atEnd()) {
       std::string clause = spelling();
       clang::SourceLocation clause_loc = here();
-      bool allowed_speculate = out.kind == Directive::Block || out.kind == Directive::ParallelFor;
-      bool allowed_loop = out.kind == Directive::ParallelFor;
-      if (!isIdentifier() || (clause != "chunk" && clause != "reduce" && clause != "speculate")) {
+      if (!isIdentifier() || (clause != "chunk" && clause != "reduce" && clause != "speculate" &&
+                              clause != "scratch")) {
         reporter_.error(clause_loc, "unknown clause '" + clause + "' on '" + directive +
                                         "'; " + allowedClauses(out.kind));
         return false;
       }
-      if ((clause == "speculate" && !allowed_speculate) ||
-          (clause != "speculate" && !allowed_loop)) {
+      if (!clauseAllowed(out.kind, clause)) {
         reporter_.error(clause_loc, "clause '" + clause + "' is not allowed on '" + directive +
-                                        "'; " + allowedClauses(out.kind));
+                                        "'; " + allowedClauses(out.kind) +
+                                        (clause == "scratch" ? "; scratch(FIELD, ...) is a clause of "
+                                                               "'#pragma mssp program'"
+                                                             : ""));
         return false;
       }
-      bool& seen = clause == "chunk" ? seen_chunk : clause == "reduce" ? seen_reduce
-                                                                        : seen_speculate;
-      if (seen) {
+      if (!seen.insert(clause).second) {
         reporter_.error(clause_loc, "clause '" + clause + "' appears twice; merge its lists");
         return false;
       }
-      seen = true;
       advance();
       if (!expectPunct(clang::tok::l_paren, "'(' after '" + clause + "'")) return false;
-      bool ok = clause == "chunk"    ? parseChunk(out)
-                : clause == "reduce" ? parseReduce(out)
-                                     : parseSpeculate(out);
+      bool ok = clause == "chunk"     ? parseChunk(out)
+                : clause == "reduce"  ? parseReduce(out)
+                : clause == "scratch" ? parseNameList(out.scratch, "a state field name")
+                                      : parseSpeculate(out);
       if (!ok) return false;
     }
     return true;
+  }
+
+  static bool clauseAllowed(Directive::Kind kind, const std::string& clause) {
+    if (clause == "speculate") return kind == Directive::Block || kind == Directive::ParallelFor;
+    if (clause == "scratch") return kind == Directive::Program;
+    return kind == Directive::ParallelFor;  // chunk, reduce
   }
 
   static std::string allowedClauses(Directive::Kind kind) {
@@ -113,6 +119,7 @@ class DirectiveParser {
       case Directive::ParallelFor:
         return "a parallel_for takes chunk(N), reduce(+: FIELD, ...) and "
                "speculate(FIELD: PREDICTOR, ...)";
+      case Directive::Program: return "a program takes only scratch(FIELD, ...)";
       default:
         return std::string("'") + directiveSpelling(kind) + "' takes no clauses";
     }
