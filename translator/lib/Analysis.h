@@ -72,8 +72,8 @@ struct ProgramContext {
 /// nothing or to the wrong kind of declaration or statement.
 bool attachDirectives(ProgramContext& context, const std::vector<Directive>& directives);
 
-/// Classifies the state's fields (shape, speculable, reducible) and rejects pointers,
-/// references and types the runtime cannot move.
+/// Classifies the state's fields (shape, speculable, reducible, scratch) and rejects pointers,
+/// references, types the runtime cannot move and scratch() names that are no vector field.
 bool analyzeState(ProgramContext& context);
 
 /// Walks the program function: its locals become the Frame, its control flow the master's

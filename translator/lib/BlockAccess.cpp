@@ -440,6 +440,12 @@ class BlockAnalyzer {
     }
     if (use == Use::Read) return;
     if (block_.kind != BlockKind::ParallelFor) {
+      if (model.scratch && scratch_reported_.insert(field).second)
+        error(where, std::string(kindWord(block_.kind)) + " '" + block_.name + "' writes scratch field '" +
+                         model.name + "' as a whole; the rows of a scratch field stay on the slaves that "
+                         "wrote them, and a whole write would have to come back to the master: write " +
+                         model.name + "[i] in a parallel_for over its rows, or remove '" + model.name +
+                         "' from the program's scratch()");
       access.write = WriteAccess::Whole;
       return;
     }
@@ -505,6 +511,7 @@ class BlockAnalyzer {
   const clang::VarDecl* induction_;
   UseClassifier uses_;
   std::set<int> reduced_;
+  std::set<int> scratch_reported_;  // scratch fields written whole: one error each
   std::set<const clang::ValueDecl*> aliases_;
   std::set<const clang::ParmVarDecl*> followed_;
   std::vector<const clang::CallExpr*> call_sites_;
@@ -564,6 +571,12 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
                                            context.model.state.fields[field].type +
                                            "; reduce(+) adds arithmetic scalars, arrays and vectors of them "
                                            "element by element");
+    } else if (context.model.state.fields[field].scratch) {
+      context.reporter.error(name.loc, "reduce(+) names scratch field '" + name.name + "'; the master adds the "
+                                           "partial sums of a reduction, so its result would have to come back "
+                                           "to the master, while a scratch field's rows stay on the slaves: "
+                                           "reduce into a field that is not scratch, or remove '" + name.name +
+                                           "' from the program's scratch()");
     }
   }
   for (const SpeculateClause& clause : directive.speculate) {

@@ -172,7 +172,7 @@ class Lowering {
   /// The master reads state fields only once their producers have committed.
   void readState(const clang::Expr* expression) {
     std::vector<int> fields = fieldsReadBy(context_, expression);
-    if (fields.empty()) return;
+    if (fields.empty() || !checkNoScratch(expression, fields)) return;
     MasterOp wait;
     wait.kind = MasterOp::WaitFor;
     wait.fields = fields;
@@ -251,6 +251,49 @@ class Lowering {
     return checker.ok;
   }
 
+  /// The master never holds the rows of a scratch field, so its control flow (conditions,
+  /// initialisers, loop bounds) may not read one.
+  bool checkNoScratch(const clang::Expr* expression, const std::vector<int>& fields) {
+    bool ok = true;
+    for (int field : fields) {
+      const StateField& model = model_.state.fields[field];
+      if (!model.scratch) continue;
+      context_.reporter.error(scratchUse(expression, field),
+                              "the program function's control flow reads scratch field '" + model.name +
+                                  "'; its rows stay on the slaves that wrote them and the master does not "
+                                  "hold them: compute what the master needs in a block into a field that is "
+                                  "not scratch (a count, a flag), or remove '" + model.name +
+                                  "' from the program's scratch()");
+      ok = false;
+    }
+    return ok;
+  }
+
+  /// Where `expression` names `field` through the state parameter (its start when it
+  /// reaches the field only through the whole state, `f(s)`).
+  clang::SourceLocation scratchUse(const clang::Expr* expression, int field) const {
+    class Finder : public clang::RecursiveASTVisitor<Finder> {
+     public:
+      Finder(const ProgramContext& context, int field) : context_(context), field_(field) {}
+      bool VisitMemberExpr(clang::MemberExpr* member) {
+        auto* base = llvm::dyn_cast<clang::DeclRefExpr>(member->getBase()->IgnoreParenImpCasts());
+        if (!base || base->getDecl() != context_.state_parameter ||
+            context_.fieldIndex(llvm::dyn_cast<clang::FieldDecl>(member->getMemberDecl())) != field_)
+          return true;
+        found = member->getMemberLoc();
+        return false;
+      }
+      clang::SourceLocation found;
+
+     private:
+      const ProgramContext& context_;
+      int field_;
+    };
+    Finder finder(context_, field);
+    finder.TraverseStmt(const_cast<clang::Expr*>(expression));
+    return finder.found.isValid() ? finder.found : expression->getBeginLoc();
+  }
+
   /// Ends the current state with a transfer on `condition`: a runtime branch when it reads
   /// state (the BTB may predict it), a plain test when it reads only locals.
   void branchOn(const clang::Expr* condition, const char* statement, int when_true, int when_false) {
@@ -262,6 +305,10 @@ class Lowering {
     op.place = context_.places.place(condition->getBeginLoc());
     op.text = context_.frameText(condition);
     op.fields = fieldsReadBy(context_, condition);
+    if (!checkNoScratch(condition, op.fields)) {
+      jumpTo(when_false);
+      return;
+    }
     op.target = when_true;
     op.otherwise = when_false;
     if (op.fields.empty()) {

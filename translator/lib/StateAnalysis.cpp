@@ -114,6 +114,30 @@ bool isReducible(clang::QualType type, const clang::ASTContext& ast) {
   return false;
 }
 
+/// `#pragma mssp program scratch(f, ...)`: the fields whose rows stay on the slaves. Only a
+/// std::vector can be left there row by row; a field that moves whole would have no home.
+void markScratch(ProgramContext& context) {
+  if (!context.program_directive) return;
+  for (const NameRef& name : context.program_directive->scratch) {
+    int field = context.fieldIndex(name.name);
+    if (field < 0) {
+      context.reporter.error(name.loc, "scratch() names '" + name.name + "', which is not a field of the state "
+                                           "struct '" + context.model.state.type + "'; name a std::vector field "
+                                           "of the state that the program's blocks write row by row");
+      continue;
+    }
+    StateField& model = context.model.state.fields[field];
+    if (model.shape == FieldShape::Whole) {
+      context.reporter.error(name.loc, "scratch field '" + name.name + "' must be a std::vector whose elements "
+                                           "or rows a parallel_for writes; it has type " + model.type +
+                                           ", which moves as one value and so cannot stay spread over the "
+                                           "slaves: remove it from scratch()");
+      continue;
+    }
+    model.scratch = true;
+  }
+}
+
 }  // namespace
 
 bool analyzeState(ProgramContext& context) {
@@ -146,6 +170,7 @@ bool analyzeState(ProgramContext& context) {
     context.reporter.error(context.state->getLocation(), "the state struct has no fields; "
                                                          "blocks share their data through it");
   }
+  if (!context.reporter.failed()) markScratch(context);
   return !context.reporter.failed();
 }
 

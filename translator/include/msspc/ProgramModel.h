@@ -27,6 +27,7 @@ struct StateField {
   FieldShape shape = FieldShape::Whole;
   bool arithmetic_scalar = false;  // may be named in speculate()
   bool reducible = false;          // arithmetic scalar, array or vector of arithmetic
+  bool scratch = false;  // named in `program scratch(...)`: its rows stay on the slaves that wrote them
 };
 
 /// A struct reachable from the state that holds vectors: msspc generates its codec.
