@@ -114,7 +114,8 @@ std::string dumpBlocks(const ProgramModel& model) {
     out += "    {\"id\": " + std::to_string(i) + ", \"name\": " + JsonWriter::quote(field.name) +
            ", \"type\": " + JsonWriter::quote(field.type) + ", \"shape\": \"" + shapeName(field.shape) +
            "\", \"speculable\": " + (field.arithmetic_scalar ? "true" : "false") +
-           ", \"reducible\": " + (field.reducible ? "true" : "false") + "}" +
+           ", \"reducible\": " + (field.reducible ? "true" : "false") + (field.scratch ? ", \"scratch\": true" : "") +
+           "}" +
            (i + 1 < model.state.fields.size() ? ",\n" : "\n");
   }
   out += "  ]},\n  \"program\": {\"function\": " + JsonWriter::quote(model.program_function) + ", \"at\": " +

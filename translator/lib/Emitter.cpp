@@ -301,7 +301,8 @@ class ProgramEmitter {
     const std::string& state = model_.state_type_spelling;
     std::vector<std::string> fields, blocks, sites;
     for (const StateField& field : model_.state.fields)
-      fields.push_back("mssp::field<&" + state + "::" + field.name + ">(\"" + field.name + "\")");
+      fields.push_back("mssp::field<&" + state + "::" + field.name + ">(\"" + field.name + "\"" +
+                       (field.scratch ? ", mssp::Residence::Slaves)" : ")"));
     for (const BlockModel& block : model_.blocks) {
       std::vector<std::string> speculate;
       for (const Speculation& speculation : block.speculate)
