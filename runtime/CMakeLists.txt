@@ -13,6 +13,7 @@ add_library(mssp
   src/master_engine.cpp
   src/master_session.cpp
   src/mpi_channel.cpp
+  src/piecewise_versions.cpp
   src/process_world.cpp
   src/protocol.cpp
   src/scalar_value.cpp

@@ -4,11 +4,14 @@
 // A Whole field is one element. Versions are commit numbers (>= 1). A slave's element holds
 // 0 (never received), a version, or -run: the run that is rewriting it on that slave; at
 // that run's commit the element becomes the committed version on that slave at no cost.
+// Versions are kept as runs of equal values (PiecewiseVersions): a query costs the runs it
+// crosses, not the elements, so scoring every free slave for every instance stays cheap.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "piecewise_versions.h"
 #include "protocol.h"
 
 namespace mssp {
@@ -22,11 +25,12 @@ class FieldVersions {
   void reset(const std::vector<std::int64_t>& sizes, std::int64_t version);
   // A vector field changed length; new elements are at `version`.
   void resize(int field, std::int64_t size, std::int64_t version);
-  std::int64_t size(int field) const { return static_cast<std::int64_t>(committed_[field].size()); }
+  std::int64_t size(int field) const { return committed_[field].size(); }
 
   // Maximal runs inside [lo, hi) that `slave` does not hold at the committed version.
   std::vector<ElementRange> stale(int slave, int field, ElementRange range) const;
   std::int64_t stale_count(int slave, int field, ElementRange range) const;
+  bool holds(int slave, int field, ElementRange range) const;  // nothing in range is stale
 
   void mark_sent(int slave, int field, ElementRange range);
   void mark_rewriting(int slave, int field, ElementRange range, std::int64_t run);
@@ -35,8 +39,8 @@ class FieldVersions {
   void commit(int field, ElementRange range, std::int64_t version, int slave, std::int64_t run);
 
  private:
-  std::vector<std::vector<std::int64_t>> committed_;            // [field][element]
-  std::vector<std::vector<std::vector<std::int64_t>>> held_;    // [slave][field][element]
+  std::vector<PiecewiseVersions> committed_;            // [field]
+  std::vector<std::vector<PiecewiseVersions>> held_;    // [slave][field]
 };
 
 }  // namespace mssp
