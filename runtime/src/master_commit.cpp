@@ -103,6 +103,15 @@ void MasterEngine::apply_writes(Entry& entry, std::int64_t version) {
         f.load(state_, data);
         versions_.resize(id, f.size(state_), version);
         versions_.commit(id, {0, f.size(state_)}, version, entry.slave, entry.run);
+        if (f.residence == Residence::Slaves) scratch_keepers_[id].assign_all(f.size(state_), -1);
+        break;
+      case WriteKind::Kept:
+        if (f.residence != Residence::Slaves)
+          throw ProtocolError(std::string("kept rows of field '") + f.name + "', which is not a scratch field");
+        if (lo < 0 || hi > versions_.size(id) || lo > hi)
+          throw ProtocolError(std::string("kept rows outside field '") + f.name + "'");
+        versions_.commit(id, {lo, hi}, version, entry.slave, entry.run);
+        scratch_keepers_[id].assign({lo, hi}, entry.slave);
         break;
       case WriteKind::Range:
         load_checked_range(f, state_, lo, hi, data);

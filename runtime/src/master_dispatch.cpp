@@ -76,9 +76,50 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
   return r;
 }
 
+int MasterEngine::scratch_keeper(const Entry& entry) const {
+  int keeper = -1;
+  const BlockInfo& block = program_.blocks[entry.block];
+  for (const Access& a : block.accesses) {
+    if (a.mode != Mode::Read || program_.fields[a.field].residence != Residence::Slaves) continue;
+    const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
+    scratch_keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
+      if (slave < 0 || slave == keeper) return;
+      if (keeper >= 0)
+        session_.fail(describe_instance(block, entry.lo, entry.hi) + " reads rows [" + std::to_string(first) + ", " +
+                      std::to_string(last) + ") of scratch field '" + program_.fields[a.field].name +
+                      "' from slave rank " + std::to_string(session_.slaves[slave].rank) + " and others from rank " +
+                      std::to_string(session_.slaves[keeper].rank) +
+                      ": an instance may read only rows that one slave keeps (read a scratch field with the "
+                      "partition that wrote it)");
+      keeper = static_cast<int>(slave);
+    });
+  }
+  return keeper;
+}
+
+void MasterEngine::check_scratch_writes(const Entry& entry) const {
+  const BlockInfo& block = program_.blocks[entry.block];
+  for (const Access& a : block.accesses) {
+    if (!writes(a) || program_.fields[a.field].residence != Residence::Slaves) continue;
+    const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
+    scratch_keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
+      if (slave < 0) return;
+      session_.fail(describe_instance(block, entry.lo, entry.hi) + " writes rows [" + std::to_string(first) + ", " +
+                    std::to_string(last) + ") of scratch field '" + program_.fields[a.field].name +
+                    "', which an earlier block wrote and only slave rank " +
+                    std::to_string(session_.slaves[slave].rank) +
+                    " keeps: each row of a scratch field is written once per run of the program function");
+    });
+  }
+}
+
 int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
   const BlockInfo& block = program_.blocks[entry.block];
   const std::size_t n = session_.slaves.size();
+  // Rows of a scratch field exist only where they were made: the instance goes there or waits.
+  const int keeper = scratch_keeper(entry);
+  if (keeper >= 0)
+    return outstanding_[keeper].size() < static_cast<std::size_t>(config_.slave_queue) ? keeper : -1;
   const auto free_slaves = std::count_if(outstanding_.begin(), outstanding_.end(), [this](const auto& runs) {
     return runs.size() < static_cast<std::size_t>(config_.slave_queue);
   });
@@ -126,7 +167,7 @@ bool MasterEngine::dispatch() {
     Readiness r = readiness(entry);
     if (!r.ready) continue;
     const int slave = choose_slave(entry, r);
-    if (slave < 0) break;  // every slave is full
+    if (slave < 0) continue;  // the slave it needs is full
     send_run(entry, slave, std::move(r));
     sent = true;
   }
@@ -135,6 +176,7 @@ bool MasterEngine::dispatch() {
 
 void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   const BlockInfo& block = program_.blocks[entry.block];
+  check_scratch_writes(entry);
   const std::int64_t run = next_run_++;
   Buffer updates;
   std::uint32_t count = 0;
@@ -162,8 +204,11 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
       continue;
     }
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
+    // Kept rows of a scratch field are on this slave and nowhere else: never resend them, even
+    // with the version cache off.
+    const bool only_stale = config_.version_cache || f.residence == Residence::Slaves;
     const std::vector<ElementRange> to_send =
-        config_.version_cache ? versions_.stale(slave, a.field, range) : std::vector<ElementRange>{range};
+        only_stale ? versions_.stale(slave, a.field, range) : std::vector<ElementRange>{range};
     for (const ElementRange& stale : to_send) {
       if (stale.first >= stale.second) continue;
       Buffer data;

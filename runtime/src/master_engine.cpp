@@ -52,6 +52,9 @@ Stats MasterEngine::run() {
     bump_field_generation(static_cast<int>(f));
   }
   versions_.reset(sizes, ++commit_version_);
+  scratch_keepers_.assign(program_.fields.size(), PiecewiseVersions());
+  for (std::size_t f = 0; f < program_.fields.size(); ++f)
+    if (program_.fields[f].residence == Residence::Slaves) scratch_keepers_[f].assign_all(sizes[f], -1);
 
   bool changed = true;  // dispatch decisions change only with messages, commits and issues
   for (;;) {

@@ -20,6 +20,7 @@
 #include "field_versions.h"
 #include "idle_waiter.h"
 #include "master_session.h"
+#include "piecewise_versions.h"
 #include "mssp/master.h"
 #include "reorder_buffer.h"
 #include "value_predictor.h"
@@ -67,6 +68,8 @@ class MasterEngine {
   Readiness readiness(const Entry& entry);
   bool older_writer_overlaps(const Entry& entry, int field, ElementRange range) const;
   int choose_slave(const Entry& entry, const Readiness& readiness);
+  int scratch_keeper(const Entry& entry) const;
+  void check_scratch_writes(const Entry& entry) const;
   void send_run(Entry& entry, int slave, Readiness readiness);
 
   bool commit_head();
@@ -95,6 +98,9 @@ class MasterEngine {
 
   ReorderBuffer rob_;
   FieldVersions versions_;
+  // Per scratch field (Residence::Slaves), per element: the slave that keeps its committed
+  // value, or -1 while the master's copy is the committed one (nothing wrote it yet).
+  std::vector<PiecewiseVersions> scratch_keepers_;
   BranchTargetBuffer btb_;
   std::map<std::pair<int, int>, std::unique_ptr<ValuePredictor>> predictors_;  // (block, field)
   std::map<int, std::int64_t> last_trained_occurrence_;                        // block -> occurrence

@@ -47,6 +47,7 @@ std::uint64_t fingerprint(const Program& program) {
     mix_string(f.name);
     mix(&f.shape, sizeof f.shape);
     mix(&f.scalar_bytes, sizeof f.scalar_bytes);
+    mix(&f.residence, sizeof f.residence);
   }
   for (const BlockInfo& b : program.blocks) {
     mix_string(b.name);

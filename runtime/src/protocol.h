@@ -24,7 +24,8 @@ enum Tag : int { kHello = 101, kRun, kResult, kFailure, kHeartbeat, kShutdown };
 // Resize: the vector gets a elements. Whole: data is the field. Range: data holds elements [a, b).
 enum class UpdateKind : std::uint8_t { Resize, Whole, Range };
 // Whole: the field as written. Range: elements [lo, hi). Partial: a reduce(+) partial sum.
-enum class WriteKind : std::uint8_t { Whole, Range, Partial };
+// Kept: elements [lo, hi) of a scratch field (Residence::Slaves), no data: they stay on the slave.
+enum class WriteKind : std::uint8_t { Whole, Range, Partial, Kept };
 
 // The head of one field record of a Run (an Update) or a Result (a Write).
 template <class Kind>

@@ -128,9 +128,9 @@ class Slave {
         kind = WriteKind::Whole;
         f.save(state_.get(), data);
       } else {
-        kind = WriteKind::Range;
         range = access_range(a, lo, hi, size);
-        f.save_range(state_.get(), range.first, range.second, data);
+        kind = f.residence == Residence::Slaves ? WriteKind::Kept : WriteKind::Range;
+        if (kind == WriteKind::Range) f.save_range(state_.get(), range.first, range.second, data);
       }
       put_record(writes, FieldRecord<WriteKind>{a.field, kind, range.first, range.second});
       put_bytes(writes, data);

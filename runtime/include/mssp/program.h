@@ -27,6 +27,12 @@ namespace mssp {
 // elements are vectors themselves) can travel alone for partitioned accesses.
 enum class FieldShape : std::uint8_t { Whole, Elements, Rows };
 
+// Where the committed value of a field lives. Master: every write comes back to the master.
+// Slaves (`#pragma mssp program scratch(f)`): the rows a block writes stay on the slave that
+// wrote them, and the blocks that read them run there; the master's copy keeps the value it
+// had when the program function started (the paper kept intersection lists on a disk).
+enum class Residence : std::uint8_t { Master, Slaves };
+
 // What a speculate() input is, for the value predictors (only arithmetic scalars qualify).
 enum class ScalarKind : std::uint8_t { None, Signed, Unsigned, Floating };
 
@@ -45,6 +51,7 @@ struct FieldInfo {
   // reduce(+) support; nullptr when the field's type is not reducible.
   void (*zero)(void* state);
   void (*add)(void* state, Buffer& partial);
+  Residence residence;
 };
 
 enum class Mode : std::uint8_t { Read, Write, Reduce };
@@ -121,14 +128,16 @@ StateType state_type() {
   return {[]() -> void* { return new State(); }, [](void* s) { delete static_cast<State*>(s); }};
 }
 
-// FieldInfo for `&State::member`, e.g. mssp::field<&Scene::patches>("patches").
+// FieldInfo for `&State::member`, e.g. mssp::field<&Scene::patches>("patches"), or
+// mssp::field<&Scene::rows>("rows", mssp::Residence::Slaves) for a scratch field.
 template <auto Member>
-FieldInfo field(const char* name) {
+FieldInfo field(const char* name, Residence residence = Residence::Master) {
   using State = typename detail::MemberTraits<decltype(Member)>::State;
   using T = typename detail::MemberTraits<decltype(Member)>::Type;
   constexpr bool is_vector = detail::VectorTraits<T>::value;
   FieldInfo info{};
   info.name = name;
+  info.residence = residence;
   info.save = [](const void* s, Buffer& b) { Codec<T>::save(b, static_cast<const State*>(s)->*Member); };
   info.load = [](void* s, Buffer& b) { Codec<T>::load(b, static_cast<State*>(s)->*Member); };
   if constexpr (std::is_arithmetic_v<T>) {
