@@ -60,6 +60,7 @@ struct MultipathState {
   std::int64_t iterations = 0;
 
   double firstShotSeconds = 0, castSeconds = 0, iterationSeconds = 0;
+  std::int64_t transfersStored = 0;  // the rows' lengths summed as they are cast (the rows are scratch)
 
   // The hierarchy (settings.hierarchical): subscenes, their lines, and per angular region
   // (r * channels + c for power) the tables and the power in transit through virtual walls.
@@ -91,7 +92,7 @@ std::int64_t bundleLength(std::int64_t total, std::int64_t size, std::int64_t bu
   return std::min(size, total - bundle * size);
 }
 
-#pragma mssp program
+#pragma mssp program scratch(bundles, lineRows)
 void solveMultipath(MultipathState& s) {
   // Direct light: rays from the emitters.
 #pragma mssp parallel_for first_shot chunk(1) reduce(+: received, firstShotSeconds)
@@ -108,7 +109,7 @@ void solveMultipath(MultipathState& s) {
 
   if (s.settings.iterate && s.settings.hierarchical) {
     // Locally global lines of every subscene, numbered globally, cast once.
-#pragma mssp parallel_for cast_subscene_lines chunk(1) reduce(+: crossingWeight, entering, leaving, directWeight, castSeconds)
+#pragma mssp parallel_for cast_subscene_lines chunk(1) reduce(+: crossingWeight, entering, leaving, directWeight, castSeconds, transfersStored)
     for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
       const Stopwatch watch;
       s.lineRows[b] = castSubsceneLines(sceneBvh(s), s.patches, s.hierarchy, s.settings.seed,
@@ -116,6 +117,7 @@ void solveMultipath(MultipathState& s) {
                                         bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering,
                                         s.directWeight);
       countSubsceneCrossings(s.lineRows[b], s.hierarchy, s.crossingWeight, s.entering, s.leaving);
+      s.transfersStored += static_cast<std::int64_t>(s.lineRows[b].size());
       s.castSeconds += watch.seconds();
       showProgress("casting lines", b + 1, s.settings.bundleCount);
     }
@@ -175,12 +177,13 @@ void solveMultipath(MultipathState& s) {
     }
   } else if (s.settings.iterate) {
     // Global lines, cast once; their transfers are reused by every iteration.
-#pragma mssp parallel_for cast_lines chunk(1) reduce(+: crossings, castSeconds)
+#pragma mssp parallel_for cast_lines chunk(1) reduce(+: crossings, castSeconds, transfersStored)
     for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
       const Stopwatch watch;
       s.bundles[b] = castLines(sceneBvh(s), s.patches, s.sphere, s.settings.seed, b * s.settings.linesPerBundle,
                                bundleLength(s.settings.lines, s.settings.linesPerBundle, b));
       countCrossings(s.bundles[b], s.crossings);
+      s.transfersStored += static_cast<std::int64_t>(s.bundles[b].size());
       s.castSeconds += watch.seconds();
       showProgress("casting lines", b + 1, s.settings.bundleCount);
     }
@@ -342,8 +345,7 @@ RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOp
   summary.channels = s.settings.channels;
   summary.firstShotRays = s.settings.firstShotRays;
   summary.linesCast = s.settings.iterate ? s.settings.lines : 0;
-  for (const auto& row : s.bundles) summary.transfersStored += static_cast<std::int64_t>(row.size());
-  for (const auto& row : s.lineRows) summary.transfersStored += static_cast<std::int64_t>(row.size());
+  summary.transfersStored = s.transfersStored;
   summary.hierarchy = summarizeHierarchy(s, plan);
   summary.iterations = s.iterations;
   summary.emittedPower = s.emittedPower;

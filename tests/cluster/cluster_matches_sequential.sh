@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The generated cluster solver gives the sequential solver's answer (deferred form, same
 # scene, seed and options): within 1e-12 relative per patch, and the same bits for 1, 2, 3
-# and 5 slaves, for the combined program, and with speculation off.
+# and 5 slaves, for the combined program, with speculation off and with the version cache
+# off (the stored lines are scratch rows that stay on the slaves: they must not be resent).
 # Usage: cluster_matches_sequential.sh BIN_DIR SCENE [solver options...]
 set -euo pipefail
 bin=$1 scene=$2; shift 2
@@ -27,3 +28,6 @@ echo -n "combined program, 2 slaves: "; compare "$work/k1.csv" "$work/combined.c
 MSSP_SPECULATION=off "${mpirun[@]}" -np 1 "$bin/multipath_master" "${options[@]}" --out-csv "$work/off.csv" \
   : -np 2 "$bin/multipath_slave" 2>/dev/null
 echo -n "speculation off: "; compare "$work/k1.csv" "$work/off.csv" --identical
+MSSP_CACHE=off "${mpirun[@]}" -np 1 "$bin/multipath_master" "${options[@]}" --out-csv "$work/nocache.csv" \
+  : -np 2 "$bin/multipath_slave" 2>/dev/null
+echo -n "version cache off: "; compare "$work/k1.csv" "$work/nocache.csv" --identical
