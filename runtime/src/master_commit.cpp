@@ -92,45 +92,49 @@ void MasterEngine::apply_writes(Entry& entry, std::int64_t version) {
   Buffer& result = entry.result;
   const auto count = result.get<std::uint32_t>();
   for (std::uint32_t i = 0; i < count; ++i) {
-    const auto [id, kind, lo, hi] = get_record<WriteKind>(result);
-    const FieldInfo& f = field_at(program_, id);
-    Buffer data = get_bytes(result);
+    const auto write = get_record<WriteKind>(result);
+    const FieldInfo& f = field_at(program_, write.field);
     const bool declared = std::any_of(block.accesses.begin(), block.accesses.end(),
-                                      [id = id](const Access& a) { return a.field == id && writes(a); });
+                                      [&write](const Access& a) { return a.field == write.field && writes(a); });
     if (!declared) throw ProtocolError(std::string("write to field '") + f.name + "', which the block does not write");
-    switch (kind) {
-      case WriteKind::Whole:
-        f.load(state_, data);
-        versions_.resize(id, f.size(state_), version);
-        versions_.commit(id, {0, f.size(state_)}, version, entry.slave, entry.run);
-        if (f.residence == Residence::Slaves) scratch_keepers_[id].assign_all(f.size(state_), -1);
-        break;
-      case WriteKind::Kept:
-        if (f.residence != Residence::Slaves)
-          throw ProtocolError(std::string("kept rows of field '") + f.name + "', which is not a scratch field");
-        if (lo < 0 || hi > versions_.size(id) || lo > hi)
-          throw ProtocolError(std::string("kept rows outside field '") + f.name + "'");
-        versions_.commit(id, {lo, hi}, version, entry.slave, entry.run);
-        scratch_keepers_[id].assign({lo, hi}, entry.slave);
-        break;
-      case WriteKind::Range:
-        load_checked_range(f, state_, lo, hi, data);
-        versions_.commit(id, {lo, hi}, version, entry.slave, entry.run);
-        break;
-      case WriteKind::Partial:
-        if (!f.add) throw ProtocolError(std::string("reduce partial for field '") + f.name + "', which is not reducible");
-        f.add(state_, data);
-        versions_.commit(id, {0, f.size(state_)}, version, -1, entry.run);  // the slave holds a partial
-        break;
-      default:
-        throw ProtocolError("unknown write kind " + std::to_string(static_cast<int>(kind)));
-    }
-    if (data.remaining() != 0)
-      throw ProtocolError(std::string("write to field '") + f.name + "' has " + std::to_string(data.remaining()) +
-                          " bytes too many");
-    bump_field_generation(id);
+    get_bytes_in_place(result, f, [&](Buffer& data) { apply_write(entry, version, write, data); });
+    bump_field_generation(write.field);
   }
   if (result.remaining() != 0) throw ProtocolError("result has trailing bytes");
+}
+
+void MasterEngine::apply_write(const Entry& entry, std::int64_t version, const FieldRecord<WriteKind>& write,
+                               Buffer& data) {
+  const int id = write.field;
+  const FieldInfo& f = program_.fields[id];
+  const ElementRange range{write.a, write.b};
+  switch (write.kind) {
+    case WriteKind::Whole:
+      f.load(state_, data);
+      versions_.resize(id, f.size(state_), version);
+      versions_.commit(id, {0, f.size(state_)}, version, entry.slave, entry.run);
+      if (f.residence == Residence::Slaves) scratch_keepers_[id].assign_all(f.size(state_), -1);
+      break;
+    case WriteKind::Range:
+      load_checked_range(f, state_, range.first, range.second, data);
+      versions_.commit(id, range, version, entry.slave, entry.run);
+      break;
+    case WriteKind::Partial:
+      if (!f.add) throw ProtocolError(std::string("reduce partial for field '") + f.name + "', which is not reducible");
+      f.add(state_, data);
+      versions_.commit(id, {0, f.size(state_)}, version, -1, entry.run);  // the slave holds a partial
+      break;
+    case WriteKind::Kept:
+      if (f.residence != Residence::Slaves)
+        throw ProtocolError(std::string("kept rows of field '") + f.name + "', which is not a scratch field");
+      if (range.first < 0 || range.first > range.second || range.second > versions_.size(id))
+        throw ProtocolError(std::string("kept rows outside field '") + f.name + "'");
+      versions_.commit(id, range, version, entry.slave, entry.run);
+      scratch_keepers_[id].assign(range, entry.slave);
+      break;
+    default:
+      throw ProtocolError("unknown write kind " + std::to_string(static_cast<int>(write.kind)));
+  }
 }
 
 bool MasterEngine::commit_head() {

@@ -1,6 +1,7 @@
 // Dispatch: when an instance may go (inputs committed or predictable), to which slave
 // (affinity), and what it carries (the stale fields or ranges, the guesses).
 #include <algorithm>
+#include <cstring>
 
 #include "instance_access.h"
 #include "master_engine.h"
@@ -178,10 +179,17 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   const BlockInfo& block = program_.blocks[entry.block];
   check_scratch_writes(entry);
   const std::int64_t run = next_run_++;
-  Buffer updates;
+  Buffer message;
+  message.put(run);
+  message.put<std::int32_t>(entry.block);
+  message.put(entry.lo);
+  message.put(entry.hi);
+  put_bytes(message, entry.locals);
+  const std::size_t count_at = message.size();
   std::uint32_t count = 0;
+  message.put(count);  // filled in below
   auto add_update = [&](int field, UpdateKind kind, std::int64_t a, std::int64_t b) {
-    put_record(updates, FieldRecord<UpdateKind>{field, kind, a, b});
+    put_record(message, FieldRecord<UpdateKind>{field, kind, a, b});
     ++count;
   };
   // Vector fields first get their length, so ranges and partitioned writes land in place.
@@ -199,7 +207,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
                                         [&a](const ConsumedPrediction& p) { return p.field == a.field; });
     if (predicted != readiness.predictions.end()) {
       add_update(a.field, UpdateKind::Whole, 0, 1);
-      put_bytes(updates, Buffer(predicted->bytes));
+      put_bytes(message, Buffer(predicted->bytes));
       versions_.mark_rewriting(slave, a.field, {0, 1}, run);  // the slave's copy is a guess now
       continue;
     }
@@ -211,15 +219,19 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
         only_stale ? versions_.stale(slave, a.field, range) : std::vector<ElementRange>{range};
     for (const ElementRange& stale : to_send) {
       if (stale.first >= stale.second) continue;
-      Buffer data;
-      if (f.shape == FieldShape::Whole) {
+      const bool whole = f.shape == FieldShape::Whole;
+      if (whole) {
         add_update(a.field, UpdateKind::Whole, 0, 1);
-        f.save(state_, data);
       } else {
         add_update(a.field, UpdateKind::Range, stale.first, stale.second);
-        f.save_range(state_, stale.first, stale.second, data);
       }
-      put_bytes(updates, data);
+      put_bytes_in_place(message, [&](Buffer& data) {
+        if (whole) {
+          f.save(state_, data);
+        } else {
+          f.save_range(state_, stale.first, stale.second, data);
+        }
+      });
       versions_.mark_sent(slave, a.field, stale);
     }
   }
@@ -227,14 +239,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
     if (writes(a))
       versions_.mark_rewriting(slave, a.field, access_range(a, entry.lo, entry.hi, versions_.size(a.field)), run);
 
-  Buffer message;
-  message.put(run);
-  message.put<std::int32_t>(entry.block);
-  message.put(entry.lo);
-  message.put(entry.hi);
-  put_bytes(message, entry.locals);
-  message.put(count);
-  message.write(updates.data(), updates.size());
+  std::memcpy(message.bytes().data() + count_at, &count, sizeof count);
 
   entry.status = InstanceStatus::Running;
   entry.slave = slave;

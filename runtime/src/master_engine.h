@@ -21,6 +21,7 @@
 #include "idle_waiter.h"
 #include "master_session.h"
 #include "piecewise_versions.h"
+#include "protocol.h"
 #include "mssp/master.h"
 #include "reorder_buffer.h"
 #include "value_predictor.h"
@@ -76,6 +77,7 @@ class MasterEngine {
   bool predictions_hold(const Entry& entry);
   void train_predictors(const Entry& entry);
   void apply_writes(Entry& entry, std::int64_t version);
+  void apply_write(const Entry& entry, std::int64_t version, const FieldRecord<WriteKind>& write, Buffer& data);
   void squash_with_dependents(Entry& entry);
   void recover_from_branch(Entry& branch, bool outcome);
   void abandon(Entry& entry);  // a run thrown away: trace and count it

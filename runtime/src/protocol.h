@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <utility>
 
@@ -56,6 +57,32 @@ void load_checked_range(const FieldInfo& field, void* state, std::int64_t lo, st
 
 void put_bytes(Buffer& b, const Buffer& bytes);
 Buffer get_bytes(Buffer& b);
+
+// A byte string written in place: `write(b)` appends it, and its length, written before it,
+// is filled in afterwards. A field is serialized once, straight into the message.
+template <class Write>
+void put_bytes_in_place(Buffer& b, Write write) {
+  const std::size_t at = b.size();
+  b.put<std::uint64_t>(0);
+  write(b);
+  const std::uint64_t size = b.size() - at - sizeof(std::uint64_t);
+  std::memcpy(b.bytes().data() + at, &size, sizeof size);
+}
+
+// A byte string read in place: `read(b)` must consume exactly its declared length.
+template <class Read>
+void get_bytes_in_place(Buffer& b, const FieldInfo& field, Read read) {
+  const auto size = b.get<std::uint64_t>();
+  if (size > b.remaining())
+    throw ProtocolError(std::string("data of field '") + field.name + "': " + std::to_string(size) +
+                        " bytes, more than the message holds");
+  const std::size_t end = b.cursor() + size;
+  read(b);
+  if (b.cursor() != end)
+    throw ProtocolError(std::string("data of field '") + field.name + "' is " +
+                        (b.cursor() > end ? "shorter" : "longer") + " than its " + std::to_string(size) +
+                        " bytes of length say");
+}
 void put_string(Buffer& b, const std::string& s);
 std::string get_string(Buffer& b);
 

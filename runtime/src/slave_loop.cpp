@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -90,58 +91,57 @@ class Slave {
   void apply_updates(Buffer& message) {
     const auto count = message.get<std::uint32_t>();
     for (std::uint32_t i = 0; i < count; ++i) {
-      const auto [id, kind, a, b] = get_record<UpdateKind>(message);
-      const FieldInfo& f = field_at(program_, id);
-      if (kind == UpdateKind::Resize) {
-        if (a < 0) throw ProtocolError("negative length for field '" + std::string(f.name) + "'");
-        f.resize(state_.get(), a);
-        bump_field_generation(id);
+      const auto update = get_record<UpdateKind>(message);
+      const FieldInfo& f = field_at(program_, update.field);
+      if (update.kind == UpdateKind::Resize) {
+        if (update.a < 0) throw ProtocolError("negative length for field '" + std::string(f.name) + "'");
+        f.resize(state_.get(), update.a);
+        bump_field_generation(update.field);
         continue;
       }
-      Buffer data = get_bytes(message);
-      if (kind == UpdateKind::Whole) {
-        f.load(state_.get(), data);
-      } else if (kind == UpdateKind::Range) {
-        load_checked_range(f, state_.get(), a, b, data);
-      } else {
-        throw ProtocolError("unknown update kind " + std::to_string(static_cast<int>(kind)));
-      }
-      if (data.remaining() != 0) throw ProtocolError("update of field '" + std::string(f.name) + "' too long");
-      bump_field_generation(id);
+      get_bytes_in_place(message, f, [&](Buffer& data) {
+        if (update.kind == UpdateKind::Whole) {
+          f.load(state_.get(), data);
+        } else if (update.kind == UpdateKind::Range) {
+          load_checked_range(f, state_.get(), update.a, update.b, data);
+        } else {
+          throw ProtocolError("unknown update kind " + std::to_string(static_cast<int>(update.kind)));
+        }
+      });
+      bump_field_generation(update.field);
     }
   }
 
   Buffer result(const BlockInfo& block, std::int64_t lo, std::int64_t hi, double seconds) {
-    Buffer writes;
-    std::uint32_t count = 0;
+    Buffer message;
+    message.put(run_);
+    message.put(seconds);
+    message.put(static_cast<std::uint32_t>(
+        std::count_if(block.accesses.begin(), block.accesses.end(), [](const Access& a) { return a.mode != Mode::Read; })));
     for (const Access& a : block.accesses) {
       if (a.mode == Mode::Read) continue;
       const FieldInfo& f = field_at(program_, a.field);
       const std::int64_t size = f.size(state_.get());
-      Buffer data;
       WriteKind kind;
       ElementRange range{0, size};
       if (a.mode == Mode::Reduce) {
         kind = WriteKind::Partial;
-        f.save(state_.get(), data);
       } else if (a.extent == Extent::Whole || f.shape == FieldShape::Whole) {
         kind = WriteKind::Whole;
-        f.save(state_.get(), data);
       } else {
         range = access_range(a, lo, hi, size);
         kind = f.residence == Residence::Slaves ? WriteKind::Kept : WriteKind::Range;
-        if (kind == WriteKind::Range) f.save_range(state_.get(), range.first, range.second, data);
       }
-      put_record(writes, FieldRecord<WriteKind>{a.field, kind, range.first, range.second});
-      put_bytes(writes, data);
+      put_record(message, FieldRecord<WriteKind>{a.field, kind, range.first, range.second});
+      put_bytes_in_place(message, [&](Buffer& data) {
+        if (kind == WriteKind::Range) {
+          f.save_range(state_.get(), range.first, range.second, data);
+        } else if (kind != WriteKind::Kept) {
+          f.save(state_.get(), data);
+        }
+      });
       bump_field_generation(a.field);
-      ++count;
     }
-    Buffer message;
-    message.put(run_);
-    message.put(seconds);
-    message.put(count);
-    message.write(writes.data(), writes.size());
     return message;
   }
 

@@ -44,6 +44,16 @@ class Buffer {
     cursor_ += size;
   }
 
+  // The next `size` bytes, read in place (valid until the buffer changes).
+  const std::uint8_t* take(std::size_t size) {
+    if (size > remaining())
+      throw ProtocolError("message truncated: wanted " + std::to_string(size) + " bytes at offset " +
+                          std::to_string(cursor_) + ", only " + std::to_string(remaining()) + " left");
+    const std::uint8_t* at = bytes_.data() + cursor_;
+    cursor_ += size;
+    return at;
+  }
+
   template <class T>
   void put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>, "put() takes trivially copyable values");

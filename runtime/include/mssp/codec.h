@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -102,6 +103,34 @@ struct Reduce<std::vector<U>, std::enable_if_t<is_reducible<U>::value>> {
     for (std::size_t i = 0; i < into.size(); ++i) Reduce<U>::add(into[i], partial[i]);
   }
 };
+
+// Adds a partial sum that is still in a message to `into`, without decoding it first: the
+// master adds one partial per chunk, and a per-patch vector is large.
+template <class T>
+void add_encoded(T& into, Buffer& b) {
+  T partial;
+  Codec<T>::load(b, partial);
+  Reduce<T>::add(into, partial);
+}
+template <class U>
+void add_encoded(std::vector<U>& into, Buffer& b) {
+  if constexpr (std::is_arithmetic_v<U>) {
+    const auto count = b.get<std::uint64_t>();
+    if (count != into.size())
+      throw ProtocolError("reduce partial has " + std::to_string(count) + " elements, the field has " +
+                          std::to_string(into.size()));
+    const std::uint8_t* bytes = b.take(count * sizeof(U));
+    for (std::size_t i = 0; i < into.size(); ++i) {
+      U x;
+      std::memcpy(&x, bytes + i * sizeof(U), sizeof(U));
+      into[i] += x;
+    }
+  } else {
+    std::vector<U> partial;
+    Codec<std::vector<U>>::load(b, partial);
+    Reduce<std::vector<U>>::add(into, partial);
+  }
+}
 
 // Locals travel packed in declaration order: pack(f.i, f.x) on the master,
 // unpack(locals, i, x) in the slave's block entry.

@@ -175,11 +175,7 @@ FieldInfo field(const char* name, Residence residence = Residence::Master) {
   }
   if constexpr (is_reducible<T>::value) {
     info.zero = [](void* s) { Reduce<T>::zero(static_cast<State*>(s)->*Member); };
-    info.add = [](void* s, Buffer& b) {
-      T partial;
-      Codec<T>::load(b, partial);
-      Reduce<T>::add(static_cast<State*>(s)->*Member, partial);
-    };
+    info.add = [](void* s, Buffer& b) { add_encoded(static_cast<State*>(s)->*Member, b); };
   } else {
     info.zero = nullptr;
     info.add = nullptr;
