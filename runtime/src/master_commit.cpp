@@ -167,6 +167,7 @@ bool MasterEngine::commit_head() {
     trace_run(head, "committed", head.done_at);
     ++stats_.instances_committed;
     rob_.pop_head();
+    ++readiness_epoch_;
     step_blocked_ = false;
     progressed = true;
   }
@@ -183,6 +184,7 @@ void MasterEngine::trace_run(const Entry& entry, const char* outcome, double end
 }
 
 void MasterEngine::abandon(Entry& entry) {
+  ++readiness_epoch_;
   if (entry.kind != EntryKind::Instance || entry.status == InstanceStatus::Waiting) return;
   trace_run(entry, "squashed", entry.status == InstanceStatus::Done ? entry.done_at : session_.now());
   ++stats_.instances_squashed;

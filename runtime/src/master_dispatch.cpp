@@ -14,7 +14,7 @@ bool MasterEngine::older_writer_overlaps(const Entry& entry, int field, ElementR
   const std::int64_t size = versions_.size(field);
   for (auto it = rob_.begin(); it != rob_.end(); ++it) {
     if (it->sequence >= entry.sequence) break;
-    if (it->kind != EntryKind::Instance) continue;
+    if (it->kind != EntryKind::Instance || !block_writes_field_[it->block][field]) continue;
     for (const Access& a : program_.blocks[it->block].accesses) {
       if (!writes(a) || a.field != field) continue;
       // A whole write may give a vector field another length (an empty field filled by a
@@ -165,8 +165,12 @@ bool MasterEngine::dispatch() {
   for (Entry& entry : rob_) {
     if (!slave_free()) break;
     if (entry.kind != EntryKind::Instance || entry.status != InstanceStatus::Waiting) continue;
+    if (entry.unready_at_epoch == readiness_epoch_) continue;
     Readiness r = readiness(entry);
-    if (!r.ready) continue;
+    if (!r.ready) {
+      entry.unready_at_epoch = readiness_epoch_;
+      continue;
+    }
     const int slave = choose_slave(entry, r);
     if (slave < 0) continue;  // the slave it needs is full
     send_run(entry, slave, std::move(r));

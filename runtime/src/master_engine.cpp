@@ -41,7 +41,12 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       versions_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
       btb_(session.program.branch_sites.size()),
       outstanding_(session.slaves.size()),
-      waiter_(session.world.idle_policy) {}
+      waiter_(session.world.idle_policy),
+      block_writes_field_(session.program.blocks.size(), std::vector<bool>(session.program.fields.size(), false)) {
+  for (std::size_t b = 0; b < program_.blocks.size(); ++b)
+    for (const Access& a : program_.blocks[b].accesses)
+      if (writes(a)) block_writes_field_[b][a.field] = true;
+}
 
 Stats MasterEngine::run() {
   const double started = session_.now();

@@ -115,6 +115,8 @@ class MasterEngine {
   std::int64_t next_occurrence_ = 1;
   std::int64_t next_run_ = 1;
   std::int64_t commit_version_ = 0;
+  std::int64_t readiness_epoch_ = 0;  // bumped by what can make a waiting instance ready
+  std::vector<std::vector<bool>> block_writes_field_;  // [block][field]
   std::size_t next_slave_ = 0;  // round-robin start among equal candidates
   bool ended_ = false;
   bool step_blocked_ = false;  // a wait_for or branch was not ready: step again after a commit

@@ -33,6 +33,9 @@ struct Entry {
   std::int64_t lo = 0, hi = 0;
   Buffer locals;
   InstanceStatus status = InstanceStatus::Waiting;
+  // The master's readiness epoch when this waiting instance was last found not ready: until
+  // something commits or is squashed, it stays not ready and is not examined again.
+  std::int64_t unready_at_epoch = -1;
   int slave = -1;       // index of the slave it runs on
   std::int64_t run = 0; // id of the current run; results of older runs are discarded
   std::vector<ConsumedPrediction> predictions;
