@@ -11,6 +11,7 @@ add_library(mssp
   src/master_commit.cpp
   src/master_dispatch.cpp
   src/master_engine.cpp
+  src/master_scratch.cpp
   src/master_session.cpp
   src/mpi_channel.cpp
   src/piecewise_versions.cpp

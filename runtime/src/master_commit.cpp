@@ -29,6 +29,7 @@ void MasterEngine::handle_message(Message& message) {
   const int slave = session_.slave_index(message.source);
   session_.slaves[slave].last_heard = session_.now();
   if (message.tag == kHeartbeat) return;
+  if (message.tag == kFetched) return receive_fetched(slave, message.body);
   if (message.tag != kResult && message.tag != kFailure)
     throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
   const auto run = message.body.get<std::int64_t>();
@@ -113,7 +114,10 @@ void MasterEngine::apply_write(const Entry& entry, std::int64_t version, const F
       f.load(state_, data);
       versions_.resize(id, f.size(state_), version);
       versions_.commit(id, {0, f.size(state_)}, version, entry.slave, entry.run);
-      if (f.residence == Residence::Slaves) scratch_keepers_[id].assign_all(f.size(state_), -1);
+      if (f.residence == Residence::Slaves) {
+        scratch_keepers_[id].assign_all(f.size(state_), -1);
+        scratch_fetching_[id].assign_all(f.size(state_), 0);
+      }
       break;
     case WriteKind::Range:
       load_checked_range(f, state_, range.first, range.second, data);

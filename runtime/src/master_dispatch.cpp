@@ -67,6 +67,7 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
     if (!config_.predict_always && !predictor(entry.block, *speculation).confident()) return {false, {}};
     to_predict.push_back(&*speculation);
   }
+  if (!scratch_rows_in_place(entry)) return {false, {}};
   Readiness r;
   const std::int64_t distance = to_predict.empty() ? 0 : prediction_distance(entry);
   for (const Speculation* speculation : to_predict) {
@@ -75,43 +76,6 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
     r.predictions.push_back({speculation->field, scalar_to_bytes(program_.fields[speculation->field], *guess)});
   }
   return r;
-}
-
-int MasterEngine::scratch_keeper(const Entry& entry) const {
-  int keeper = -1;
-  const BlockInfo& block = program_.blocks[entry.block];
-  for (const Access& a : block.accesses) {
-    if (a.mode != Mode::Read || program_.fields[a.field].residence != Residence::Slaves) continue;
-    const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
-    scratch_keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
-      if (slave < 0 || slave == keeper) return;
-      if (keeper >= 0)
-        session_.fail(describe_instance(block, entry.lo, entry.hi) + " reads rows [" + std::to_string(first) + ", " +
-                      std::to_string(last) + ") of scratch field '" + program_.fields[a.field].name +
-                      "' from slave rank " + std::to_string(session_.slaves[slave].rank) + " and others from rank " +
-                      std::to_string(session_.slaves[keeper].rank) +
-                      ": an instance may read only rows that one slave keeps (read a scratch field with the "
-                      "partition that wrote it)");
-      keeper = static_cast<int>(slave);
-    });
-  }
-  return keeper;
-}
-
-void MasterEngine::check_scratch_writes(const Entry& entry) const {
-  const BlockInfo& block = program_.blocks[entry.block];
-  for (const Access& a : block.accesses) {
-    if (!writes(a) || program_.fields[a.field].residence != Residence::Slaves) continue;
-    const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
-    scratch_keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
-      if (slave < 0) return;
-      session_.fail(describe_instance(block, entry.lo, entry.hi) + " writes rows [" + std::to_string(first) + ", " +
-                    std::to_string(last) + ") of scratch field '" + program_.fields[a.field].name +
-                    "', which an earlier block wrote and only slave rank " +
-                    std::to_string(session_.slaves[slave].rank) +
-                    " keeps: each row of a scratch field is written once per run of the program function");
-    });
-  }
 }
 
 int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
@@ -181,7 +145,6 @@ bool MasterEngine::dispatch() {
 
 void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   const BlockInfo& block = program_.blocks[entry.block];
-  check_scratch_writes(entry);
   const std::int64_t run = next_run_++;
   Buffer message;
   message.put(run);

@@ -58,8 +58,12 @@ Stats MasterEngine::run() {
   }
   versions_.reset(sizes, ++commit_version_);
   scratch_keepers_.assign(program_.fields.size(), PiecewiseVersions());
-  for (std::size_t f = 0; f < program_.fields.size(); ++f)
-    if (program_.fields[f].residence == Residence::Slaves) scratch_keepers_[f].assign_all(sizes[f], -1);
+  scratch_fetching_.assign(program_.fields.size(), PiecewiseVersions());
+  for (std::size_t f = 0; f < program_.fields.size(); ++f) {
+    if (program_.fields[f].residence != Residence::Slaves) continue;
+    scratch_keepers_[f].assign_all(sizes[f], -1);
+    scratch_fetching_[f].assign_all(sizes[f], 0);
+  }
 
   bool changed = true;  // dispatch decisions change only with messages, commits and issues
   for (;;) {
@@ -81,7 +85,7 @@ Stats MasterEngine::run() {
       changed = true;
       continue;
     }
-    if (ended_ && !pending_.active && rob_.empty()) break;
+    if (ended_ && !pending_.active && rob_.empty() && fetches_in_flight_ == 0) break;
     if (changed) {
       waiter_.progressed();
       changed = false;

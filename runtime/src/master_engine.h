@@ -69,8 +69,11 @@ class MasterEngine {
   Readiness readiness(const Entry& entry);
   bool older_writer_overlaps(const Entry& entry, int field, ElementRange range) const;
   int choose_slave(const Entry& entry, const Readiness& readiness);
+  // Scratch fields (master_scratch.cpp).
   int scratch_keeper(const Entry& entry) const;
-  void check_scratch_writes(const Entry& entry) const;
+  bool scratch_rows_in_place(const Entry& entry);
+  void fetch_kept_rows(int field, ElementRange range);
+  void receive_fetched(int slave, Buffer& body);
   void send_run(Entry& entry, int slave, Readiness readiness);
 
   bool commit_head();
@@ -103,6 +106,8 @@ class MasterEngine {
   // Per scratch field (Residence::Slaves), per element: the slave that keeps its committed
   // value, or -1 while the master's copy is the committed one (nothing wrote it yet).
   std::vector<PiecewiseVersions> scratch_keepers_;
+  std::vector<PiecewiseVersions> scratch_fetching_;  // 1 where a Fetch for the row is in flight
+  int fetches_in_flight_ = 0;
   BranchTargetBuffer btb_;
   std::map<std::pair<int, int>, std::unique_ptr<ValuePredictor>> predictors_;  // (block, field)
   std::map<int, std::int64_t> last_trained_occurrence_;                        // block -> occurrence

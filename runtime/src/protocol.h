@@ -8,6 +8,8 @@
 //   Failure   slave -> master  int64 run, string what (the block threw)
 //   Heartbeat slave -> master  (empty) while a long block runs
 //   Shutdown  master -> slave  (empty)
+//   Fetch     master -> slave  uint32 n, n x {int32 field, int64 lo, int64 hi}: kept rows wanted back
+//   Fetched   slave -> master  uint32 n, n x {int32 field, int64 lo, int64 hi, bytes data}
 #pragma once
 
 #include <cstdint>
@@ -20,7 +22,7 @@
 
 namespace mssp {
 
-enum Tag : int { kHello = 101, kRun, kResult, kFailure, kHeartbeat, kShutdown };
+enum Tag : int { kHello = 101, kRun, kResult, kFailure, kHeartbeat, kShutdown, kFetch, kFetched };
 
 // Resize: the vector gets a elements. Whole: data is the field. Range: data holds elements [a, b).
 enum class UpdateKind : std::uint8_t { Resize, Whole, Range };

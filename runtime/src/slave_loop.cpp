@@ -87,6 +87,27 @@ class Slave {
 
   std::int64_t current_run() const { return run_; }
 
+  // The kept rows the master asks back (a Fetch): what this slave's copy holds now.
+  Buffer fetched(Buffer& request) {
+    const auto count = request.get<std::uint32_t>();
+    Buffer reply;
+    reply.put(count);
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const auto field = request.get<std::int32_t>();
+      const auto lo = request.get<std::int64_t>();
+      const auto hi = request.get<std::int64_t>();
+      const FieldInfo& f = field_at(program_, field);
+      if (lo < 0 || lo > hi || hi > f.size(state_.get()))
+        throw ProtocolError(std::string("fetch of rows outside field '") + f.name + "'");
+      reply.put(field);
+      reply.put(lo);
+      reply.put(hi);
+      put_bytes_in_place(reply, [&](Buffer& data) { f.save_range(state_.get(), lo, hi, data); });
+    }
+    if (request.remaining() != 0) throw ProtocolError("fetch message has trailing bytes");
+    return reply;
+  }
+
  private:
   void apply_updates(Buffer& message) {
     const auto count = message.get<std::uint32_t>();
@@ -174,6 +195,11 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
     waiter.progressed();
     if (message->tag == kShutdown) break;
     try {
+      if (message->tag == kFetch) {
+        channel.send(kMaster, kFetched, slave.fetched(message->body));
+        channel.flush();
+        continue;
+      }
       if (message->tag != kRun) throw ProtocolError("unexpected message tag " + std::to_string(message->tag));
       channel.send(kMaster, kResult, slave.run(message->body, heartbeat));
       // A large result goes by rendezvous: it moves only while this slave calls MPI, so it
