@@ -9,11 +9,12 @@ set(example_arguments_heat 1500)
 set(example_arguments_nbody 96 8)
 set(example_arguments_mandelbrot 96 48)
 set(example_arguments_shares 64 6)
+set(example_arguments_rows 40 3)
 
 # The n-body example spans files: its state is in a header, its main in main.cpp.
 set(example_sources_nbody nbody/main.cpp)
 
-foreach(example heat nbody mandelbrot shares)
+foreach(example heat nbody mandelbrot shares rows)
   add_executable(${example}_sequential ${example}/${example}.cpp ${example_sources_${example}})
   target_compile_options(${example}_sequential PRIVATE -Wno-unknown-pragmas)
   if(example_sources_${example})
@@ -38,3 +39,14 @@ foreach(example heat nbody mandelbrot shares)
     set_tests_properties(${test} PROPERTIES TIMEOUT 300 ENVIRONMENT "${environment}")
   endforeach()
 endforeach()
+
+# Rows of a scratch field rebuilt by a second parallel_for: the runtime fetches the kept rows
+# back before they are overwritten (a squash could otherwise lose their only copy), and the
+# answer is still the sequential one.
+add_test(NAME translator_example_rows_rewrite
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py --mpiexec ${MPIEXEC_EXECUTABLE}
+                 --launch mpmd --slaves 1,2,4 --sequential $<TARGET_FILE:rows_sequential>
+                 --master $<TARGET_FILE:rows_master> --slave $<TARGET_FILE:rows_slave>
+                 --combined $<TARGET_FILE:rows> -- 40 3 rewrite)
+set_tests_properties(translator_example_rows_rewrite PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
