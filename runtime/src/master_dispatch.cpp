@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "instance_access.h"
+#include "mssp/cached.h"
 #include "master_engine.h"
 #include "protocol.h"
 #include "scalar_value.h"
@@ -143,6 +144,23 @@ bool MasterEngine::dispatch() {
   return sent;
 }
 
+const Buffer& MasterEngine::encoded_field(int field) {
+  EncodedField& cached = encoded_[field];
+  const std::uint64_t generation = detail::field_generation(field);
+  if (!cached.valid || cached.generation != generation) {
+    const FieldInfo& f = program_.fields[field];
+    cached.bytes = Buffer();
+    if (f.shape == FieldShape::Whole) {
+      f.save(state_, cached.bytes);
+    } else {
+      f.save_range(state_, 0, f.size(state_), cached.bytes);
+    }
+    cached.generation = generation;
+    cached.valid = true;
+  }
+  return cached.bytes;
+}
+
 void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   const BlockInfo& block = program_.blocks[entry.block];
   const std::int64_t run = next_run_++;
@@ -192,13 +210,11 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
       } else {
         add_update(a.field, UpdateKind::Range, stale.first, stale.second);
       }
-      put_bytes_in_place(message, [&](Buffer& data) {
-        if (whole) {
-          f.save(state_, data);
-        } else {
-          f.save_range(state_, stale.first, stale.second, data);
-        }
-      });
+      if (stale == ElementRange{0, versions_.size(a.field)}) {
+        put_bytes(message, encoded_field(a.field));
+      } else {
+        put_bytes_in_place(message, [&](Buffer& data) { f.save_range(state_, stale.first, stale.second, data); });
+      }
       versions_.mark_sent(slave, a.field, stale);
     }
   }

@@ -75,6 +75,9 @@ class MasterEngine {
   void fetch_kept_rows(int field, ElementRange range);
   void receive_fetched(int slave, Buffer& body);
   void send_run(Entry& entry, int slave, Readiness readiness);
+  // A whole field as an update carries it, encoded once per change: the same geometry or
+  // shares go to every slave.
+  const Buffer& encoded_field(int field);
 
   bool commit_head();
   bool predictions_hold(const Entry& entry);
@@ -105,6 +108,12 @@ class MasterEngine {
   FieldVersions versions_;
   // Per scratch field (Residence::Slaves), per element: the slave that keeps its committed
   // value, or -1 while the master's copy is the committed one (nothing wrote it yet).
+  struct EncodedField {
+    bool valid = false;
+    std::uint64_t generation = 0;
+    Buffer bytes;
+  };
+  std::map<int, EncodedField> encoded_;
   std::vector<PiecewiseVersions> scratch_keepers_;
   std::vector<PiecewiseVersions> scratch_fetching_;  // 1 where a Fetch for the row is in flight
   int fetches_in_flight_ = 0;

@@ -2,6 +2,7 @@
 // that reads kept rows runs there; when that cannot be (rows kept by two slaves, or an
 // instance about to rewrite kept rows, whose only copy a squash would lose) the rows are
 // fetched back to the master first, and the instance waits for them.
+#include "field_generation.h"
 #include "instance_access.h"
 #include "master_engine.h"
 #include "protocol.h"
@@ -87,6 +88,7 @@ void MasterEngine::receive_fetched(int slave, Buffer& body) {
     });
     if (!asked) throw ProtocolError(std::string("fetched rows of field '") + f.name + "' that this slave does not keep");
     get_bytes_in_place(body, f, [&](Buffer& data) { load_checked_range(f, state_, lo, hi, data); });
+    bump_field_generation(field);
     scratch_keepers_[field].assign({lo, hi}, -1);  // the master's copy is the committed one again
     scratch_fetching_[field].assign({lo, hi}, 0);
     --fetches_in_flight_;
