@@ -79,9 +79,11 @@ def _findings(rows, chunk, sequential, slowdown, link, models):
                    f" {_master_busy(last):.0%} at {last['slaves']} nodes, while its link carries"
                    f" {last['bytes_received'] / (last['wall_seconds'] * link[platform]):.0%}"
                    f" of its bandwidth: the master's processing bends the curve, not the network. It sends {sent}"
-                   " (each slave's copy of the fields brought up to date), and its time per block grows"
-                   " with the slaves. No sub-master was built: the master's cost that grows is its own"
-                   " dispatch scan, which a sub-master would not remove (sim/README.md).")
+                   " (each slave's copy of the fields brought up to date). Where the master's time goes"
+                   " (sim/README.md, timed in simulated time): the first copy of the geometry for each"
+                   " slave, one after another, and one per-patch partial sum to receive and add per chunk"
+                   " and pass. No sub-master was built; what it would take off the master is those partial"
+                   " sums, combined among slaves in a fixed order (sim/README.md).")
     for platform, model in models.items():
         sweep = [r for r in rows if r.get("sweep") and r["platform"] == platform]
         if model and sweep:
@@ -89,8 +91,8 @@ def _findings(rows, chunk, sequential, slowdown, link, models):
                     for n in {r["slaves"] for r in sweep}}
             out.append(f"- Model, {platform}: {model['t_block'] * 1e3:.3f} ms of master time per block and"
                        f" {model['t_slave'] * 1e3:.3f} ms per slave and pass; what moves the peak out is less master"
-                       " work per slave and pass (profiled in sim/README.md: the master's affinity scan over"
-                       f" every free slave for every block) and fewer, larger blocks (the chunk table: the fastest chunk is"
+                       " work per block (sim/README.md: the partial sums it adds, the geometry copies it"
+                       f" makes) and fewer, larger blocks (the chunk table: the fastest chunk is"
                        f" {', '.join(str(c) for c in sorted(best))} lines against the {chunk} of the node series).")
     gains = []
     for platform in ("modern", "paper"):
