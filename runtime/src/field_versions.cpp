@@ -24,10 +24,6 @@ std::int64_t FieldVersions::stale_count(int slave, int field, ElementRange range
   return held_[slave][field].count_differences(committed_[field], range);
 }
 
-bool FieldVersions::holds(int slave, int field, ElementRange range) const {
-  return stale_count(slave, field, range) == 0;
-}
-
 void FieldVersions::mark_sent(int slave, int field, ElementRange range) {
   held_[slave][field].copy_from(committed_[field], range);
 }

@@ -30,7 +30,6 @@ class FieldVersions {
   // Maximal runs inside [lo, hi) that `slave` does not hold at the committed version.
   std::vector<ElementRange> stale(int slave, int field, ElementRange range) const;
   std::int64_t stale_count(int slave, int field, ElementRange range) const;
-  bool holds(int slave, int field, ElementRange range) const;  // nothing in range is stale
 
   void mark_sent(int slave, int field, ElementRange range);
   void mark_rewriting(int slave, int field, ElementRange range, std::int64_t run);

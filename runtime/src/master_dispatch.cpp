@@ -68,8 +68,10 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
     if (!config_.predict_always && !predictor(entry.block, *speculation).confident()) return {false, {}};
     to_predict.push_back(&*speculation);
   }
-  if (!scratch_rows_in_place(entry)) return {false, {}};
+  const std::optional<int> keeper = scratch_placement(entry);
+  if (!keeper) return {false, {}};
   Readiness r;
+  r.keeper = *keeper;
   const std::int64_t distance = to_predict.empty() ? 0 : prediction_distance(entry);
   for (const Speculation* speculation : to_predict) {
     const auto guess = predictor(entry.block, *speculation).predict_ahead(distance);
@@ -83,7 +85,7 @@ int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
   const BlockInfo& block = program_.blocks[entry.block];
   const std::size_t n = session_.slaves.size();
   // Rows of a scratch field exist only where they were made: the instance goes there or waits.
-  const int keeper = scratch_keeper(entry);
+  const int keeper = readiness.keeper;
   if (keeper >= 0)
     return outstanding_[keeper].size() < static_cast<std::size_t>(config_.slave_queue) ? keeper : -1;
   const auto free_slaves = std::count_if(outstanding_.begin(), outstanding_.end(), [this](const auto& runs) {

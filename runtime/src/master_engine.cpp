@@ -39,6 +39,7 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       master_(*this),
       rob_(session.config.rob_size),
       versions_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
+      encoded_(session.program.fields.size()),
       btb_(session.program.branch_sites.size()),
       outstanding_(session.slaves.size()),
       waiter_(session.world.idle_policy),

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "branch_target_buffer.h"
@@ -54,6 +55,7 @@ class MasterEngine {
   struct Readiness {
     bool ready = true;
     std::vector<ConsumedPrediction> predictions;
+    int keeper = -1;  // the slave that keeps the scratch rows it reads, or -1: any slave
   };
 
   bool can_step() const;
@@ -70,8 +72,9 @@ class MasterEngine {
   bool older_writer_overlaps(const Entry& entry, int field, ElementRange range) const;
   int choose_slave(const Entry& entry, const Readiness& readiness);
   // Scratch fields (master_scratch.cpp).
-  int scratch_keeper(const Entry& entry) const;
-  bool scratch_rows_in_place(const Entry& entry);
+  // Where the instance's scratch rows allow it to run: nullopt while rows must come back
+  // first, else the one slave that keeps what it reads (-1: any slave).
+  std::optional<int> scratch_placement(const Entry& entry);
   void fetch_kept_rows(int field, ElementRange range);
   void receive_fetched(int slave, Buffer& body);
   void send_run(Entry& entry, int slave, Readiness readiness);
@@ -106,14 +109,14 @@ class MasterEngine {
 
   ReorderBuffer rob_;
   FieldVersions versions_;
-  // Per scratch field (Residence::Slaves), per element: the slave that keeps its committed
-  // value, or -1 while the master's copy is the committed one (nothing wrote it yet).
   struct EncodedField {
     bool valid = false;
     std::uint64_t generation = 0;
     Buffer bytes;
   };
-  std::map<int, EncodedField> encoded_;
+  std::vector<EncodedField> encoded_;  // [field]
+  // Per scratch field (Residence::Slaves), per element: the slave that keeps its committed
+  // value, or -1 while the master's copy is the committed one.
   std::vector<PiecewiseVersions> scratch_keepers_;
   std::vector<PiecewiseVersions> scratch_fetching_;  // 1 where a Fetch for the row is in flight
   int fetches_in_flight_ = 0;

@@ -9,19 +9,7 @@
 
 namespace mssp {
 
-int MasterEngine::scratch_keeper(const Entry& entry) const {
-  int keeper = -1;
-  for (const Access& a : program_.blocks[entry.block].accesses) {
-    if (a.mode != Mode::Read || program_.fields[a.field].residence != Residence::Slaves) continue;
-    const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
-    scratch_keepers_[a.field].for_each(range, [&](std::int64_t, std::int64_t, std::int64_t slave) {
-      if (slave >= 0) keeper = static_cast<int>(slave);
-    });
-  }
-  return keeper;
-}
-
-bool MasterEngine::scratch_rows_in_place(const Entry& entry) {
+std::optional<int> MasterEngine::scratch_placement(const Entry& entry) {
   struct Kept {
     int field;
     ElementRange range;
@@ -34,7 +22,7 @@ bool MasterEngine::scratch_rows_in_place(const Entry& entry) {
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
     // A rewrite waits for older writers of its rows: only once they committed is it known
     // which rows are kept where (and must come back before they are overwritten).
-    if (writes(a) && older_writer_overlaps(entry, a.field, range)) return false;
+    if (writes(a) && older_writer_overlaps(entry, a.field, range)) return std::nullopt;
     scratch_keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
       if (slave < 0) return;
       if (writes(a)) {
@@ -46,11 +34,11 @@ bool MasterEngine::scratch_rows_in_place(const Entry& entry) {
       keeper = static_cast<int>(slave);
     });
   }
-  if (rewrites.empty() && !several_keepers) return true;
+  if (rewrites.empty() && !several_keepers) return keeper;
   for (const Kept& k : rewrites) fetch_kept_rows(k.field, k.range);
   if (several_keepers)
     for (const Kept& k : reads) fetch_kept_rows(k.field, k.range);
-  return false;
+  return std::nullopt;
 }
 
 void MasterEngine::fetch_kept_rows(int field, ElementRange range) {

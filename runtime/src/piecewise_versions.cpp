@@ -68,26 +68,19 @@ void PiecewiseVersions::copy_from(const PiecewiseVersions& source, Range range) 
 std::vector<PiecewiseVersions::Range> PiecewiseVersions::differences(const PiecewiseVersions& other,
                                                                      Range range) const {
   std::vector<Range> runs;
-  for_each(range, [&](std::int64_t a, std::int64_t b, std::int64_t mine) {
-    other.for_each({a, b}, [&](std::int64_t c, std::int64_t d, std::int64_t theirs) {
-      if (mine == theirs) return;
-      if (!runs.empty() && runs.back().second == c) {
-        runs.back().second = d;
-      } else {
-        runs.emplace_back(c, d);
-      }
-    });
+  for_each_difference(other, range, [&](std::int64_t first, std::int64_t second) {
+    if (!runs.empty() && runs.back().second == first) {
+      runs.back().second = second;
+    } else {
+      runs.emplace_back(first, second);
+    }
   });
   return runs;
 }
 
 std::int64_t PiecewiseVersions::count_differences(const PiecewiseVersions& other, Range range) const {
   std::int64_t count = 0;
-  for_each(range, [&](std::int64_t a, std::int64_t b, std::int64_t mine) {
-    other.for_each({a, b}, [&](std::int64_t c, std::int64_t d, std::int64_t theirs) {
-      if (mine != theirs) count += d - c;
-    });
-  });
+  for_each_difference(other, range, [&](std::int64_t first, std::int64_t second) { count += second - first; });
   return count;
 }
 

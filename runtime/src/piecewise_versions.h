@@ -48,6 +48,15 @@ class PiecewiseVersions {
   std::int64_t count_differences(const PiecewiseVersions& other, Range range) const;
 
  private:
+  // Calls visit(first, second) for each run inside `range` where this and `other` differ.
+  template <class Visit>
+  void for_each_difference(const PiecewiseVersions& other, Range range, Visit visit) const {
+    for_each(range, [&](std::int64_t a, std::int64_t b, std::int64_t mine) {
+      other.for_each({a, b}, [&](std::int64_t c, std::int64_t d, std::int64_t theirs) {
+        if (mine != theirs) visit(c, d);
+      });
+    });
+  }
   // A run boundary at `position` (0 < position < size_), so edits can start or stop there.
   void split_at(std::int64_t position);
   // Joins the runs around `position` when they hold the same value.

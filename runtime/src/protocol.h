@@ -81,9 +81,8 @@ void get_bytes_in_place(Buffer& b, const FieldInfo& field, Read read) {
   const std::size_t end = b.cursor() + size;
   read(b);
   if (b.cursor() != end)
-    throw ProtocolError(std::string("data of field '") + field.name + "' is " +
-                        (b.cursor() > end ? "shorter" : "longer") + " than its " + std::to_string(size) +
-                        " bytes of length say");
+    throw ProtocolError(std::string("data of field '") + field.name + "' takes " +
+                        std::to_string(b.cursor() - (end - size)) + " bytes, its length says " + std::to_string(size));
 }
 void put_string(Buffer& b, const std::string& s);
 std::string get_string(Buffer& b);

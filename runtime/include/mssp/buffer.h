@@ -37,11 +37,8 @@ class Buffer {
 #endif
   }
   void read(void* data, std::size_t size) {
-    if (size > remaining())
-      throw ProtocolError("message truncated: wanted " + std::to_string(size) + " bytes at offset " +
-                          std::to_string(cursor_) + ", only " + std::to_string(remaining()) + " left");
-    if (size != 0) std::memcpy(data, bytes_.data() + cursor_, size);
-    cursor_ += size;
+    const std::uint8_t* from = take(size);
+    if (size != 0) std::memcpy(data, from, size);
   }
 
   // The next `size` bytes, read in place (valid until the buffer changes).

@@ -29,8 +29,8 @@ enum class FieldShape : std::uint8_t { Whole, Elements, Rows };
 
 // Where the committed value of a field lives. Master: every write comes back to the master.
 // Slaves (`#pragma mssp program scratch(f)`): the rows a block writes stay on the slave that
-// wrote them, and the blocks that read them run there; the master's copy keeps the value it
-// had when the program function started (the paper kept intersection lists on a disk).
+// wrote them, and the blocks that read them run there; they come back to the master only when
+// a block needs them elsewhere (the paper kept intersection lists on a disk).
 enum class Residence : std::uint8_t { Master, Slaves };
 
 // What a speculate() input is, for the value predictors (only arithmetic scalars qualify).
