@@ -6,6 +6,7 @@ add_library(mssp
   src/config.cpp
   src/field_generation.cpp
   src/field_versions.cpp
+  src/gathered_body.cpp
   src/idle_waiter.cpp
   src/launch.cpp
   src/master_commit.cpp

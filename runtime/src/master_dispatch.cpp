@@ -2,6 +2,7 @@
 // (affinity), and what it carries (the stale fields or ranges, the guesses).
 #include <algorithm>
 #include <cstring>
+#include <memory>
 
 #include "instance_access.h"
 #include "mssp/cached.h"
@@ -146,19 +147,19 @@ bool MasterEngine::dispatch() {
   return sent;
 }
 
-const Buffer& MasterEngine::encoded_field(int field) {
+std::shared_ptr<const Buffer> MasterEngine::encoded_field(int field) {
   EncodedField& cached = encoded_[field];
   const std::uint64_t generation = detail::field_generation(field);
-  if (!cached.valid || cached.generation != generation) {
+  if (!cached.bytes || cached.generation != generation) {
     const FieldInfo& f = program_.fields[field];
-    cached.bytes = Buffer();
+    auto bytes = std::make_shared<Buffer>();
     if (f.shape == FieldShape::Whole) {
-      f.save(state_, cached.bytes);
+      f.save(state_, *bytes);
     } else {
-      f.save_range(state_, 0, f.size(state_), cached.bytes);
+      f.save_range(state_, 0, f.size(state_), *bytes);
     }
+    cached.bytes = std::move(bytes);  // messages in flight keep the old encoding
     cached.generation = generation;
-    cached.valid = true;
   }
   return cached.bytes;
 }
@@ -166,7 +167,8 @@ const Buffer& MasterEngine::encoded_field(int field) {
 void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   const BlockInfo& block = program_.blocks[entry.block];
   const std::int64_t run = next_run_++;
-  Buffer message;
+  GatheredBody body;
+  Buffer& message = body.own();
   message.put(run);
   message.put<std::int32_t>(entry.block);
   message.put(entry.lo);
@@ -213,7 +215,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
         add_update(a.field, UpdateKind::Range, stale.first, stale.second);
       }
       if (stale == ElementRange{0, versions_.size(a.field)}) {
-        put_bytes(message, encoded_field(a.field));
+        body.put_shared_bytes(encoded_field(a.field));
       } else {
         put_bytes_in_place(message, [&](Buffer& data) { f.save_range(state_, stale.first, stale.second, data); });
       }
@@ -231,13 +233,13 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   entry.run = run;
   entry.predictions = std::move(readiness.predictions);
   entry.sent_at = session_.now();
-  entry.bytes_sent = static_cast<std::int64_t>(message.size());
+  entry.bytes_sent = static_cast<std::int64_t>(body.size());
   ++stats_.instances_issued;
   stats_.bytes_sent += entry.bytes_sent;
   stats_.value_predictions += static_cast<std::int64_t>(entry.predictions.size());
   if (outstanding_[slave].empty()) session_.slaves[slave].last_heard = entry.sent_at;  // silence counts from now
   outstanding_[slave].push_back({run, entry.block, entry.lo, entry.hi});
-  session_.channel.send(session_.slaves[slave].rank, kRun, std::move(message));
+  session_.channel.send(session_.slaves[slave].rank, kRun, std::move(body));
 }
 
 }  // namespace mssp

@@ -78,9 +78,9 @@ class MasterEngine {
   void fetch_kept_rows(int field, ElementRange range);
   void receive_fetched(int slave, Buffer& body);
   void send_run(Entry& entry, int slave, Readiness readiness);
-  // A whole field as an update carries it, encoded once per change: the same geometry or
-  // shares go to every slave.
-  const Buffer& encoded_field(int field);
+  // A whole field as an update carries it, encoded once per change and shared by the messages
+  // that carry it: the same geometry or shares go to every slave.
+  std::shared_ptr<const Buffer> encoded_field(int field);
 
   bool commit_head();
   bool predictions_hold(const Entry& entry);
@@ -110,9 +110,8 @@ class MasterEngine {
   ReorderBuffer rob_;
   FieldVersions versions_;
   struct EncodedField {
-    bool valid = false;
     std::uint64_t generation = 0;
-    Buffer bytes;
+    std::shared_ptr<const Buffer> bytes;  // null until first encoded
   };
   std::vector<EncodedField> encoded_;  // [field]
   // Per scratch field (Residence::Slaves), per element: the slave that keeps its committed

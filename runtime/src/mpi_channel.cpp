@@ -35,14 +35,35 @@ std::optional<Message> MpiChannel::try_receive(int source) {
   return Message{status.MPI_SOURCE, status.MPI_TAG, Buffer(std::move(bytes))};
 }
 
-void MpiChannel::send(int destination, Tag tag, Buffer body) {
+void MpiChannel::send(int destination, Tag tag, GatheredBody body) {
   if (body.size() > static_cast<std::size_t>(INT_MAX))
     throw ProtocolError("message of " + std::to_string(body.size()) + " bytes exceeds MPI's int count");
   outbox_.push_back(Outgoing{MPI_REQUEST_NULL, std::move(body)});
   Outgoing& out = outbox_.back();
+  const auto pieces = out.body.pieces();
   const auto lock = lock_mpi();
-  MPI_Isend(out.body.data(), static_cast<int>(out.body.size()), MPI_BYTE, destination, tag, MPI_COMM_WORLD,
-            &out.request);
+  if (pieces.size() <= 1) {
+    const void* data = pieces.empty() ? nullptr : pieces.front().first;
+    const int size = pieces.empty() ? 0 : static_cast<int>(pieces.front().second);
+    MPI_Isend(data, size, MPI_BYTE, destination, tag, MPI_COMM_WORLD, &out.request);
+    return;
+  }
+  // One message from several places: an hindexed type of byte blocks, placed from the first.
+  std::vector<int> lengths;
+  std::vector<MPI_Aint> displacements;
+  MPI_Aint base = 0;
+  MPI_Get_address(pieces.front().first, &base);
+  for (const auto& [data, size] : pieces) {
+    MPI_Aint at = 0;
+    MPI_Get_address(data, &at);
+    lengths.push_back(static_cast<int>(size));
+    displacements.push_back(MPI_Aint_diff(at, base));
+  }
+  MPI_Datatype gathered;
+  MPI_Type_create_hindexed(static_cast<int>(pieces.size()), lengths.data(), displacements.data(), MPI_BYTE, &gathered);
+  MPI_Type_commit(&gathered);
+  MPI_Isend(pieces.front().first, 1, gathered, destination, tag, MPI_COMM_WORLD, &out.request);
+  MPI_Type_free(&gathered);  // freed when the send no longer needs it
 }
 
 void MpiChannel::progress() {

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 
+#include "gathered_body.h"
 #include "idle_waiter.h"
 #include "mssp/buffer.h"
 #include "protocol.h"
@@ -25,9 +26,9 @@ class MpiChannel {
  public:
   // The message waiting from `source` (MPI_ANY_SOURCE for any), if one is.
   std::optional<Message> try_receive(int source = MPI_ANY_SOURCE);
-  // Starts the send and keeps the body until it completes: a large field for a busy slave
-  // must not stop the master.
-  void send(int destination, Tag tag, Buffer body);
+  // Starts the send and keeps the body (and what it shares) until it completes: a large field
+  // for a busy slave must not stop the master.
+  void send(int destination, Tag tag, GatheredBody body);
   // Completes what it can of the sends started; flush() waits for all of them.
   void progress();
   void flush();
@@ -41,7 +42,7 @@ class MpiChannel {
  private:
   struct Outgoing {
     MPI_Request request;
-    Buffer body;
+    GatheredBody body;
   };
   std::list<Outgoing> outbox_;
 };

@@ -14,6 +14,7 @@ add_executable(runtime_unit_tests
   unit/cached_test.cpp
   unit/codec_test.cpp
   unit/field_versions_test.cpp
+  unit/gathered_body_test.cpp
   unit/piecewise_versions_test.cpp
   unit/reorder_buffer_test.cpp
   unit/value_predictor_test.cpp)
