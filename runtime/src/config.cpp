@@ -1,5 +1,6 @@
 #include "config.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -40,7 +41,7 @@ Config Config::from_environment() {
   c.speculation = choice("MSSP_SPECULATION", "on", "off", true);
   c.predict_always = choice("MSSP_PREDICT", "always", "confident", false);
   c.version_cache = choice("MSSP_CACHE", "on", "off", true);
-  c.rob_size = static_cast<std::size_t>(integer("MSSP_ROB", 64, 1, 1 << 20));
+  c.rob_size = static_cast<std::size_t>(integer("MSSP_ROB", 0, 1, 1 << 20));
   c.slave_queue = static_cast<int>(integer("MSSP_SLAVE_QUEUE", 2, 1, 1024));
   c.context_order = static_cast<int>(integer("MSSP_FCM_ORDER", 2, 1, 16));
   if (const char* wait = variable("MSSP_WAIT")) {
@@ -58,6 +59,11 @@ Config Config::from_environment() {
   if (const char* path = variable("MSSP_STATS")) c.stats_path = path;
   if (const char* path = variable("MSSP_TRACE")) c.trace_path = path;
   return c;
+}
+
+std::size_t Config::rob_entries(std::size_t slaves) const {
+  if (rob_size != 0) return rob_size;
+  return std::max<std::size_t>(64, 2 * static_cast<std::size_t>(slave_queue) * slaves);
 }
 
 }  // namespace mssp

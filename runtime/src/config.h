@@ -11,7 +11,7 @@ enum class WaitMode { Auto, Spin, Yield, Sleep };
 struct Config {
   bool speculation = true;       // MSSP_SPECULATION=off: no value or branch prediction
   bool predict_always = false;   // MSSP_PREDICT=always: predict whatever the confidence
-  std::size_t rob_size = 64;     // MSSP_ROB
+  std::size_t rob_size = 0;      // MSSP_ROB; 0: rob_entries() sizes it to the slaves
   int slave_queue = 2;           // MSSP_SLAVE_QUEUE: instances in flight per slave
   int context_order = 2;         // MSSP_FCM_ORDER: history length of fcm and dfcm
   WaitMode wait = WaitMode::Auto;  // MSSP_WAIT=spin|yield|sleep
@@ -22,6 +22,11 @@ struct Config {
 
   // Throws std::runtime_error naming the variable and the value it cannot use.
   static Config from_environment();
+  // Reorder buffer entries for `slaves`: MSSP_ROB if set, else 64 or room for two full rounds
+  // of every slave's queue, whichever is more. A buffer smaller than the work in flight leaves
+  // slaves idle (64 entries kept 96 of 128 simulated slaves waiting), and the second round lets
+  // the next pass's instances wait ready while this one finishes.
+  std::size_t rob_entries(std::size_t slaves) const;
 };
 
 }  // namespace mssp

@@ -12,7 +12,7 @@
 
 namespace mssp {
 
-bool MasterEngine::older_writer_overlaps(const Entry& entry, int field, ElementRange range) const {
+std::int64_t MasterEngine::older_writer(const Entry& entry, int field, ElementRange range) const {
   const std::int64_t size = versions_.size(field);
   for (auto it = rob_.begin(); it != rob_.end(); ++it) {
     if (it->sequence >= entry.sequence) break;
@@ -22,10 +22,10 @@ bool MasterEngine::older_writer_overlaps(const Entry& entry, int field, ElementR
       // A whole write may give a vector field another length (an empty field filled by a
       // block reads as the empty range [0, 0) until it commits): it conflicts with any read.
       const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
-      if (whole || overlaps(access_range(a, it->lo, it->hi, size), range)) return true;
+      if (whole || overlaps(access_range(a, it->lo, it->hi, size), range)) return it->sequence;
     }
   }
-  return false;
+  return 0;
 }
 
 std::int64_t MasterEngine::prediction_distance(const Entry& entry) const {
@@ -53,19 +53,20 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
   const BlockInfo& block = program_.blocks[entry.block];
   if (block.kind == BlockKind::SequentialFor) {
     for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it)
-      if (it->kind == EntryKind::Instance && it->block == entry.block) return {false, {}};
+      if (it->kind == EntryKind::Instance && it->block == entry.block) return not_ready_until(it->sequence);
   }
   // First every input produced in flight must be predictable; only then are guesses made.
   std::vector<const Speculation*> to_predict;
   for (const Access& a : block.accesses) {
     if (a.mode != Mode::Read) continue;
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
-    if (!older_writer_overlaps(entry, a.field, range)) continue;
+    const std::int64_t writer = older_writer(entry, a.field, range);
+    if (writer == 0) continue;
     const auto speculation = std::find_if(block.speculate.begin(), block.speculate.end(),
                                           [&a](const Speculation& s) { return s.field == a.field; });
     if (!config_.speculation || speculation == block.speculate.end() ||
         program_.fields[a.field].scalar == ScalarKind::None)
-      return {false, {}};
+      return not_ready_until(writer);
     if (!config_.predict_always && !predictor(entry.block, *speculation).confident()) return {false, {}};
     to_predict.push_back(&*speculation);
   }
@@ -103,7 +104,8 @@ int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
       best = s;
       break;
     }
-    // Affinity: the slave already holding the most of what the instance reads costs least.
+    // The least loaded slave first (with more slaves than chunks a pass, each chunk its own
+    // slave); among those, affinity: the one already holding most of what the instance reads.
     std::int64_t cost = 0;
     for (const Access& a : block.accesses) {
       if (a.mode != Mode::Read) continue;
@@ -112,7 +114,7 @@ int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
       if (!predicted)
         cost += versions_.stale_count(s, a.field, access_range(a, entry.lo, entry.hi, versions_.size(a.field)));
     }
-    if (best < 0 || cost < best_cost || (cost == best_cost && load < best_load)) {
+    if (best < 0 || load < best_load || (load == best_load && cost < best_cost)) {
       best = s;
       best_cost = cost;
       best_load = load;
@@ -122,26 +124,26 @@ int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
   return best;
 }
 
-bool MasterEngine::slave_free() const {
-  return std::any_of(outstanding_.begin(), outstanding_.end(), [this](const std::vector<OutstandingRun>& runs) {
-    return runs.size() < static_cast<std::size_t>(config_.slave_queue);
-  });
-}
-
 bool MasterEngine::dispatch() {
+  const auto queue = static_cast<std::size_t>(config_.slave_queue);
+  auto free_slaves = std::count_if(outstanding_.begin(), outstanding_.end(),
+                                   [queue](const std::vector<OutstandingRun>& runs) { return runs.size() < queue; });
   bool sent = false;
   for (Entry& entry : rob_) {
-    if (!slave_free()) break;
+    if (free_slaves == 0) break;
     if (entry.kind != EntryKind::Instance || entry.status != InstanceStatus::Waiting) continue;
+    if (entry.waits_for != 0 && rob_.holds(entry.waits_for)) continue;
     if (entry.unready_at_epoch == readiness_epoch_) continue;
     Readiness r = readiness(entry);
     if (!r.ready) {
       entry.unready_at_epoch = readiness_epoch_;
+      entry.waits_for = r.waits_for;
       continue;
     }
     const int slave = choose_slave(entry, r);
     if (slave < 0) continue;  // the slave it needs is full
     send_run(entry, slave, std::move(r));
+    if (outstanding_[slave].size() == queue) --free_slaves;
     sent = true;
   }
   return sent;

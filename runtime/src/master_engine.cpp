@@ -37,7 +37,7 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
              static_cast<const std::uint8_t*>(initial_frame) + frame_size),
       step_(step),
       master_(*this),
-      rob_(session.config.rob_size),
+      rob_(session.config.rob_entries(session.slaves.size())),
       versions_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
       encoded_(session.program.fields.size()),
       btb_(session.program.branch_sites.size()),

@@ -56,7 +56,15 @@ class MasterEngine {
     bool ready = true;
     std::vector<ConsumedPrediction> predictions;
     int keeper = -1;  // the slave that keeps the scratch rows it reads, or -1: any slave
+    // Not ready until this older entry commits (no guess can stand in for what it writes), or 0.
+    std::int64_t waits_for = 0;
   };
+  static Readiness not_ready_until(std::int64_t sequence) {
+    Readiness r;
+    r.ready = false;
+    r.waits_for = sequence;
+    return r;
+  }
 
   bool can_step() const;
   void call_step();
@@ -67,9 +75,10 @@ class MasterEngine {
   void handle_message(Message& message);
   bool feed_pending();
   bool dispatch();
-  bool slave_free() const;
   Readiness readiness(const Entry& entry);
-  bool older_writer_overlaps(const Entry& entry, int field, ElementRange range) const;
+  // The sequence of the oldest in-flight instance older than `entry` that writes `range` of
+  // `field`, or 0 if none does.
+  std::int64_t older_writer(const Entry& entry, int field, ElementRange range) const;
   int choose_slave(const Entry& entry, const Readiness& readiness);
   // Scratch fields (master_scratch.cpp).
   // Where the instance's scratch rows allow it to run: nullopt while rows must come back

@@ -22,7 +22,7 @@ std::optional<int> MasterEngine::scratch_placement(const Entry& entry) {
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
     // A rewrite waits for older writers of its rows: only once they committed is it known
     // which rows are kept where (and must come back before they are overwritten).
-    if (writes(a) && older_writer_overlaps(entry, a.field, range)) return std::nullopt;
+    if (writes(a) && older_writer(entry, a.field, range) != 0) return std::nullopt;
     scratch_keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
       if (slave < 0) return;
       if (writes(a)) {

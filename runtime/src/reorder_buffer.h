@@ -36,6 +36,10 @@ struct Entry {
   // The master's readiness epoch when this waiting instance was last found not ready: until
   // something commits or is squashed, it stays not ready and is not examined again.
   std::int64_t unready_at_epoch = -1;
+  // Sequence of an older entry this one cannot go before (it writes an input no guess may
+  // replace): not examined again while that one is in the buffer, or 0. With hundreds of
+  // entries for a big cluster, re-examining every waiting one at every commit was quadratic.
+  std::int64_t waits_for = 0;
   int slave = -1;       // index of the slave it runs on
   std::int64_t run = 0; // id of the current run; results of older runs are discarded
   std::vector<ConsumedPrediction> predictions;
@@ -66,6 +70,9 @@ class ReorderBuffer {
     return entries_.back();
   }
   Entry& head() { return entries_.front(); }
+  // Whether the entry of this sequence is still here: commit is in order from the head, and
+  // whatever a branch drops is younger than anything that waits for it.
+  bool holds(std::int64_t sequence) const { return !entries_.empty() && entries_.front().sequence <= sequence; }
   void pop_head() { entries_.pop_front(); }
 
   // Removes every entry younger than `sequence`, returning them oldest first.
