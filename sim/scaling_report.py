@@ -116,13 +116,14 @@ def _findings(rows, chunk, sequential, slowdown, link, models):
     return out
 
 
-def write_report(path, lines, chunk, sequential, rows, validation, models, slowdown, link, chunks, predict, passes_of,
+def write_report(path, lines, chunk, sweep_lines, sequential, rows, validation, models, slowdown, link, chunks, predict, passes_of,
                  elapsed):
     out = ["# Scaling study: the cluster solver on simulated clusters (SimGrid SMPI)", "",
            "Written by `scripts/scaling-study` (sim/scaling_study.py); do not edit by hand. How the",
            "simulation works, the platforms and the calibration: sim/README.md.", "",
            f"Office scene, deferred unshot power, {lines} lines, chunk (`--lines-per-bundle`) {chunk} lines",
-           f"unless stated. Nodes = slave nodes; the master has a node of its own. Sequential solver on this",
+           f"(a problem sized for 128 nodes: {math.ceil(lines / chunk)} chunks a pass) unless stated; the chunk sweep"
+           f" and the validation", f"against real runs solve {sweep_lines} lines. Nodes = slave nodes; the master has a node of its own. Sequential solver on this",
            f"machine: {sequential:.3f} s (best of 3); on a paper-cluster node that is"
            f" {sequential * slowdown['paper']:.3f} s (node speed 1/{slowdown['paper']:g} of this machine's core).",
            "Speed-up = sequential time / simulated time; relative efficiency = T(1) / (N T(N)), against",
@@ -143,7 +144,7 @@ def write_report(path, lines, chunk, sequential, rows, validation, models, slowd
     out += _findings(rows, chunk, sequential, slowdown, link, models)
     out += ["![running time](scaling-time.png)", "", "![speed-up](scaling-speedup.png)", "",
             "![relative efficiency](scaling-efficiency.png)", "", "## The chunk size", "",
-            "Simulated seconds (speculation on) for each chunk size:", ""]
+            f"Simulated seconds (speculation on, {sweep_lines} lines) for each chunk size:", ""]
     sweep = [r for r in rows if r.get("sweep")]
     keys = sorted({(r["platform"], r["slaves"]) for r in sweep})
     out.append("| platform, nodes | " + " | ".join(str(c) for c in chunks) + " | best (simulated) | best (model) |")

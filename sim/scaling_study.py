@@ -7,7 +7,12 @@ validates the simulation against real runs on this machine at 1 and 2 slaves, fi
 analytic model of sim/README.md and writes docs/SCALING.md with its plots
 (docs/scaling-*.png, drawn by gnuplot).
 
-Usage: sim/scaling_study.py [--quick] [--lines N] [--out-md FILE]
+The node series solves a problem sized for the biggest cluster (--lines 3.2e7 in chunks of
+262144: 123 chunks a pass, about one per slave at 128 nodes); the chunk sweep and the
+validation against real runs use a smaller one (--sweep-lines 4e6), so the study stays
+under half an hour.
+
+Usage: sim/scaling_study.py [--quick] [--lines N] [--chunk LINES] [--sweep-lines N] [--out-md FILE]
 """
 import argparse
 import json
@@ -135,7 +140,7 @@ def fit_model(rows, platform):
     if len(bound) < 2 or abs(det) < 1e-12:
         return None
     sxt = sum(x * t for x, t in zip(xs, ts)); syt = sum(y * t for y, t in zip(ys, ts))
-    model = {"serial": serial, "work": base["wall_seconds"], "passes": passes_of(base),
+    model = {"serial": serial, "work": base["wall_seconds"], "lines": base["lines"], "passes": passes_of(base),
              "t_block": (sxt * syy - syt * sxy) / det, "t_slave": (sxx * syt - sxy * sxt) / det}
     model["rms_relative_error"] = math.sqrt(
         sum(((predict(model, r) - r["seconds"]) / r["seconds"]) ** 2 for r in chosen) / len(chosen))
@@ -145,7 +150,7 @@ def fit_model(rows, platform):
 def predict(model, row, chunk=None):
     """The model's running time for the row's slaves and lines, at the row's or another chunk."""
     per_pass = math.ceil(row["lines"] / (chunk or row["chunk"]))
-    slave_side = model["work"] / min(row["slaves"], per_pass)
+    slave_side = model["work"] * row["lines"] / model["lines"] / min(row["slaves"], per_pass)  # work ~ lines
     master_side = per_pass * model["passes"] * model["t_block"] + model["passes"] * row["slaves"] * model["t_slave"]
     return model["serial"] + max(slave_side, master_side)
 
@@ -167,7 +172,7 @@ def plots(rows, sequential, chunk, docs, work):
     for platform in ("modern", "paper"):
         for speculation in (True, False):
             chosen = sorted((r for r in rows if r["platform"] == platform and r["chunk"] == chunk
-                             and r["speculation"] == speculation), key=lambda r: r["slaves"])
+                             and r["speculation"] == speculation and not r.get("sweep")), key=lambda r: r["slaves"])
             if not chosen:
                 continue
             one = chosen[0]["seconds"]
@@ -215,8 +220,10 @@ def chunk_plot(rows, chunks, docs, work):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="1, 4 and 16 nodes, one chunk sweep point")
-    parser.add_argument("--lines", type=float, default=4e6)
-    parser.add_argument("--chunk", type=int, default=65536)
+    parser.add_argument("--lines", type=float, default=3.2e7, help="lines of the node series")
+    parser.add_argument("--chunk", type=int, default=262144, help="chunk of the node series")
+    parser.add_argument("--sweep-lines", type=float, default=4e6,
+                        help="lines of the chunk sweep and of the validation against real runs")
     parser.add_argument("--out-md", default=os.path.join(TOP, "docs", "SCALING.md"))
     parser.add_argument("--out-json", default=os.path.join(TOP, "sim", "scaling-results.json"))
     parser.add_argument("--report-only", action="store_true",
@@ -226,6 +233,7 @@ def main():
         report(options, **load_results(options.out_json))
         return
     lines = int(options.lines)
+    sweep_lines = int(options.sweep_lines)
     started = time.monotonic()
     nodes = [1, 4, 16] if options.quick else [1, 2, 4, 8, 16, 32, 64, 128]
     sweep_nodes = [16] if options.quick else [4, 16, 64]
@@ -244,17 +252,17 @@ def main():
         for n in sweep_nodes:
             for c in chunks:
                 same = [r for r in rows if r["platform"] == platform and r["slaves"] == n and r["chunk"] == c
-                        and r["speculation"]]
-                row = dict(same[0]) if same else simulate(platform, n, lines, c)
+                        and r["lines"] == sweep_lines and r["speculation"]]
+                row = dict(same[0]) if same else simulate(platform, n, sweep_lines, c)
                 row["sweep"] = True
                 rows.append(row)
     print("validation against real runs on this machine", flush=True)
     validation = []
     for n in (1, 2):
-        simulated = simulate("workstation", n, lines, options.chunk)
-        validation.append((n, simulated["seconds"], real_cluster_seconds(n, lines, options.chunk)))
+        simulated = simulate("workstation", n, sweep_lines, 65536)
+        validation.append((n, simulated["seconds"], real_cluster_seconds(n, sweep_lines, 65536)))
     elapsed = time.monotonic() - started
-    results = {"lines": lines, "chunk": options.chunk, "sequential": sequential, "rows": rows,
+    results = {"lines": lines, "chunk": options.chunk, "sweep_lines": sweep_lines, "sequential": sequential, "rows": rows,
                "validation": validation, "chunks": chunks, "elapsed": elapsed}
     with open(options.out_json, "w") as f:
         json.dump(results, f, indent=1)
@@ -269,14 +277,14 @@ def load_results(path):
         fail(f"{path}: {e}")
 
 
-def report(options, lines, chunk, sequential, rows, validation, chunks, elapsed, models=None):
+def report(options, lines, chunk, sequential, rows, validation, chunks, elapsed, sweep_lines=None, models=None):
     models = {p: fit_model(rows, p) for p in ("modern", "paper")}  # refitted: the model may change
     docs = os.path.dirname(os.path.abspath(options.out_md))
     os.makedirs(docs, exist_ok=True)
     with tempfile.TemporaryDirectory() as work:
         plots(rows, sequential, chunk, docs, work)
         chunk_plot(rows, chunks, docs, work)
-    write_report(options.out_md, lines, chunk, sequential, rows, validation, models, SLOWDOWN,
+    write_report(options.out_md, lines, chunk, sweep_lines or lines, sequential, rows, validation, models, SLOWDOWN,
                  LINK_BYTES_PER_SECOND, chunks, predict, passes_of, elapsed)
     print(f"wrote {options.out_md} and its plots (study: {elapsed:.0f} s)")
 
