@@ -8,16 +8,19 @@ add_library(mssp
   src/field_versions.cpp
   src/gathered_body.cpp
   src/idle_waiter.cpp
+  src/kept_partials.cpp
   src/launch.cpp
   src/master_commit.cpp
   src/master_dispatch.cpp
   src/master_engine.cpp
+  src/master_partials.cpp
   src/master_scratch.cpp
   src/master_session.cpp
   src/mpi_channel.cpp
   src/piecewise_versions.cpp
   src/process_world.cpp
   src/protocol.cpp
+  src/reduction_tree.cpp
   src/scalar_value.cpp
   src/slave_loop.cpp
   src/stats_file.cpp

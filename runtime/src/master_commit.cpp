@@ -21,6 +21,9 @@ bool MasterEngine::receive_messages() {
     } catch (const ProtocolError& e) {
       session_.fail("bad message from rank " + std::to_string(message->source) + ": " + e.what());
     }
+    // Commit as results come: a stream of them must not hold back the merges and the sums
+    // that commits set going.
+    commit_head();
   }
   return received;
 }
@@ -30,6 +33,10 @@ void MasterEngine::handle_message(Message& message) {
   session_.slaves[slave].last_heard = session_.now();
   if (message.tag == kHeartbeat) return;
   if (message.tag == kFetched) return receive_fetched(slave, message.body);
+  if (message.tag == kGiven) {
+    stats_.bytes_received += static_cast<std::int64_t>(message.body.size());
+    return receive_sum(message.body);
+  }
   if (message.tag != kResult && message.tag != kFailure)
     throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
   const auto run = message.body.get<std::int64_t>();
@@ -128,6 +135,11 @@ void MasterEngine::apply_write(const Entry& entry, std::int64_t version, const F
       f.add(state_, data);
       versions_.commit(id, {0, f.size(state_)}, version, -1, entry.run);  // the slave holds a partial
       break;
+    case WriteKind::KeptPartial:
+      if (!f.add) throw ProtocolError(std::string("kept partial of field '") + f.name + "', which is not reducible");
+      keep_partial(entry, id);
+      versions_.commit(id, {0, f.size(state_)}, version, -1, entry.run);  // no slave holds the value
+      break;
     case WriteKind::Kept:
       if (f.residence != Residence::Slaves)
         throw ProtocolError(std::string("kept rows of field '") + f.name + "', which is not a scratch field");
@@ -157,6 +169,10 @@ bool MasterEngine::commit_head() {
       continue;
     }
     if (head.status != InstanceStatus::Done) break;
+    // A guess is checked against the committed value, which a sum on its way is not yet.
+    if (std::any_of(head.predictions.begin(), head.predictions.end(),
+                    [this](const ConsumedPrediction& p) { return awaiting_sum(p.field); }))
+      break;
     if (!predictions_hold(head)) {
       squash_with_dependents(head);  // it is the oldest: it goes again with committed inputs
       return true;
@@ -170,7 +186,9 @@ bool MasterEngine::commit_head() {
     }
     trace_run(head, "committed", head.done_at);
     ++stats_.instances_committed;
+    const std::int64_t occurrence = head.occurrence;
     rob_.pop_head();
+    if (!open_reductions_.empty()) finish_reductions_after(occurrence);
     ++readiness_epoch_;
     step_blocked_ = false;
     progressed = true;
@@ -191,6 +209,7 @@ void MasterEngine::abandon(Entry& entry) {
   ++readiness_epoch_;
   if (entry.kind != EntryKind::Instance || entry.status == InstanceStatus::Waiting) return;
   trace_run(entry, "squashed", entry.status == InstanceStatus::Done ? entry.done_at : session_.now());
+  drop_kept_partials(entry);
   ++stats_.instances_squashed;
   entry.status = InstanceStatus::Waiting;
   entry.predictions.clear();

@@ -51,6 +51,9 @@ ValuePredictor& MasterEngine::predictor(int block, const Speculation& speculatio
 
 MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
   const BlockInfo& block = program_.blocks[entry.block];
+  // A field whose sum is on its way is not committed: nothing may read or write it yet.
+  for (const Access& a : block.accesses)
+    if (awaiting_sum(a.field)) return {false, {}};
   if (block.kind == BlockKind::SequentialFor) {
     for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it)
       if (it->kind == EntryKind::Instance && it->block == entry.block) return not_ready_until(it->sequence);

@@ -59,6 +59,9 @@ Stats MasterEngine::run() {
   }
   versions_.reset(sizes, ++commit_version_);
   scratch_keepers_.assign(program_.fields.size(), PiecewiseVersions());
+  reductions_.assign(program_.fields.size(), FieldReduction());
+  open_reductions_.clear();
+  sums_awaited_ = 0;
   scratch_fetching_.assign(program_.fields.size(), PiecewiseVersions());
   for (std::size_t f = 0; f < program_.fields.size(); ++f) {
     if (program_.fields[f].residence != Residence::Slaves) continue;
@@ -86,7 +89,7 @@ Stats MasterEngine::run() {
       changed = true;
       continue;
     }
-    if (ended_ && !pending_.active && rob_.empty() && fetches_in_flight_ == 0) break;
+    if (ended_ && !pending_.active && rob_.empty() && fetches_in_flight_ == 0 && sums_awaited_ == 0) break;
     if (changed) {
       waiter_.progressed();
       changed = false;
@@ -149,7 +152,10 @@ void MasterEngine::begin_event(bool enters_buffer) {
 }
 
 bool MasterEngine::fields_committed(std::initializer_list<int> fields) const {
-  for (int f : fields) field_at(program_, f);  // checks the id
+  for (int f : fields) {
+    field_at(program_, f);  // checks the id
+    if (awaiting_sum(f)) return false;
+  }
   for (auto it = rob_.begin(); it != rob_.end(); ++it) {
     if (it->kind != EntryKind::Instance) continue;
     for (const Access& a : program_.blocks[it->block].accesses)

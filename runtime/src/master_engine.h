@@ -24,6 +24,7 @@
 #include "piecewise_versions.h"
 #include "protocol.h"
 #include "mssp/master.h"
+#include "reduction_tree.h"
 #include "reorder_buffer.h"
 #include "value_predictor.h"
 
@@ -87,6 +88,15 @@ class MasterEngine {
   void fetch_kept_rows(int field, ElementRange range);
   void receive_fetched(int slave, Buffer& body);
   void send_run(Entry& entry, int slave, Readiness readiness);
+  // Kept partial sums (master_partials.cpp).
+  void keep_partial(const Entry& entry, int field);
+  void order_merges(int field, const std::vector<PartialMerge>& merges);
+  // After a commit: the trees of a loop whose last chunk it was are finished and their sums
+  // asked for.
+  void finish_reductions_after(std::int64_t occurrence);
+  void receive_sum(Buffer& body);
+  bool awaiting_sum(int field) const;
+  void drop_kept_partials(const Entry& entry);
   // A whole field as an update carries it, encoded once per change and shared by the messages
   // that carry it: the same geometry or shares go to every slave.
   std::shared_ptr<const Buffer> encoded_field(int field);
@@ -128,6 +138,14 @@ class MasterEngine {
   std::vector<PiecewiseVersions> scratch_keepers_;
   std::vector<PiecewiseVersions> scratch_fetching_;  // 1 where a Fetch for the row is in flight
   int fetches_in_flight_ = 0;
+  struct FieldReduction {
+    ReductionTree tree;            // the partials of one loop, as they commit
+    std::int64_t occurrence = 0;   // that loop
+    bool awaiting_sum = false;     // finished; the whole sum is on its way
+  };
+  std::vector<FieldReduction> reductions_;  // [field]
+  std::vector<int> open_reductions_;        // fields whose tree has partials
+  int sums_awaited_ = 0;
   BranchTargetBuffer btb_;
   std::map<std::pair<int, int>, std::unique_ptr<ValuePredictor>> predictors_;  // (block, field)
   std::map<int, std::int64_t> last_trained_occurrence_;                        // block -> occurrence

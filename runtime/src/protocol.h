@@ -10,6 +10,15 @@
 //   Shutdown  master -> slave  (empty)
 //   Fetch     master -> slave  uint32 n, n x {int32 field, int64 lo, int64 hi}: kept rows wanted back
 //   Fetched   slave -> master  uint32 n, n x {int32 field, int64 lo, int64 hi, bytes data}
+// Kept partial sums (KeptPartials, ReductionTree), a run's partial named by (field, run):
+//   Merge     master -> slave  int32 field, int64 into, int32 step, int64 from, uint8 from_here:
+//                              merge `step` into (field, into) is (field, from) from this slave,
+//                              or a Partial from another slave
+//   Send      master -> slave  int32 field, int64 run, int32 to_rank, int64 into, int32 step
+//   GiveBack  master -> slave  int32 field, int64 run: the whole sum, once complete
+//   Drop      master -> slave  int64 run: it was squashed
+//   Partial   slave -> slave   int32 field, int64 into, int32 step, bytes data
+//   Given     slave -> master  int32 field, int64 run, bytes data
 #pragma once
 
 #include <cstdint>
@@ -22,13 +31,22 @@
 
 namespace mssp {
 
-enum Tag : int { kHello = 101, kRun, kResult, kFailure, kHeartbeat, kShutdown, kFetch, kFetched };
+enum Tag : int {
+  kHello = 101, kRun, kResult, kFailure, kHeartbeat, kShutdown, kFetch, kFetched,
+  kMerge, kSend, kGiveBack, kDrop, kPartial, kGiven
+};
 
 // Resize: the vector gets a elements. Whole: data is the field. Range: data holds elements [a, b).
 enum class UpdateKind : std::uint8_t { Resize, Whole, Range };
 // Whole: the field as written. Range: elements [lo, hi). Partial: a reduce(+) partial sum.
 // Kept: elements [lo, hi) of a scratch field (Residence::Slaves), no data: they stay on the slave.
-enum class WriteKind : std::uint8_t { Whole, Range, Partial, Kept };
+// KeptPartial: a reduce(+) partial sum of kKeptPartialBytes or more, no data: it stays on the
+// slave until the master orders it combined (ReductionTree).
+enum class WriteKind : std::uint8_t { Whole, Range, Partial, Kept, KeptPartial };
+// Below this, a partial sum comes back with its result: a tree of merges costs more messages
+// than it saves. The size of a field's encoding does not depend on the slave count, so neither
+// does the order of the adds.
+constexpr std::size_t kKeptPartialBytes = 4096;
 
 // The head of one field record of a Run (an Update) or a Result (a Write).
 template <class Kind>

@@ -13,6 +13,7 @@
 #include "config.h"
 #include "field_generation.h"
 #include "idle_waiter.h"
+#include "kept_partials.h"
 #include "mpi_channel.h"
 #include "protocol.h"
 #include "simulated_mpi.h"
@@ -60,7 +61,40 @@ class Heartbeat {
 class Slave {
  public:
   explicit Slave(const Program& program)
-      : program_(program), state_(program.state.create(), program.state.destroy) {}
+      : program_(program),
+        state_(program.state.create(), program.state.destroy),
+        scratch_(program.state.create(), program.state.destroy),
+        partials_([this](int field, Buffer& into, Buffer& from) { return add_partials(field, into, from); }) {}
+
+  // An order about kept partials from the master, or a Partial from another slave: what
+  // becomes ready to leave.
+  std::vector<KeptPartials::Outgoing> partial_message(int tag, Buffer& body) {
+    const auto field = body.get<std::int32_t>();
+    field_at(program_, field);  // checks the id
+    std::vector<KeptPartials::Outgoing> out;
+    if (tag == kMerge) {
+      const auto into = body.get<std::int64_t>();
+      const auto step = body.get<std::int32_t>();
+      const auto from = body.get<std::int64_t>();
+      const auto from_here = body.get<std::uint8_t>();
+      out = partials_.merge(field, into, step, from, from_here != 0);
+    } else if (tag == kSend) {
+      const auto run = body.get<std::int64_t>();
+      const auto to_rank = body.get<std::int32_t>();
+      const auto into = body.get<std::int64_t>();
+      const auto step = body.get<std::int32_t>();
+      out = partials_.send(field, run, to_rank, into, step);
+    } else if (tag == kGiveBack) {
+      out = partials_.give_back(field, body.get<std::int64_t>());
+    } else {  // kPartial
+      const auto into = body.get<std::int64_t>();
+      const auto step = body.get<std::int32_t>();
+      out = partials_.contribution(field, into, step, get_bytes(body));
+    }
+    if (body.remaining() != 0) throw ProtocolError("partial-sum message has trailing bytes");
+    return out;
+  }
+  void drop_partials(Buffer& body) { partials_.drop(body.get<std::int64_t>()); }
 
   Buffer run(Buffer& message, Heartbeat& heartbeat) {
     run_ = message.get<std::int64_t>();
@@ -146,7 +180,14 @@ class Slave {
       WriteKind kind;
       ElementRange range{0, size};
       if (a.mode == Mode::Reduce) {
-        kind = WriteKind::Partial;
+        Buffer partial;
+        f.save(state_.get(), partial);
+        if (partial.size() >= kKeptPartialBytes) {
+          partials_.keep(a.field, run_, std::move(partial));
+          kind = WriteKind::KeptPartial;
+        } else {
+          kind = WriteKind::Partial;
+        }
       } else if (a.extent == Extent::Whole || f.shape == FieldShape::Whole) {
         kind = WriteKind::Whole;
       } else {
@@ -157,7 +198,7 @@ class Slave {
       put_bytes_in_place(message, [&](Buffer& data) {
         if (kind == WriteKind::Range) {
           f.save_range(state_.get(), range.first, range.second, data);
-        } else if (kind != WriteKind::Kept) {
+        } else if (kind != WriteKind::Kept && kind != WriteKind::KeptPartial) {
           f.save(state_.get(), data);
         }
       });
@@ -166,8 +207,22 @@ class Slave {
     return message;
   }
 
+  // into + from, added in a state of its own: the slave's copy of the field must stay what
+  // the master's version cache believes it is.
+  Buffer add_partials(int field, Buffer& into, Buffer& from) {
+    const FieldInfo& f = field_at(program_, field);
+    if (!f.add) throw ProtocolError(std::string("merge of field '") + f.name + "', which is not reducible");
+    f.load(scratch_.get(), into);
+    f.add(scratch_.get(), from);
+    Buffer sum;
+    f.save(scratch_.get(), sum);
+    return sum;
+  }
+
   const Program& program_;
   std::unique_ptr<void, void (*)(void*)> state_;
+  std::unique_ptr<void, void (*)(void*)> scratch_;
+  KeptPartials partials_;
   std::int64_t run_ = 0;
 };
 
@@ -184,17 +239,47 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
   Slave slave(program);
   Heartbeat heartbeat;
   IdleWaiter waiter(world.idle_policy);
+  // Partial sums to other slaves go out on a channel of their own: they may wait for a busy
+  // receiver, and flushing what goes to the master must not wait for them.
+  MpiChannel peers;
+  auto send_partials = [&](std::vector<KeptPartials::Outgoing> out) {
+    for (KeptPartials::Outgoing& o : out) {
+      GatheredBody body;
+      body.own().put<std::int32_t>(o.field);
+      body.own().put(o.into);
+      if (o.to_rank >= 0) body.own().put<std::int32_t>(o.step);
+      body.put_shared_bytes(std::make_shared<const Buffer>(std::move(o.bytes)));
+      if (o.to_rank >= 0) {
+        peers.send(o.to_rank, kPartial, std::move(body));
+      } else {
+        channel.send(kMaster, kGiven, std::move(body));
+        channel.flush();  // the master waits for it
+      }
+    }
+  };
   int status = 0;
   for (;;) {
-    auto message = channel.try_receive(kMaster);
+    auto message = channel.try_receive();
     if (!message) {
       channel.progress();
-      channel.idle(waiter, kMaster);
+      peers.progress();
+      channel.idle(waiter);
       continue;
     }
     waiter.progressed();
-    if (message->tag == kShutdown) break;
+    if (message->tag == kShutdown && message->source == kMaster) break;
     try {
+      if (message->source != kMaster && message->tag != kPartial)
+        throw ProtocolError("unexpected message tag " + std::to_string(message->tag) + " from rank " +
+                            std::to_string(message->source));
+      if (message->tag == kMerge || message->tag == kSend || message->tag == kGiveBack || message->tag == kPartial) {
+        send_partials(slave.partial_message(message->tag, message->body));
+        continue;
+      }
+      if (message->tag == kDrop) {
+        slave.drop_partials(message->body);
+        continue;
+      }
       if (message->tag == kFetch) {
         channel.send(kMaster, kFetched, slave.fetched(message->body));
         channel.flush();
@@ -217,6 +302,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
     }
   }
   channel.flush();
+  peers.flush();
   return status;
 }
 

@@ -30,6 +30,6 @@ assert all(s["dur"] >= 0 and s["tid"] in (1, 2) for s in slices)
 assert all(s["args"]["issued_us"] <= s["ts"] <= s["args"]["ended_us"] for s in slices)
 marks = [e["name"] for e in trace["traceEvents"] if e.get("ph") == "i"]
 assert sum(m.startswith("value misprediction: ") for m in marks) == stats["value_mispredictions"], marks
-assert sum(m.startswith("branch misprediction at walk_sequential.h:36:3") for m in marks) == stats["branch_mispredictions"], marks
+assert sum(m.startswith("branch misprediction at walk_sequential.h:40:3") for m in marks) == stats["branch_mispredictions"], marks
 print("stats and trace ok:", {k: stats[k] for k in keys[:7]})
 PY

@@ -25,6 +25,7 @@ inline std::uint64_t digest(const Walk& s) {
   mix(&s.bias, sizeof s.bias);
   mix(s.cells.data(), s.cells.size() * sizeof(double));
   mix(&s.total, sizeof s.total);
+  mix(s.spectrum.data(), s.spectrum.size() * sizeof(double));
   return h;
 }
 
@@ -52,6 +53,7 @@ inline int drive(int argc, char** argv) {
     }
   }
   s.cells.assign(cells, 1.0);
+  s.spectrum.assign(kSpectrumBins, 0.0);
   Walk sequential = s;
   mssp::Stats stats;
   for (int run = 0; run < runs; ++run) {
@@ -74,6 +76,10 @@ inline int drive(int argc, char** argv) {
   check(s.counter == sequential.counter && s.bias == sequential.bias, "counter and bias match the sequential run");
   check(s.cells == sequential.cells, "cells are bit-identical to the sequential run");
   check(std::fabs(s.total - sequential.total) <= 1e-12 * std::fabs(sequential.total), "total within 1e-12");
+  bool spectrum_close = s.spectrum.size() == sequential.spectrum.size();
+  for (std::size_t i = 0; spectrum_close && i < s.spectrum.size(); ++i)
+    spectrum_close = std::fabs(s.spectrum[i] - sequential.spectrum[i]) <= 1e-12 * std::fabs(sequential.spectrum[i]);
+  check(spectrum_close, "spectrum (partial sums combined on the slaves) within 1e-12");
   check(stats.instances_committed > 0, "instances committed");
   if (expect_squashes) check(stats.instances_squashed > 0, "squashes > 0");
   if (expect_branch_misses) check(stats.branch_mispredictions > 0, "branch mispredictions > 0");

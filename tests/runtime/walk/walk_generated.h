@@ -14,7 +14,7 @@
 
 namespace walk_generated {
 
-enum FieldId : int { kLimit, kCounter, kBias, kCells, kTotal };
+enum FieldId : int { kLimit, kCounter, kBias, kCells, kTotal, kSpectrum };
 enum BlockId : int { kAdvance, kRelax, kSettle };
 
 // Test hooks (not generated): a slow block so a slave can be killed while it runs.
@@ -41,6 +41,7 @@ inline void relax_slave(void* state, mssp::Buffer& locals, std::int64_t lo, std:
   for (std::int64_t j = lo; j < hi; ++j) {
     s.cells[j] = relaxed_cell(s.cells[j], s.bias, j, round);
     s.total += s.cells[j];
+    s.spectrum[(j * 7 + round) % kSpectrumBins] += s.cells[j];
   }
 }
 
@@ -54,14 +55,14 @@ inline const mssp::Program& program() {
       mssp::state_type<Walk>(),
       {mssp::field<&Walk::limit>("limit"), mssp::field<&Walk::counter>("counter"),
        mssp::field<&Walk::bias>("bias"), mssp::field<&Walk::cells>("cells"),
-       mssp::field<&Walk::total>("total")},
+       mssp::field<&Walk::total>("total"), mssp::field<&Walk::spectrum>("spectrum")},
       {{"advance",
         mssp::BlockKind::Block,
         1,
         {{kBias, mssp::Mode::Read}, {kCounter, mssp::Mode::Read}, {kBias, mssp::Mode::Write},
          {kCounter, mssp::Mode::Write}},
         {{kBias, mssp::Predictor::Stride}, {kCounter, mssp::Predictor::Stride}},
-        "walk_sequential.h:37:1",
+        "walk_sequential.h:41:1",
         &advance_slave},
        {"relax",
         mssp::BlockKind::ParallelFor,
@@ -69,9 +70,10 @@ inline const mssp::Program& program() {
         {{kCells, mssp::Mode::Read, mssp::Extent::Partitioned},
          {kBias, mssp::Mode::Read},
          {kCells, mssp::Mode::Write, mssp::Extent::Partitioned},
-         {kTotal, mssp::Mode::Reduce}},
+         {kTotal, mssp::Mode::Reduce},
+         {kSpectrum, mssp::Mode::Reduce}},
         {{kBias, mssp::Predictor::Stride}},
-        "walk_sequential.h:39:1",
+        "walk_sequential.h:43:1",
         &relax_slave},
        {"settle",
         mssp::BlockKind::SequentialFor,
@@ -80,9 +82,9 @@ inline const mssp::Program& program() {
          {kCells, mssp::Mode::Read, mssp::Extent::Partitioned},
          {kTotal, mssp::Mode::Write}},
         {},
-        "walk_sequential.h:46:1",
+        "walk_sequential.h:51:1",
         &settle_slave}},
-      {"walk_sequential.h:36:3 (while)", "walk_sequential.h:47:3 (for)"}};
+      {"walk_sequential.h:40:3 (while)", "walk_sequential.h:52:3 (for)"}};
   return tables;
 }
 

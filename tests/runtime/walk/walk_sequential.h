@@ -1,6 +1,7 @@
 // The program a user writes, as the sequential original (g++ ignores the pragmas):
 // a walk whose bias is speculated and often wrong, a loop exit the master must predict, and a
-// parallel_for with a partitioned read-modify-write and a reduction.
+// parallel_for with a partitioned read-modify-write and two reductions, one of them a vector
+// big enough that its partial sums stay on the slaves and are combined there.
 #pragma once
 
 #include <cmath>
@@ -14,7 +15,10 @@ struct Walk {
   double bias = 0;
   std::vector<double> cells;
   double total = 0;
+  std::vector<double> spectrum;  // kSpectrumBins: 5 KB, above kKeptPartialBytes
 };
+
+constexpr std::int64_t kSpectrumBins = 640;
 
 // The bias grows by an irregular step: a stride predictor is wrong about one time in three.
 inline void advance_bias(Walk& s) {
@@ -36,10 +40,11 @@ inline void walk(Walk& s) {
   while (s.counter < s.limit) {
 #pragma mssp block advance speculate(bias: stride, counter: stride)
     advance_bias(s);
-#pragma mssp parallel_for relax chunk(8) reduce(+: total) speculate(bias: stride)
+#pragma mssp parallel_for relax chunk(8) reduce(+: total, spectrum) speculate(bias: stride)
     for (std::int64_t j = 0; j < n; ++j) {
       s.cells[j] = relaxed_cell(s.cells[j], s.bias, j, round);
       s.total += s.cells[j];
+      s.spectrum[(j * 7 + round) % kSpectrumBins] += s.cells[j];
     }
     ++round;
   }

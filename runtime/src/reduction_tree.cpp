@@ -1,0 +1,33 @@
+#include "reduction_tree.h"
+
+#include <stdexcept>
+
+namespace mssp {
+
+PartialMerge ReductionTree::merge_top_two() {
+  const Subtree right = subtrees_.back();
+  subtrees_.pop_back();
+  Subtree& left = subtrees_.back();
+  const PartialMerge merge{left.holder, right.holder, left.merges++};
+  left.chunks += right.chunks;
+  return merge;
+}
+
+std::vector<PartialMerge> ReductionTree::add(KeptPartial chunk) {
+  subtrees_.push_back({chunk, 1, 0});
+  std::vector<PartialMerge> merges;
+  while (subtrees_.size() >= 2 && subtrees_[subtrees_.size() - 2].chunks == subtrees_.back().chunks)
+    merges.push_back(merge_top_two());
+  return merges;
+}
+
+std::vector<PartialMerge> ReductionTree::finish(KeptPartial& root) {
+  if (subtrees_.empty()) throw std::logic_error("reduction tree: finished without a chunk");
+  std::vector<PartialMerge> merges;
+  while (subtrees_.size() >= 2) merges.push_back(merge_top_two());
+  root = subtrees_.back().holder;
+  subtrees_.clear();
+  return merges;
+}
+
+}  // namespace mssp
