@@ -56,9 +56,20 @@ Config Config::from_environment() {
     c.slave_timeout = std::strtod(timeout, &end);
     if (*end != '\0' || !(c.slave_timeout > 0)) bad("MSSP_SLAVE_TIMEOUT", timeout, "a positive number of seconds");
   }
+  if (const char* merges = variable("MSSP_MERGES")) {
+    const std::string m = merges;
+    if (m == "slaves") c.merges = Merges::Slaves;
+    else if (m == "master") c.merges = Merges::Master;
+    else bad("MSSP_MERGES", merges, "slaves or master");
+  }
   if (const char* path = variable("MSSP_STATS")) c.stats_path = path;
   if (const char* path = variable("MSSP_TRACE")) c.trace_path = path;
   return c;
+}
+
+bool Config::partials_on_slaves(std::size_t slaves) const {
+  if (merges != Merges::Auto) return merges == Merges::Slaves;
+  return slaves >= kMergeOnSlavesFrom;
 }
 
 std::size_t Config::rob_entries(std::size_t slaves) const {

@@ -16,6 +16,7 @@ struct Config {
   int context_order = 2;         // MSSP_FCM_ORDER: history length of fcm and dfcm
   WaitMode wait = WaitMode::Auto;  // MSSP_WAIT=spin|yield|sleep
   bool version_cache = true;     // MSSP_CACHE=off: send every field an instance reads, every time
+  enum class Merges { Auto, Slaves, Master } merges = Merges::Auto;  // MSSP_MERGES=slaves|master
   double slave_timeout = 5.0;    // MSSP_SLAVE_TIMEOUT: seconds of silence before a slave is dead
   std::string stats_path;        // MSSP_STATS
   std::string trace_path;        // MSSP_TRACE
@@ -27,6 +28,11 @@ struct Config {
   // slaves idle (64 entries kept 96 of 128 simulated slaves waiting), and the second round lets
   // the next pass's instances wait ready while this one finishes.
   std::size_t rob_entries(std::size_t slaves) const;
+  // Whether big partial sums stay on the slaves and are merged there (ReductionTree): MSSP_MERGES
+  // if set, else from kMergeOnSlavesFrom slaves on. With fewer, a merge between two slaves
+  // waits for both to finish a block and the master has time to spare: it merges them itself.
+  bool partials_on_slaves(std::size_t slaves) const;
+  static constexpr std::size_t kMergeOnSlavesFrom = 8;
 };
 
 }  // namespace mssp

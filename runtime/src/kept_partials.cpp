@@ -4,6 +4,15 @@
 
 namespace mssp {
 
+Buffer add_partials(const FieldInfo& field, void* scratch, Buffer& into, Buffer& from) {
+  if (!field.add) throw ProtocolError(std::string("merge of field '") + field.name + "', which is not reducible");
+  field.load(scratch, into);
+  field.add(scratch, from);
+  Buffer sum;
+  field.save(scratch, sum);
+  return sum;
+}
+
 KeptPartials::Partial& KeptPartials::at(int field, std::int64_t run) {
   const auto it = partials_.find({field, run});
   if (it == partials_.end())

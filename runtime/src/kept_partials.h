@@ -12,8 +12,13 @@
 #include <vector>
 
 #include "mssp/buffer.h"
+#include "mssp/program.h"
 
 namespace mssp {
+
+// into + from as one encoded partial of `field`, added in `scratch` (a state object of the
+// program's kind that nothing else uses: the caller's own copy of the field stays as it was).
+Buffer add_partials(const FieldInfo& field, void* scratch, Buffer& into, Buffer& from);
 
 class KeptPartials {
  public:

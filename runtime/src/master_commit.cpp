@@ -105,6 +105,12 @@ void MasterEngine::apply_writes(Entry& entry, std::int64_t version) {
     const bool declared = std::any_of(block.accesses.begin(), block.accesses.end(),
                                       [&write](const Access& a) { return a.field == write.field && writes(a); });
     if (!declared) throw ProtocolError(std::string("write to field '") + f.name + "', which the block does not write");
+    if (write.kind == WriteKind::TreePartial) {
+      keep_partial_here(entry, write.field, get_bytes(result));
+      versions_.commit(write.field, {0, f.size(state_)}, version, -1, entry.run);  // no slave holds the value
+      bump_field_generation(write.field);
+      continue;
+    }
     get_bytes_in_place(result, f, [&](Buffer& data) { apply_write(entry, version, write, data); });
     bump_field_generation(write.field);
   }
@@ -137,7 +143,7 @@ void MasterEngine::apply_write(const Entry& entry, std::int64_t version, const F
       break;
     case WriteKind::KeptPartial:
       if (!f.add) throw ProtocolError(std::string("kept partial of field '") + f.name + "', which is not reducible");
-      keep_partial(entry, id);
+      add_to_tree(entry, id, {entry.slave, entry.run});
       versions_.commit(id, {0, f.size(state_)}, version, -1, entry.run);  // no slave holds the value
       break;
     case WriteKind::Kept:

@@ -40,6 +40,11 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       rob_(session.config.rob_entries(session.slaves.size())),
       versions_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
       encoded_(session.program.fields.size()),
+      partials_on_slaves_(session.config.partials_on_slaves(session.slaves.size())),
+      scratch_state_(session.program.state.create(), session.program.state.destroy),
+      partials_here_([this](int field, Buffer& into, Buffer& from) {
+        return add_partials(program_.fields[field], scratch_state_.get(), into, from);
+      }),
       btb_(session.program.branch_sites.size()),
       outstanding_(session.slaves.size()),
       waiter_(session.world.idle_policy),

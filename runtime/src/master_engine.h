@@ -24,6 +24,7 @@
 #include "piecewise_versions.h"
 #include "protocol.h"
 #include "mssp/master.h"
+#include "kept_partials.h"
 #include "reduction_tree.h"
 #include "reorder_buffer.h"
 #include "value_predictor.h"
@@ -89,7 +90,10 @@ class MasterEngine {
   void receive_fetched(int slave, Buffer& body);
   void send_run(Entry& entry, int slave, Readiness readiness);
   // Kept partial sums (master_partials.cpp).
-  void keep_partial(const Entry& entry, int field);
+  // A committed chunk's partial, kept by `holder` (slave -1: by the master).
+  void add_to_tree(const Entry& entry, int field, KeptPartial holder);
+  void keep_partial_here(const Entry& entry, int field, Buffer bytes);
+  void add_sum(int field, Buffer& sum);
   void order_merges(int field, const std::vector<PartialMerge>& merges);
   // After a commit: the trees of a loop whose last chunk it was are finished and their sums
   // asked for.
@@ -145,6 +149,11 @@ class MasterEngine {
   };
   std::vector<FieldReduction> reductions_;  // [field]
   std::vector<int> open_reductions_;        // fields whose tree has partials
+  // Where the tree's merges are done: on the slaves (many of them: the master's link and time
+  // are the bottleneck) or on the master (a few: merges between busy slaves wait for them).
+  bool partials_on_slaves_ = false;
+  std::unique_ptr<void, void (*)(void*)> scratch_state_;  // the master's merges add in it
+  KeptPartials partials_here_;
   int sums_awaited_ = 0;
   BranchTargetBuffer btb_;
   std::map<std::pair<int, int>, std::unique_ptr<ValuePredictor>> predictors_;  // (block, field)

@@ -2,7 +2,8 @@
 //
 //   Hello     slave -> master  int32 pid, uint64 program fingerprint, string host
 //   Run       master -> slave  int64 run, int32 block, int64 lo, int64 hi, bytes locals,
-//                              uint32 n, n x Update {int32 field, uint8 UpdateKind, int64 a, b, data}
+//                              uint8 keep_partials, uint32 n,
+//                              n x Update {int32 field, uint8 UpdateKind, int64 a, b, data}
 //   Result    slave -> master  int64 run, double seconds, uint32 n,
 //                              n x Write {int32 field, uint8 WriteKind, int64 lo, hi, bytes data}
 //   Failure   slave -> master  int64 run, string what (the block threw)
@@ -40,13 +41,14 @@ enum Tag : int {
 enum class UpdateKind : std::uint8_t { Resize, Whole, Range };
 // Whole: the field as written. Range: elements [lo, hi). Partial: a reduce(+) partial sum.
 // Kept: elements [lo, hi) of a scratch field (Residence::Slaves), no data: they stay on the slave.
-// KeptPartial: a reduce(+) partial sum of kKeptPartialBytes or more, no data: it stays on the
-// slave until the master orders it combined (ReductionTree).
-enum class WriteKind : std::uint8_t { Whole, Range, Partial, Kept, KeptPartial };
-// Below this, a partial sum comes back with its result: a tree of merges costs more messages
-// than it saves. The size of a field's encoding does not depend on the slave count, so neither
-// does the order of the adds.
-constexpr std::size_t kKeptPartialBytes = 4096;
+// A reduce(+) partial sum of kTreePartialBytes or more is added in the order of a ReductionTree,
+// a smaller one in chunk order; the size of a field's encoding does not depend on the slave
+// count, so neither does the order of the adds. TreePartial: such a partial, sent back (the
+// master combines, for a few slaves); KeptPartial: no data, it stays on the slave until the
+// master orders it combined there (for many slaves: keep_partials in the Run).
+enum class WriteKind : std::uint8_t { Whole, Range, Partial, Kept, TreePartial, KeptPartial };
+// Below this a tree of merges costs more messages than it saves.
+constexpr std::size_t kTreePartialBytes = 4096;
 
 // The head of one field record of a Run (an Update) or a Result (a Write).
 template <class Kind>

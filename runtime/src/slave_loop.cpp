@@ -64,7 +64,9 @@ class Slave {
       : program_(program),
         state_(program.state.create(), program.state.destroy),
         scratch_(program.state.create(), program.state.destroy),
-        partials_([this](int field, Buffer& into, Buffer& from) { return add_partials(field, into, from); }) {}
+        partials_([this](int field, Buffer& into, Buffer& from) {
+          return add_partials(field_at(program_, field), scratch_.get(), into, from);
+        }) {}
 
   // An order about kept partials from the master, or a Partial from another slave: what
   // becomes ready to leave.
@@ -103,6 +105,7 @@ class Slave {
     const auto lo = message.get<std::int64_t>();
     const auto hi = message.get<std::int64_t>();
     Buffer locals = get_bytes(message);
+    keep_partials_ = message.get<std::uint8_t>() != 0;
     apply_updates(message);
     if (message.remaining() != 0) throw ProtocolError("run message has trailing bytes");
     for (const Access& a : block.accesses) {
@@ -182,11 +185,13 @@ class Slave {
       if (a.mode == Mode::Reduce) {
         Buffer partial;
         f.save(state_.get(), partial);
-        if (partial.size() >= kKeptPartialBytes) {
+        if (partial.size() < kTreePartialBytes) {
+          kind = WriteKind::Partial;
+        } else if (keep_partials_) {
           partials_.keep(a.field, run_, std::move(partial));
           kind = WriteKind::KeptPartial;
         } else {
-          kind = WriteKind::Partial;
+          kind = WriteKind::TreePartial;
         }
       } else if (a.extent == Extent::Whole || f.shape == FieldShape::Whole) {
         kind = WriteKind::Whole;
@@ -207,23 +212,14 @@ class Slave {
     return message;
   }
 
-  // into + from, added in a state of its own: the slave's copy of the field must stay what
-  // the master's version cache believes it is.
-  Buffer add_partials(int field, Buffer& into, Buffer& from) {
-    const FieldInfo& f = field_at(program_, field);
-    if (!f.add) throw ProtocolError(std::string("merge of field '") + f.name + "', which is not reducible");
-    f.load(scratch_.get(), into);
-    f.add(scratch_.get(), from);
-    Buffer sum;
-    f.save(scratch_.get(), sum);
-    return sum;
-  }
-
   const Program& program_;
   std::unique_ptr<void, void (*)(void*)> state_;
+  // Merges add in a state of their own: the slave's copy of a field must stay what the
+  // master's version cache believes it is.
   std::unique_ptr<void, void (*)(void*)> scratch_;
   KeptPartials partials_;
   std::int64_t run_ = 0;
+  bool keep_partials_ = false;  // the master's choice for the current run
 };
 
 }  // namespace

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The generated cluster solver gives the sequential solver's answer (deferred form, same
 # scene, seed and options): within 1e-12 relative per patch, and the same bits for 1, 2, 3
-# and 5 slaves, for the combined program, with speculation off and with the version cache
-# off (the stored lines are scratch rows that stay on the slaves: they must not be resent).
+# and 5 slaves, for the combined program, with speculation off, with the version cache off
+# (the stored lines are scratch rows that stay on the slaves: they must not be resent) and
+# with the per-patch partial sums merged on the slaves rather than on the master (the same
+# tree of adds, so the same bits).
 # Usage: cluster_matches_sequential.sh BIN_DIR SCENE [solver options...]
 set -euo pipefail
 bin=$1 scene=$2; shift 2
@@ -31,3 +33,8 @@ echo -n "speculation off: "; compare "$work/k1.csv" "$work/off.csv" --identical
 MSSP_CACHE=off "${mpirun[@]}" -np 1 "$bin/multipath_master" "${options[@]}" --out-csv "$work/nocache.csv" \
   : -np 2 "$bin/multipath_slave" 2>/dev/null
 echo -n "version cache off: "; compare "$work/k1.csv" "$work/nocache.csv" --identical
+for k in 1 3; do
+  MSSP_MERGES=slaves MSSP_PREDICT=always "${mpirun[@]}" -np 1 "$bin/multipath_master" \
+    "${options[@]}" --out-csv "$work/merged$k.csv" : -np "$k" "$bin/multipath_slave" 2>/dev/null
+  echo -n "partials merged on $k slaves: "; compare "$work/k1.csv" "$work/merged$k.csv" --identical
+done

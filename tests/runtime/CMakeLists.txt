@@ -39,6 +39,11 @@ endfunction()
 # Forced mispredictions: still exactly the sequential result, with squashes.
 add_mpi_test(runtime_mpi_forced_mispredictions 60
   ${MPIRUN_LIST} -x MSSP_PREDICT=always -np 1 ${BIN}/walk_master --expect-squashes : -np 3 ${BIN}/walk_slave)
+# The same with the big reduce's partials kept and merged on the slaves: squashed runs' kept
+# partials are dropped, the rest combined in the tree's order.
+add_mpi_test(runtime_mpi_forced_mispredictions_merged_on_slaves 60
+  ${MPIRUN_LIST} -x MSSP_PREDICT=always -x MSSP_MERGES=slaves -np 1 ${BIN}/walk_master --expect-squashes
+  : -np 3 ${BIN}/walk_slave)
 # The while loop's exit is predicted taken: the misprediction is recovered.
 add_mpi_test(runtime_mpi_loop_exit_recovered 60
   ${MPIRUN_LIST} -np 1 ${BIN}/walk_master --limit 7 --expect-branch-misses : -np 2 ${BIN}/walk_slave)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The walk program's final state (digest) is the same for 1, 2, 3 and 5 slaves, for both
-# launch styles and with speculation off; every run also checks itself against the
-# sequential original. Usage: same_bits_for_any_slave_count.sh MPIRUN BIN_DIR
+# launch styles, with speculation off and with the big reduce's partials merged on the slaves
+# instead of the master (MSSP_MERGES: the same tree, so the same bits); every run also checks
+# itself against the sequential original. Usage: same_bits_for_any_slave_count.sh MPIRUN BIN_DIR
 set -euo pipefail
 mpirun=$1
 bin=$2
@@ -24,6 +25,10 @@ check() {
 
 for slaves in 1 2 3 5; do
   MSSP_PREDICT=always check "mpmd, $slaves slaves" \
+    $mpirun -np 1 "$bin/walk_master" "${args[@]}" : -np "$slaves" "$bin/walk_slave"
+done
+for slaves in 1 3; do
+  MSSP_MERGES=slaves MSSP_PREDICT=always check "merges on the slaves, $slaves slaves" \
     $mpirun -np 1 "$bin/walk_master" "${args[@]}" : -np "$slaves" "$bin/walk_slave"
 done
 check "combined, 3 slaves" $mpirun -np 4 "$bin/walk_combined" "${args[@]}"
