@@ -93,7 +93,7 @@ class MasterEngine {
   // A committed chunk's partial, kept by `holder` (slave -1: by the master).
   void add_to_tree(const Entry& entry, int field, KeptPartial holder);
   void keep_partial_here(const Entry& entry, int field, Buffer bytes);
-  void add_sum(int field, Buffer& sum);
+  void fold_and_commit(int field);
   void order_merges(int field, const std::vector<PartialMerge>& merges);
   // After a commit: the trees of a loop whose last chunk it was are finished and their sums
   // asked for.
@@ -145,7 +145,10 @@ class MasterEngine {
   struct FieldReduction {
     ReductionTree tree;            // the partials of one loop, as they commit
     std::int64_t occurrence = 0;   // that loop
-    bool awaiting_sum = false;     // finished; the whole sum is on its way
+    // Finished: the subtrees' sums, folded here once all are in.
+    std::vector<KeptPartial> parts;
+    std::vector<Buffer> part_sums;
+    int parts_missing = 0;
   };
   std::vector<FieldReduction> reductions_;  // [field]
   std::vector<int> open_reductions_;        // fields whose tree has partials

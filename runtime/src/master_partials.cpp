@@ -2,8 +2,9 @@
 // or more). With many slaves the partials stay where they were made and the slaves merge them
 // on the master's orders, so the master adds one sum per loop; with a few, they come back and
 // the master merges them itself, since a merge between two busy slaves waits for both. The
-// tree, and so every bit of the sum, is the same either way. Until the sum is in, the field is
-// not committed.
+// tree, and so every bit of the sum, is the same either way. When the loop's last chunk has
+// committed, the subtrees left come to the master and it folds them: in parallel, not a chain
+// of merges between slaves. Until the sum is in, the field is not committed.
 #include <algorithm>
 
 #include "field_generation.h"
@@ -69,28 +70,45 @@ void MasterEngine::finish_reductions_after(std::int64_t occurrence) {
       continue;
     }
     it = open_reductions_.erase(it);
-    KeptPartial root;
-    order_merges(field, reduction.tree.finish(root));
-    if (root.slave < 0) {
-      auto sum = partials_here_.give_back(field, root.run);
-      if (sum.size() != 1) throw std::logic_error("mssp: the master's partial sum is incomplete");
-      add_sum(field, sum.front().bytes);
-      continue;
+    reduction.parts = reduction.tree.take_subtrees();
+    reduction.part_sums.assign(reduction.parts.size(), Buffer());
+    reduction.parts_missing = 0;
+    for (std::size_t i = 0; i < reduction.parts.size(); ++i) {
+      const KeptPartial& part = reduction.parts[i];
+      if (part.slave < 0) {
+        auto sum = partials_here_.give_back(field, part.run);
+        if (sum.size() != 1) throw std::logic_error("mssp: a partial sum of the master's is incomplete");
+        reduction.part_sums[i] = std::move(sum.front().bytes);
+        continue;
+      }
+      Buffer give_back;
+      give_back.put<std::int32_t>(field);
+      give_back.put(part.run);
+      session_.channel.send(session_.slaves[part.slave].rank, kGiveBack, std::move(give_back));
+      ++reduction.parts_missing;
     }
-    Buffer give_back;
-    give_back.put<std::int32_t>(field);
-    give_back.put(root.run);
-    session_.channel.send(session_.slaves[root.slave].rank, kGiveBack, std::move(give_back));
-    reduction.awaiting_sum = true;
-    ++sums_awaited_;
+    if (reduction.parts_missing == 0) {
+      fold_and_commit(field);
+    } else {
+      ++sums_awaited_;
+    }
   }
 }
 
-void MasterEngine::add_sum(int field, Buffer& sum) {
+void MasterEngine::fold_and_commit(int field) {
+  FieldReduction& reduction = reductions_[field];
   const FieldInfo& f = program_.fields[field];
+  Buffer sum = std::move(reduction.part_sums.back());
+  for (std::size_t i = reduction.part_sums.size() - 1; i-- > 0;) {
+    reduction.part_sums[i].rewind();
+    sum.rewind();
+    sum = add_partials(f, scratch_state_.get(), reduction.part_sums[i], sum);
+  }
   sum.rewind();
   f.add(state_, sum);
   if (sum.remaining() != 0) throw ProtocolError(std::string("sum of field '") + f.name + "' has trailing bytes");
+  reduction.parts.clear();
+  reduction.part_sums.clear();
   versions_.commit(field, {0, f.size(state_)}, ++commit_version_, -1, 0);
   bump_field_generation(field);
 }
@@ -98,19 +116,24 @@ void MasterEngine::add_sum(int field, Buffer& sum) {
 void MasterEngine::receive_sum(Buffer& body) {
   const int field = body.get<std::int32_t>();
   const FieldInfo& f = field_at(program_, field);
-  body.get<std::int64_t>();  // the run that holds it: for the record
+  const auto run = body.get<std::int64_t>();
   FieldReduction& reduction = reductions_[field];
-  if (!reduction.awaiting_sum) throw ProtocolError(std::string("a sum of field '") + f.name + "' nobody asked for");
-  Buffer sum = get_bytes(body);
+  const auto part = std::find_if(reduction.parts.begin(), reduction.parts.end(),
+                                 [run](const KeptPartial& p) { return p.slave >= 0 && p.run == run; });
+  const auto i = static_cast<std::size_t>(part - reduction.parts.begin());
+  if (part == reduction.parts.end() || reduction.part_sums[i].size() != 0)
+    throw ProtocolError(std::string("a sum of field '") + f.name + "' for run " + std::to_string(run) +
+                        ", which nobody asked for");
+  reduction.part_sums[i] = get_bytes(body);
   if (body.remaining() != 0) throw ProtocolError("sum message has trailing bytes");
-  add_sum(field, sum);
-  reduction.awaiting_sum = false;
+  if (--reduction.parts_missing > 0) return;
+  fold_and_commit(field);
   --sums_awaited_;
   ++readiness_epoch_;
   step_blocked_ = false;
 }
 
-bool MasterEngine::awaiting_sum(int field) const { return reductions_[field].awaiting_sum; }
+bool MasterEngine::awaiting_sum(int field) const { return reductions_[field].parts_missing > 0; }
 
 void MasterEngine::drop_kept_partials(const Entry& entry) {
   const auto& accesses = program_.blocks[entry.block].accesses;

@@ -21,13 +21,12 @@ std::vector<PartialMerge> ReductionTree::add(KeptPartial chunk) {
   return merges;
 }
 
-std::vector<PartialMerge> ReductionTree::finish(KeptPartial& root) {
+std::vector<KeptPartial> ReductionTree::take_subtrees() {
   if (subtrees_.empty()) throw std::logic_error("reduction tree: finished without a chunk");
-  std::vector<PartialMerge> merges;
-  while (subtrees_.size() >= 2) merges.push_back(merge_top_two());
-  root = subtrees_.back().holder;
+  std::vector<KeptPartial> holders;
+  for (const Subtree& s : subtrees_) holders.push_back(s.holder);
   subtrees_.clear();
-  return merges;
+  return holders;
 }
 
 }  // namespace mssp

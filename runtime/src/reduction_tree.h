@@ -1,9 +1,10 @@
 // The fixed order in which the partial sums of one parallel_for are added when they stay on
 // the slaves that made them (a reduce field too big to send back per chunk). Chunks arrive in
 // program order and are combined as a binary counter combines its bits: two subtrees of the
-// same size merge as soon as both exist, and when the last chunk is in, the subtrees left are
-// folded from the right. The shape depends only on the number of chunks, so the bits of the
-// sum are the same for any number of slaves; the adds are done by the slaves, not the master.
+// same size merge as soon as both exist, and when the last chunk is in, the subtrees left
+// (one per set bit of the count) are folded from the right: s0 + (s1 + (... + s_last)). The
+// shape depends only on the number of chunks, so the bits of the sum are the same for any
+// number of slaves and wherever the adds are done.
 #pragma once
 
 #include <cstdint>
@@ -29,8 +30,8 @@ class ReductionTree {
   bool empty() const { return subtrees_.empty(); }
   // The next chunk's partial; the merges it completes.
   std::vector<PartialMerge> add(KeptPartial chunk);
-  // No more chunks: the merges left; `root` is then the whole sum. The tree is empty after.
-  std::vector<PartialMerge> finish(KeptPartial& root);
+  // No more chunks: the subtrees left, oldest first, for the fold. The tree is empty after.
+  std::vector<KeptPartial> take_subtrees();
 
  private:
   struct Subtree {

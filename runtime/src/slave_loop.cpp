@@ -7,6 +7,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <deque>
 #include <memory>
 #include <thread>
 
@@ -253,36 +254,47 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
       }
     }
   };
+  auto partial_traffic = [](const Message& m) {
+    return m.tag == kMerge || m.tag == kSend || m.tag == kGiveBack || m.tag == kPartial;
+  };
+  // Everything the master sends is handled in order, but partial-sum traffic at once: a merge
+  // queued behind a block would wait the block's whole run, and the sum the master waits for
+  // at the end of the loop with it.
+  std::deque<Message> in_order;
   int status = 0;
   for (;;) {
-    auto message = channel.try_receive();
-    if (!message) {
-      channel.progress();
-      peers.progress();
-      channel.idle(waiter);
-      continue;
-    }
-    waiter.progressed();
-    if (message->tag == kShutdown && message->source == kMaster) break;
     try {
-      if (message->source != kMaster && message->tag != kPartial)
-        throw ProtocolError("unexpected message tag " + std::to_string(message->tag) + " from rank " +
-                            std::to_string(message->source));
-      if (message->tag == kMerge || message->tag == kSend || message->tag == kGiveBack || message->tag == kPartial) {
-        send_partials(slave.partial_message(message->tag, message->body));
+      while (auto message = channel.try_receive()) {
+        waiter.progressed();
+        if (message->source != kMaster && message->tag != kPartial)
+          throw ProtocolError("unexpected message tag " + std::to_string(message->tag) + " from rank " +
+                              std::to_string(message->source));
+        if (partial_traffic(*message)) {
+          send_partials(slave.partial_message(message->tag, message->body));
+        } else {
+          in_order.push_back(std::move(*message));
+        }
+      }
+      if (in_order.empty()) {
+        channel.progress();
+        peers.progress();
+        channel.idle(waiter);
         continue;
       }
-      if (message->tag == kDrop) {
-        slave.drop_partials(message->body);
+      Message message = std::move(in_order.front());
+      in_order.pop_front();
+      if (message.tag == kShutdown) break;
+      if (message.tag == kDrop) {
+        slave.drop_partials(message.body);
         continue;
       }
-      if (message->tag == kFetch) {
-        channel.send(kMaster, kFetched, slave.fetched(message->body));
+      if (message.tag == kFetch) {
+        channel.send(kMaster, kFetched, slave.fetched(message.body));
         channel.flush();
         continue;
       }
-      if (message->tag != kRun) throw ProtocolError("unexpected message tag " + std::to_string(message->tag));
-      channel.send(kMaster, kResult, slave.run(message->body, heartbeat));
+      if (message.tag != kRun) throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
+      channel.send(kMaster, kResult, slave.run(message.body, heartbeat));
       // A large result goes by rendezvous: it moves only while this slave calls MPI, so it
       // must be through before the next block computes for milliseconds.
       channel.flush();

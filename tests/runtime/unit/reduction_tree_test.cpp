@@ -1,5 +1,5 @@
-// The order of the adds depends only on the number of chunks: a binary counter over them,
-// folded from the right at the end.
+// The order of the adds depends only on the number of chunks: a binary counter over them;
+// at the end the subtrees left (one per set bit of the count) are folded by the master.
 #include "reduction_tree.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 namespace mssp {
 namespace {
 
-// The merges as "into+=from#step" over run ids, for chunks 1..n.
+// The merges as "into+=from#step" over run ids, for chunks 1..n, then the subtrees left.
 std::string plan(int chunks) {
   ReductionTree tree;
   std::string out;
@@ -19,20 +19,21 @@ std::string plan(int chunks) {
       out += std::to_string(m.into.run) + "+=" + std::to_string(m.from.run) + "#" + std::to_string(m.step) + " ";
   };
   for (int c = 1; c <= chunks; ++c) write(tree.add({c % 3, c}));
-  KeptPartial root;
-  write(tree.finish(root));
-  return out + "root " + std::to_string(root.run);
+  out += "|";
+  for (const KeptPartial& s : tree.take_subtrees()) out += " " + std::to_string(s.run);
+  return out;
 }
 
-TEST(ReductionTree, OneChunkIsItsOwnSum) { EXPECT_EQ(plan(1), "root 1"); }
+TEST(ReductionTree, OneChunkIsItsOwnSum) { EXPECT_EQ(plan(1), "| 1"); }
 
 TEST(ReductionTree, PairsMergeAsSoonAsBothExist) {
-  EXPECT_EQ(plan(4), "1+=2#0 3+=4#0 1+=3#1 root 1");
+  EXPECT_EQ(plan(4), "1+=2#0 3+=4#0 1+=3#1 | 1");
 }
 
-TEST(ReductionTree, WhatIsLeftFoldsFromTheRight) {
-  // 1..4 a subtree of four, 5..6 of two, 7 alone: (1234) + ((56) + 7).
-  EXPECT_EQ(plan(7), "1+=2#0 3+=4#0 1+=3#1 5+=6#0 5+=7#1 1+=5#2 root 1");
+TEST(ReductionTree, SubtreesLeftAreOnePerSetBit) {
+  // 7 = 4 + 2 + 1: (1234), (56) and 7, for the master to fold as (1234) + ((56) + 7).
+  EXPECT_EQ(plan(7), "1+=2#0 3+=4#0 1+=3#1 5+=6#0 | 1 5 7");
+  EXPECT_EQ(plan(6), "1+=2#0 3+=4#0 1+=3#1 5+=6#0 | 1 5");
 }
 
 TEST(ReductionTree, HoldersComeFromTheChunks) {
@@ -42,16 +43,15 @@ TEST(ReductionTree, HoldersComeFromTheChunks) {
   ASSERT_EQ(merges.size(), 1u);
   EXPECT_EQ(merges[0].into.slave, 4);
   EXPECT_EQ(merges[0].from.slave, 7);
-  KeptPartial root;
-  EXPECT_TRUE(tree.finish(root).empty());
-  EXPECT_EQ(root.slave, 4);
+  const auto left = tree.take_subtrees();
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0].slave, 4);
   EXPECT_TRUE(tree.empty());
 }
 
 TEST(ReductionTree, FinishingAnEmptyTreeIsAnError) {
   ReductionTree tree;
-  KeptPartial root;
-  EXPECT_THROW(tree.finish(root), std::logic_error);
+  EXPECT_THROW(tree.take_subtrees(), std::logic_error);
 }
 
 }  // namespace
