@@ -16,7 +16,7 @@ def _machine():
 
 
 def _by(rows, **keys):
-    return sorted((r for r in rows if not r.get("sweep") and all(r[k] == v for k, v in keys.items())),
+    return sorted((r for r in rows if not r.get("sweep") and not r.get("merges") and all(r[k] == v for k, v in keys.items())),
                   key=lambda r: r["slaves"])
 
 
@@ -71,19 +71,20 @@ def _findings(rows, chunk, sequential, slowdown, link, models):
         e32 = _efficiency(rows, platform, chunk, 32)
         e32 = "-" if e32 is None else f"{e32:.2f}"
         growing = "still grows" if last["seconds"] < before["seconds"] else "falls"
-        sent = f"{on[0]['bytes_sent'] / 1e6:.1f} MB with 1 slave, {last['bytes_sent'] / 1e6:.1f} MB with {last['slaves']}"
+        received = (f"{on[0]['bytes_received'] / 1e6:.1f} MB with 1 slave, {last['bytes_received'] / 1e6:.1f} MB with"
+                    f" {last['slaves']}")
         out.append(f"- {platform}: the speed-up peaks at {peak['slaves']} nodes"
                    f" ({sequential * slowdown[platform] / peak['seconds']:.2f}); relative efficiency at 32 nodes"
                    f" {e32}; from {before['slaves']} to {last['slaves']} nodes the"
                    f" speed-up {growing}. The master is busy {_master_busy(peak):.0%} of the time at the peak and"
                    f" {_master_busy(last):.0%} at {last['slaves']} nodes, while its link carries"
                    f" {last['bytes_received'] / (last['wall_seconds'] * link[platform]):.0%}"
-                   f" of its bandwidth: the master's processing bends the curve, not the network. It sends {sent}"
-                   " (each slave's copy of the fields brought up to date). Where the master's time goes"
-                   " (sim/README.md, timed in simulated time): the first copy of the geometry for each"
-                   " slave, one after another, and one per-patch partial sum to receive and add per chunk"
-                   " and pass. No sub-master was built; what it would take off the master is those partial"
-                   " sums, combined among slaves in a fixed order (sim/README.md).")
+                   f" of its bandwidth. It receives {received} (from 8 slaves on, the per-patch partial sums"
+                   " stay on the slaves and one sum per loop comes back).")
+    out.append("- What is left on the master (sim/README.md): per chunk, a small result to receive and"
+               " commit and the merge orders; per slave and iteration, the new shares (one per-patch array)"
+               " to send; per iteration, two small blocks (absorb, shares), each a round trip to a slave; and"
+               " the in-order commit, which waits for the slowest chunk of a pass.")
     for platform, model in models.items():
         sweep = [r for r in rows if r.get("sweep") and r["platform"] == platform]
         if model and sweep:
@@ -116,6 +117,36 @@ def _findings(rows, chunk, sequential, slowdown, link, models):
     return out
 
 
+def _merges_section(rows, chunk):
+    """The sub-master's work (partial sums merged on the slaves) against merging on the master."""
+    forced = sorted((r for r in rows if r.get("merges") == "master" and r["chunk"] == chunk),
+                    key=lambda r: (r["platform"], r["slaves"]))
+    if not forced:
+        return []
+    out = ["## The sub-master's work: partial sums merged on the slaves", "",
+           "The paper's master/slave program hands part of the master's work to a sub-master. Here that",
+           "part is the per-patch partial sums: from 8 slaves on the runtime keeps them on the slaves,",
+           "which merge them in the tree order on the master's orders (runtime/README.md), so the master",
+           "receives one sum per loop instead of one per chunk. The same runs with the partials merged on",
+           "the master (`MSSP_MERGES=master`; the same tree, so the same bits):", "",
+           "| platform | nodes | merged on the slaves (s) | on the master (s) | rel. efficiency, slaves |"
+           " rel. efficiency, master | master received, slaves | master received, master |"
+           " master busy, slaves | master busy, master |",
+           "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in forced:
+        on = _by(rows, platform=r["platform"], chunk=chunk, speculation=True)
+        same = [o for o in on if o["slaves"] == r["slaves"]]
+        if not on or not same:
+            continue
+        o, one = same[0], on[0]
+        efficiency = lambda x: one["seconds"] / (x["slaves"] / one["slaves"] * x["seconds"])
+        out.append(f"| {r['platform']} | {r['slaves']} | {o['seconds']:.3f} | {r['seconds']:.3f} |"
+                   f" {efficiency(o):.2f} | {efficiency(r):.2f} | {o['bytes_received'] / 1e6:.1f} MB |"
+                   f" {r['bytes_received'] / 1e6:.1f} MB | {_master_busy(o):.0%} | {_master_busy(r):.0%} |")
+    out.append("")
+    return out
+
+
 def write_report(path, lines, chunk, sweep_lines, sequential, rows, validation, models, slowdown, link, chunks, predict, passes_of,
                  elapsed):
     out = ["# Scaling study: the cluster solver on simulated clusters (SimGrid SMPI)", "",
@@ -142,6 +173,7 @@ def write_report(path, lines, chunk, sweep_lines, sequential, rows, validation, 
                     f" {_master_busy(peak):.0%} there."]
         out.append("")
     out += _findings(rows, chunk, sequential, slowdown, link, models)
+    out += _merges_section(rows, chunk)
     out += ["![running time](scaling-time.png)", "", "![speed-up](scaling-speedup.png)", "",
             "![relative efficiency](scaling-efficiency.png)", "", "## The chunk size", "",
             f"Simulated seconds (speculation on, {sweep_lines} lines) for each chunk size:", ""]

@@ -43,13 +43,16 @@ def fail(message):
     sys.exit(1)
 
 
-def simulate(platform, slaves, lines, chunk, speculation=True):
-    """One simulated run: its simulated seconds, the runtime's statistics, the real seconds."""
+def simulate(platform, slaves, lines, chunk, speculation=True, merges=None):
+    """One simulated run: its simulated seconds, the runtime's statistics, the real seconds.
+    merges: None for the runtime's choice, or "master"/"slaves" (MSSP_MERGES)."""
     with tempfile.TemporaryDirectory() as work:
         stats_path = os.path.join(work, "stats.json")
         env = dict(os.environ, MSSP_STATS=stats_path, SMPI_BUILD=SMPI_BUILD)
         if not speculation:
             env["MSSP_SPECULATION"] = "off"
+        if merges:
+            env["MSSP_MERGES"] = merges
         command = [RUN_SIMULATED, "-n", str(slaves), "-p", platform] + SOLVER_OPTIONS + [
             "--lines", str(lines), "--lines-per-bundle", str(chunk)]
         started = time.monotonic()
@@ -66,6 +69,8 @@ def simulate(platform, slaves, lines, chunk, speculation=True):
             stats = json.load(f)
     row = {"platform": platform, "slaves": slaves, "lines": lines, "chunk": chunk,
            "speculation": speculation, "seconds": float(found.group(1)), "real_seconds": real}
+    if merges:
+        row["merges"] = merges
     row.update({k: stats[k] for k in ("instances_issued", "instances_committed", "instances_squashed",
                                       "value_predictions", "value_mispredictions", "branch_predictions",
                                       "branch_mispredictions", "bytes_sent", "bytes_received",
@@ -125,7 +130,7 @@ def fit_model(rows, platform):
     per block (receiving and committing a result) and a cost per slave and pass (bringing each
     slave's fields up to date): least squares over the runs where the master waits less than
     5 % of the time."""
-    chosen = [r for r in rows if r["platform"] == platform and r["speculation"]]
+    chosen = [r for r in rows if r["platform"] == platform and r["speculation"] and not r.get("merges")]
     one = [r for r in chosen if r["slaves"] == 1]
     if not one:
         return None
@@ -172,7 +177,8 @@ def plots(rows, sequential, chunk, docs, work):
     for platform in ("modern", "paper"):
         for speculation in (True, False):
             chosen = sorted((r for r in rows if r["platform"] == platform and r["chunk"] == chunk
-                             and r["speculation"] == speculation and not r.get("sweep")), key=lambda r: r["slaves"])
+                             and r["speculation"] == speculation and not r.get("sweep") and not r.get("merges")),
+                            key=lambda r: r["slaves"])
             if not chosen:
                 continue
             one = chosen[0]["seconds"]
@@ -247,6 +253,10 @@ def main():
         for speculation in (True, False):
             for n in nodes:
                 rows.append(simulate(platform, n, lines, options.chunk, speculation))
+    print("partial sums merged on the master instead of the slaves", flush=True)
+    for platform in ("modern", "paper"):
+        for n in [n for n in nodes if n >= 16]:
+            rows.append(simulate(platform, n, lines, options.chunk, merges="master"))
     print("chunk sizes", flush=True)
     for platform in ("modern", "paper"):
         for n in sweep_nodes:
