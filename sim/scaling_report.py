@@ -92,8 +92,8 @@ def _findings(rows, chunk, sequential, slowdown, link, models):
                     for n in {r["slaves"] for r in sweep}}
             out.append(f"- Model, {platform}: {model['t_block'] * 1e3:.3f} ms of master time per block and"
                        f" {model['t_slave'] * 1e3:.3f} ms per slave and pass; what moves the peak out is less master"
-                       " work per block (sim/README.md: the partial sums it adds, the geometry copies it"
-                       f" makes) and fewer, larger blocks (the chunk table: the fastest chunk is"
+                       " work per block and per slave (sim/README.md: the results it commits, the shares it"
+                       f" sends every slave each iteration) and fewer, larger blocks (the chunk table: the fastest chunk is"
                        f" {', '.join(str(c) for c in sorted(best))} lines against the {chunk} of the node series).")
     gains = []
     for platform in ("modern", "paper"):

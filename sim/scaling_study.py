@@ -243,7 +243,7 @@ def main():
     started = time.monotonic()
     nodes = [1, 4, 16] if options.quick else [1, 2, 4, 8, 16, 32, 64, 128]
     sweep_nodes = [16] if options.quick else [4, 16, 64]
-    chunks = [8192, 32768, 131072] if options.quick else [4096, 16384, 32768, 65536, 131072, 262144]
+    chunks = [16384, 65536, 262144] if options.quick else [16384, 32768, 65536, 131072, 262144]
 
     print(f"sequential solver, {lines} lines", flush=True)
     sequential = sequential_seconds(lines, options.chunk)

@@ -296,8 +296,10 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
       if (message.tag != kRun) throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
       channel.send(kMaster, kResult, slave.run(message.body, heartbeat));
       // A large result goes by rendezvous: it moves only while this slave calls MPI, so it
-      // must be through before the next block computes for milliseconds.
+      // must be through before the next block computes for milliseconds. Partials on their
+      // way to other slaves move on too, as far as their receivers let them.
       channel.flush();
+      peers.progress();
     } catch (const std::exception& e) {
       heartbeat.set_busy(false);
       Buffer failure;
