@@ -31,21 +31,29 @@ def _scaling_table(out, rows, platform, chunk, sequential, link):
         return
     one = on[0]
     out.append("| nodes | time on (s) | time off (s) | speed-up on | speed-up off | rel. efficiency on |"
-               " gain of speculation | master busy | master link busy | blocks issued | squashed |"
+               " gain of speculation | master busy | master link in / out | blocks issued | squashed |"
                " value mispredicted / predicted | branch mispredicted / predicted |")
     out.append("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in on:
         o = off.get(r["slaves"])
         efficiency = one["seconds"] / (r["slaves"] / one["slaves"] * r["seconds"])
         gain = f"{(o['seconds'] / r['seconds'] - 1) * 100:+.1f} %" if o else "-"
-        link_busy = r["bytes_received"] / link / r["wall_seconds"]
+        link_busy = f"{_link_in(r, link):.0%} / {_link_out(r, link):.0%}"
         out.append(f"| {r['slaves']} | {r['seconds']:.3f} | {o['seconds']:.3f} | {sequential / r['seconds']:.2f} |"
                    f" {sequential / o['seconds']:.2f} | {efficiency:.2f} | {gain} | {_master_busy(r):.0%} |"
-                   f" {link_busy:.0%} | {r['instances_issued']} | {r['instances_squashed']} |"
+                   f" {link_busy} | {r['instances_issued']} | {r['instances_squashed']} |"
                    f" {r['value_mispredictions']} / {r['value_predictions']} |"
                    f" {r['branch_mispredictions']} / {r['branch_predictions']} |" if o else
                    f"| {r['slaves']} | {r['seconds']:.3f} | - | {sequential / r['seconds']:.2f} | - | {efficiency:.2f} |"
-                   f" - | {_master_busy(r):.0%} | {link_busy:.0%} | {r['instances_issued']} | - | - | - |")
+                   f" - | {_master_busy(r):.0%} | {link_busy} | {r['instances_issued']} | - | - | - |")
+
+
+def _link_in(r, link):
+    return r["bytes_received"] / link / r["wall_seconds"]
+
+
+def _link_out(r, link):
+    return r["bytes_sent"] / link / r["wall_seconds"]
 
 
 def _peak(rows, platform, chunk):
@@ -77,14 +85,20 @@ def _findings(rows, chunk, sequential, slowdown, link, models):
                    f" ({sequential * slowdown[platform] / peak['seconds']:.2f}); relative efficiency at 32 nodes"
                    f" {e32}; from {before['slaves']} to {last['slaves']} nodes the"
                    f" speed-up {growing}. The master is busy {_master_busy(peak):.0%} of the time at the peak and"
-                   f" {_master_busy(last):.0%} at {last['slaves']} nodes, while its link carries"
-                   f" {last['bytes_received'] / (last['wall_seconds'] * link[platform]):.0%}"
-                   f" of its bandwidth. It receives {received} (from 8 slaves on, the per-patch partial sums"
-                   " stay on the slaves and one sum per loop comes back).")
+                   f" {_master_busy(last):.0%} at {last['slaves']} nodes; its link carries"
+                   f" {_link_in(peak, link[platform]):.0%} of its bandwidth in and {_link_out(peak, link[platform]):.0%}"
+                   f" out at the peak, {_link_in(last, link[platform]):.0%} in and"
+                   f" {_link_out(last, link[platform]):.0%} out at {last['slaves']} nodes. It receives {received}"
+                   " (from 8 slaves on, the per-patch partial sums stay on the slaves and one sum per loop comes"
+                   f" back) and sends {last['bytes_sent'] / 1e6:.1f} MB at {last['slaves']} nodes: what every slave"
+                   " reads goes to each one from the master (the geometry once, the shares every iteration).")
     out.append("- What is left on the master (sim/README.md): per chunk, a small result to receive and"
                " commit and the merge orders; per slave and iteration, the new shares (one per-patch array)"
                " to send; per iteration, two small blocks (absorb, shares), each a round trip to a slave; and"
-               " the in-order commit, which waits for the slowest chunk of a pass.")
+               " the in-order commit, which waits for the slowest chunk of a pass. On the paper's 1 Gb/s"
+               " links the shares bend the curve: the master's outgoing link is the busiest part of the run"
+               " past the peak. What would move the peak out: fields every slave reads sent down a tree of"
+               " slaves (each forwarding to two) instead of once per slave from the master.")
     for platform, model in models.items():
         sweep = [r for r in rows if r.get("sweep") and r["platform"] == platform]
         if model and sweep:
@@ -159,7 +173,8 @@ def write_report(path, lines, chunk, sweep_lines, sequential, rows, validation, 
            f" {sequential * slowdown['paper']:.3f} s (node speed 1/{slowdown['paper']:g} of this machine's core).",
            "Speed-up = sequential time / simulated time; relative efficiency = T(1) / (N T(N)), against",
            "the run with one slave. 'master busy' = the share of the master's run not spent waiting for",
-           "a message; 'master link busy' = bytes the master received / its link's bandwidth / run time.",
+           "a message; 'master link in / out' = bytes the master received / sent over its link's bandwidth",
+           "and the run time.",
            f"The whole study took {elapsed / 60:.1f} minutes on this machine ({_machine()}, shared with",
            f"other builds; report written {datetime.date.today().isoformat()}).", ""]
     for platform, title in (("modern", "Modern cluster (many-core nodes, 100 Gb/s, 1 us)"),
@@ -200,24 +215,25 @@ def write_report(path, lines, chunk, sweep_lines, sequential, rows, validation, 
         out.append(f"| {slaves} | {simulated:.3f} | {real:.3f} | {gap} |" if real else
                    f"| {slaves} | {simulated:.3f} | - | {gap} |")
     out += ["", "## The analytic model", "",
-            "T(N, c) = T_serial + max(W / min(N, K_pass), K t_block + P N t_slave): W the parallel work",
-            "(the one-slave run, where the slaves' side binds), K the blocks issued (K_pass = ceil(lines / c)",
-            "of them a pass, P passes: first shot, casting, the iterations), the master's busy time a",
-            "fixed cost t_block per block (receiving and committing a result) and a cost t_slave per",
-            "slave and pass (bringing each slave's fields up to date), fitted by least squares to the",
-            "runs where the master waits less than 5 % of the time (speculation on, every chunk size):", "",
+            "T(N, c) = T_serial + W / min(N, K_pass) + K t_block + P N t_slave: W the parallel work",
+            "(the one-slave run, in proportion to the lines), K the blocks issued (K_pass = ceil(lines / c)",
+            "of them a pass, P passes: first shot, casting, the iterations), the master's cost t_block per",
+            "block (sending it, receiving and committing its result) and t_slave per slave and pass (the",
+            "fields every slave reads, sent to each). The master's side adds to the slaves' side: a pass",
+            "starts only once its inputs have reached the slaves. Fitted by least squares to every run",
+            "with more than one slave (speculation on, node series and chunk sweep):", "",
             "| platform | T_serial (s) | W (s) | t_block (ms) | t_slave (ms per slave and pass) | rms relative error |",
             "|---|---:|---:|---:|---:|---:|"]
     for platform, model in models.items():
         if model:
             out.append(f"| {platform} | {model['serial']:.3f} | {model['work']:.3f} | {model['t_block'] * 1e3:.3f} |"
                        f" {model['t_slave'] * 1e3:.3f} | {model['rms_relative_error']:.1%} |")
-    out += ["", "Where it bends: the slaves' side W / N falls while the master's side K t_block + P N t_slave",
-            "rises, so the run is fastest where they cross, N* ~ sqrt(W / (P t_slave)) when K t_block is",
-            "small; a larger chunk lowers K t_block but leaves only K_pass blocks a pass for the slaves.",
-            "The model's predictions, against the simulation:", "",
+    out += ["", "Where it bends: the slaves' side W / N falls while the master's side P N t_slave rises, so",
+            "the run is fastest near N* = sqrt(W / (P t_slave)) (while K_pass >= N); a larger chunk lowers",
+            "K t_block but leaves only K_pass blocks a pass for the slaves. The model's predictions,",
+            "against the simulation:", "",
             "| platform | nodes | chunk | simulated (s) | model (s) |", "|---|---:|---:|---:|---:|"]
-    for r in sorted((r for r in rows if not r.get("sweep") and r["speculation"]),
+    for r in sorted((r for r in rows if not r.get("sweep") and not r.get("merges") and r["speculation"]),
                     key=lambda r: (r["platform"], r["chunk"], r["slaves"])):
         model = models.get(r["platform"])
         if model:

@@ -124,31 +124,38 @@ def passes_of(row):
 
 def fit_model(rows, platform):
     """The analytic model of sim/README.md fitted to one platform's runs (speculation on):
-        T(N, c) = T_serial + max(W / min(N, K_pass), K t_block + P N t_slave)
-    W the parallel work (the one-slave run, where the slaves' side binds), K the blocks issued
-    (K_pass = ceil(lines / c) of them a pass, P passes), the master's busy time a fixed cost
-    per block (receiving and committing a result) and a cost per slave and pass (bringing each
-    slave's fields up to date): least squares over the runs where the master waits less than
-    5 % of the time."""
+        T(N, c) = T_serial + W / min(N, K_pass) + K t_block + P N t_slave
+    W the parallel work (the one-slave run, in proportion to the lines), K the blocks issued
+    (K_pass = ceil(lines / c) of them a pass, P passes), the master's cost t_block per block
+    (sending it, receiving and committing its result) and t_slave per slave and pass (the
+    fields every slave reads, sent to each): least squares over every run. The master's side
+    adds to the slaves' side: each pass starts only once its inputs have reached the slaves."""
     chosen = [r for r in rows if r["platform"] == platform and r["speculation"] and not r.get("merges")]
     one = [r for r in chosen if r["slaves"] == 1]
     if not one:
         return None
     base = min(one, key=lambda r: r["seconds"])
     serial = base["seconds"] - base["wall_seconds"]  # scene setup and output, outside the runtime
-    bound = [r for r in chosen if r["master_idle_seconds"] <= 0.05 * r["wall_seconds"]]
-    xs = [r["instances_issued"] for r in bound]
-    ys = [passes_of(r) * r["slaves"] for r in bound]
-    ts = [r["wall_seconds"] for r in bound]
+    model = {"serial": serial, "work": base["wall_seconds"], "lines": base["lines"], "passes": passes_of(base),
+             "t_block": 0.0, "t_slave": 0.0}
+    fitted = [r for r in chosen if r["slaves"] > 1]
+    xs = [r["instances_issued"] for r in fitted]
+    ys = [passes_of(r) * r["slaves"] for r in fitted]
+    ts = [r["seconds"] - predict(model, r) for r in fitted]  # what the slaves' side leaves
     sxx = sum(x * x for x in xs); syy = sum(y * y for y in ys); sxy = sum(x * y for x, y in zip(xs, ys))
     det = sxx * syy - sxy * sxy
-    if len(bound) < 2 or abs(det) < 1e-12:
+    if len(fitted) < 2 or abs(det) < 1e-12:
         return None
     sxt = sum(x * t for x, t in zip(xs, ts)); syt = sum(y * t for y, t in zip(ys, ts))
-    model = {"serial": serial, "work": base["wall_seconds"], "lines": base["lines"], "passes": passes_of(base),
-             "t_block": (sxt * syy - syt * sxy) / det, "t_slave": (sxx * syt - sxy * sxt) / det}
+    model["t_block"] = (sxt * syy - syt * sxy) / det
+    model["t_slave"] = (sxx * syt - sxy * sxt) / det
+    # A cost cannot be negative: where the fit says so, the other term explains the runs alone.
+    if model["t_block"] < 0:
+        model["t_block"], model["t_slave"] = 0.0, max(0.0, syt / syy)
+    elif model["t_slave"] < 0:
+        model["t_block"], model["t_slave"] = max(0.0, sxt / sxx), 0.0
     model["rms_relative_error"] = math.sqrt(
-        sum(((predict(model, r) - r["seconds"]) / r["seconds"]) ** 2 for r in chosen) / len(chosen))
+        sum(((predict(model, r) - r["seconds"]) / r["seconds"]) ** 2 for r in fitted) / len(fitted))
     return model
 
 
@@ -157,7 +164,7 @@ def predict(model, row, chunk=None):
     per_pass = math.ceil(row["lines"] / (chunk or row["chunk"]))
     slave_side = model["work"] * row["lines"] / model["lines"] / min(row["slaves"], per_pass)  # work ~ lines
     master_side = per_pass * model["passes"] * model["t_block"] + model["passes"] * row["slaves"] * model["t_slave"]
-    return model["serial"] + max(slave_side, master_side)
+    return model["serial"] + slave_side + master_side
 
 
 def gnuplot(script):

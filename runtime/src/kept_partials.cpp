@@ -84,7 +84,8 @@ std::vector<KeptPartials::Outgoing> KeptPartials::give_back(int field, std::int6
 }
 
 void KeptPartials::drop(std::int64_t run) {
-  for (auto it = partials_.begin(); it != partials_.end();) it = it->first.second == run ? partials_.erase(it) : std::next(it);
+  for (auto it = partials_.begin(); it != partials_.end();)
+    it = it->first.second == run ? partials_.erase(it) : std::next(it);
 }
 
 std::vector<KeptPartials::Outgoing> KeptPartials::contribution(int field, std::int64_t into, int step, Buffer bytes) {
