@@ -43,9 +43,8 @@ void KeptPartials::depart_if_complete(int field, std::int64_t run, std::vector<O
   const auto it = partials_.find({field, run});
   if (it == partials_.end()) return;
   Partial& p = it->second;
-  if (p.applied != p.announced || p.departures.empty()) return;
-  Departure d = std::move(p.departures.front());
-  if (p.departures.size() > 1) throw ProtocolError("a kept partial ordered to leave twice");
+  if (p.applied != p.announced || !p.departure) return;
+  Departure d = std::move(*p.departure);
   d.out.bytes = std::move(p.bytes);
   partials_.erase(it);
   if (d.local) {
@@ -56,7 +55,9 @@ void KeptPartials::depart_if_complete(int field, std::int64_t run, std::vector<O
 }
 
 void KeptPartials::order(int field, std::int64_t run, Departure departure, std::vector<Outgoing>& out) {
-  at(field, run).departures.push_back(std::move(departure));
+  Partial& p = at(field, run);
+  if (p.departure) throw ProtocolError("a kept partial ordered to leave twice");
+  p.departure = std::move(departure);
   depart_if_complete(field, run, out);
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -60,7 +61,7 @@ class KeptPartials {
     int announced = 0;  // merges into it the master ordered
     int applied = 0;
     std::map<int, Buffer> early;  // contributions that came before their turn, by step
-    std::vector<Departure> departures;
+    std::optional<Departure> departure;  // ordered by the master; it leaves once complete
   };
   Partial& at(int field, std::int64_t run);
   void apply(int field, std::int64_t into, int step, Buffer bytes, std::vector<Outgoing>& out);
