@@ -94,7 +94,9 @@ Stats MasterEngine::run() {
       changed = true;
       continue;
     }
-    if (ended_ && !pending_.active && rob_.empty() && fetches_in_flight_ == 0 && sums_awaited_ == 0) break;
+    if (ended_ && !pending_.active && rob_.empty() && fetches_in_flight_ == 0 && sums_awaited_ == 0 &&
+        no_runs_outstanding())
+      break;
     if (changed) {
       waiter_.progressed();
       changed = false;
@@ -133,6 +135,10 @@ Stats MasterEngine::run() {
 // ---- the step function and its events -----------------------------------------------------
 
 bool MasterEngine::can_step() const { return !ended_ && !pending_.active && !rob_.full() && !step_blocked_; }
+
+bool MasterEngine::no_runs_outstanding() const {
+  return std::all_of(outstanding_.begin(), outstanding_.end(), [](const auto& runs) { return runs.empty(); });
+}
 
 void MasterEngine::call_step() {
   step_start_frame_ = frame_;

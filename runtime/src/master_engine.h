@@ -69,6 +69,9 @@ class MasterEngine {
   }
 
   bool can_step() const;
+  // Every run sent has answered, squashed ones too: a slave still sending a large result when
+  // the master stops receiving would wait in that send forever, and MPI_Finalize with it.
+  bool no_runs_outstanding() const;
   void call_step();
   void begin_event(bool enters_buffer);
   bool fields_committed(std::initializer_list<int> fields) const;

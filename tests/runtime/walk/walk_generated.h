@@ -17,7 +17,8 @@ namespace walk_generated {
 enum FieldId : int { kLimit, kCounter, kBias, kCells, kTotal, kSpectrum };
 enum BlockId : int { kAdvance, kRelax, kSettle };
 
-// Test hooks (not generated): a slow block so a slave can be killed while it runs.
+// Test hooks (not generated): slow blocks, so a slave can be killed while it runs one, or
+// one is still running when the program's result is complete.
 inline void test_hooks() {
   static const long sleep_us = std::getenv("WALK_SLEEP_US") ? std::atol(std::getenv("WALK_SLEEP_US")) : 0;
   static bool pid_written = false;
