@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "simulated_mpi.h"
 
 namespace mssp {
 namespace {
@@ -35,10 +36,26 @@ int count_ranks_on_node(int rank) {
   return ranks;
 }
 
+// Open MPI's shared-memory transport sends a message of more than 4 KB by rendezvous: it moves
+// only while its receiver calls MPI too. A slave's per-patch partial sum (91 KB on the office)
+// then waits for the master to be scheduled on a core that two busy slaves share, and the
+// slave waits with it. Sent eagerly, it is copied out at once and the slave computes on
+// (2 slaves on 2 cores: 26 to 46 ms less of a 0.75 s solve, faster in each of 27 pairs).
+// Open MPI reads these at MPI_Init, other MPIs ignore them. If the user set any of the three,
+// none is touched: the rendezvous limit must not exceed the eager limit.
+void prefer_eager_shared_memory_sends() {
+  constexpr const char* kLimits[] = {"OMPI_MCA_btl_vader_eager_limit", "OMPI_MCA_btl_vader_max_send_size",
+                                     "OMPI_MCA_btl_vader_rndv_eager_limit"};
+  for (const char* name : kLimits)
+    if (std::getenv(name)) return;
+  for (const char* name : kLimits) setenv(name, "131072", 0);
+}
+
 }  // namespace
 
 const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
   if (initialized) return world;
+  if constexpr (!kSimulatedMpi) prefer_eager_shared_memory_sends();
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
   initialized = true;

@@ -54,11 +54,11 @@ add_mpi_test(runtime_mpi_same_bits_any_slave_count 180
 add_mpi_test(runtime_mpi_two_runs 60
   ${MPIRUN_LIST} -np 1 ${BIN}/walk_master --runs 2 --limit 9 : -np 2 ${BIN}/walk_slave)
 # Slow blocks on the wrongly predicted path past the loop's exit are still running when the
-# result is complete: the master collects their results before it returns (else the second
+# result is complete: the master collects their results before it returns (else the next
 # run receives a stale result, or MPI_Finalize waits forever on a slave's large send).
 add_mpi_test(runtime_mpi_ends_after_squashed_runs 60
   ${MPIRUN_LIST} -x MSSP_PREDICT=always -x WALK_SLEEP_US=20000 -np 3 ${BIN}/walk_combined
-  --runs 2 --limit 4 --expect-squashes)
+  --runs 8 --limit 4 --expect-squashes)
 add_mpi_test(runtime_mpi_killed_slave 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lost_slave.sh "${MPIRUN}" ${BIN} KILL)
 add_mpi_test(runtime_mpi_stopped_slave 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lost_slave.sh "${MPIRUN}" ${BIN} STOP)
 add_mpi_test(runtime_mpi_version_cache_saves_bytes 60
