@@ -13,6 +13,7 @@ add_library(mssp
   src/master_commit.cpp
   src/master_dispatch.cpp
   src/master_engine.cpp
+  src/master_head_runs.cpp
   src/master_partials.cpp
   src/master_scratch.cpp
   src/master_session.cpp

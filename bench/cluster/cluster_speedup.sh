@@ -26,6 +26,16 @@ echo "|---|---|"
 echo "| sequential multipath (one thread) | $seq s |"
 echo "| 1 master + 2 slaves | $par s |"
 echo "| speed-up | $(python3 -c "print(f'{$seq / $par:.2f}')") |"
+# The machine's speed drifts by tens of percent from minute to minute, and a best-of ratio
+# takes each side's luckiest minute: the ratios of the pairs, each run next to the other, say
+# more about what the cluster gains.
+python3 - "$work/seq.times" "$work/par.times" <<'PY'
+import statistics, sys
+seq, par = ([float(x) for x in open(f)] for f in sys.argv[1:3])
+ratios = sorted(s / p for s, p in zip(seq, par))
+print(f"| speed-up of each pair: median, lowest to highest | {statistics.median(ratios):.2f}, "
+      f"{ratios[0]:.2f} to {ratios[-1]:.2f} |")
+PY
 echo
 echo "| run (1 master + 2 slaves) | instances | bytes sent | bytes received | iterations | sent per iteration |"
 echo "|---|---|---|---|---|---|"

@@ -174,22 +174,28 @@ bool MasterEngine::commit_head() {
       progressed = true;
       continue;
     }
-    if (head.status != InstanceStatus::Done) break;
-    // A guess is checked against the committed value, which a sum on its way is not yet.
-    if (std::any_of(head.predictions.begin(), head.predictions.end(),
-                    [this](const ConsumedPrediction& p) { return awaiting_sum(p.field); }))
-      break;
-    if (!predictions_hold(head)) {
-      squash_with_dependents(head);  // it is the oldest: it goes again with committed inputs
-      return true;
+    if (runs_here(head)) {
+      train_predictors(head);  // with the inputs, before the block writes over them
+      run_here(head, ++commit_version_);
+    } else {
+      if (head.status != InstanceStatus::Done) break;
+      // A guess is checked against the committed value, which a sum on its way is not yet.
+      if (std::any_of(head.predictions.begin(), head.predictions.end(),
+                      [this](const ConsumedPrediction& p) { return awaiting_sum(p.field); }))
+        break;
+      if (!predictions_hold(head)) {
+        squash_with_dependents(head);  // it is the oldest: it goes again with committed inputs
+        return true;
+      }
+      train_predictors(head);
+      try {
+        apply_writes(head, ++commit_version_);
+      } catch (const ProtocolError& e) {
+        session_.fail("bad result from slave rank " + std::to_string(session_.slaves[head.slave].rank) + " for " +
+                      describe_instance(program_.blocks[head.block], head.lo, head.hi) + ": " + e.what());
+      }
     }
-    train_predictors(head);
-    try {
-      apply_writes(head, ++commit_version_);
-    } catch (const ProtocolError& e) {
-      session_.fail("bad result from slave rank " + std::to_string(session_.slaves[head.slave].rank) + " for " +
-                    describe_instance(program_.blocks[head.block], head.lo, head.hi) + ": " + e.what());
-    }
+    block_seconds_[head.block] = head.slave_seconds;
     trace_run(head, "committed", head.done_at);
     ++stats_.instances_committed;
     const std::int64_t occurrence = head.occurrence;
@@ -206,7 +212,7 @@ void MasterEngine::trace_run(const Entry& entry, const char* outcome, double end
   if (config_.trace_path.empty()) return;
   const BlockInfo& block = program_.blocks[entry.block];
   session_.trace.add({std::string(block.name) + " [" + std::to_string(entry.lo) + "," + std::to_string(entry.hi) + ")",
-                      session_.slaves[entry.slave].rank, entry.sent_at, end, entry.issued_at, session_.now(), outcome,
+                      entry.slave < 0 ? 0 : session_.slaves[entry.slave].rank, entry.sent_at, end, entry.issued_at, session_.now(), outcome,
                       !entry.predictions.empty(), entry.sequence, entry.bytes_sent,
                       static_cast<std::int64_t>(entry.result.size()), entry.slave_seconds});
 }

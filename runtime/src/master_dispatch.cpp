@@ -135,6 +135,7 @@ bool MasterEngine::dispatch() {
   for (Entry& entry : rob_) {
     if (free_slaves == 0) break;
     if (entry.kind != EntryKind::Instance || entry.status != InstanceStatus::Waiting) continue;
+    if (&entry == &rob_.head() && runs_here(entry)) continue;  // commit_head runs it
     if (entry.waits_for != 0 && rob_.holds(entry.waits_for)) continue;
     if (entry.unready_at_epoch == readiness_epoch_) continue;
     Readiness r = readiness(entry);

@@ -48,7 +48,8 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       btb_(session.program.branch_sites.size()),
       outstanding_(session.slaves.size()),
       waiter_(session.world.idle_policy),
-      block_writes_field_(session.program.blocks.size(), std::vector<bool>(session.program.fields.size(), false)) {
+      block_writes_field_(session.program.blocks.size(), std::vector<bool>(session.program.fields.size(), false)),
+      block_seconds_(session.program.blocks.size(), -1.0) {
   for (std::size_t b = 0; b < program_.blocks.size(); ++b)
     for (const Access& a : program_.blocks[b].accesses)
       if (writes(a)) block_writes_field_[b][a.field] = true;

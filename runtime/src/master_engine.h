@@ -92,6 +92,11 @@ class MasterEngine {
   void fetch_kept_rows(int field, ElementRange range);
   void receive_fetched(int slave, Buffer& body);
   void send_run(Entry& entry, int slave, Readiness readiness);
+  // Tiny blocks at the head (master_head_runs.cpp): whether the entry runs on the master when
+  // it reaches the head, and running it there, its writes committed as `version`.
+  bool runs_here(const Entry& entry) const;
+  void run_here(Entry& entry, std::int64_t version);
+  static constexpr double kTinyBlockSeconds = 100e-6;  // under a round trip between processes
   // Kept partial sums (master_partials.cpp).
   // A committed chunk's partial, kept by `holder` (slave -1: by the master).
   void add_to_tree(const Entry& entry, int field, KeptPartial holder);
@@ -175,6 +180,7 @@ class MasterEngine {
   std::int64_t commit_version_ = 0;
   std::int64_t readiness_epoch_ = 0;  // bumped by what can make a waiting instance ready
   std::vector<std::vector<bool>> block_writes_field_;  // [block][field]
+  std::vector<double> block_seconds_;  // [block]: its last committed instance's run time; -1: none yet
   std::size_t next_slave_ = 0;  // round-robin start among equal candidates
   bool ended_ = false;
   bool step_blocked_ = false;  // a wait_for or branch was not ready: step again after a commit

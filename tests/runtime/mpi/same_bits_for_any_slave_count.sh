@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The walk program's final state (digest) is the same for 1, 2, 3 and 5 slaves, for both
 # launch styles, with speculation off and with the big reduce's partials merged on the slaves
-# instead of the master (MSSP_MERGES: the same tree, so the same bits); every run also checks
+# instead of the master (MSSP_MERGES: the same tree, so the same bits), and with tiny blocks
+# at the head kept off the master (MSSP_HEAD_ON_MASTER=off); every run also checks
 # itself against the sequential original. Usage: same_bits_for_any_slave_count.sh MPIRUN BIN_DIR
 set -euo pipefail
 mpirun=$1
@@ -33,5 +34,7 @@ for slaves in 1 3; do
 done
 check "combined, 3 slaves" $mpirun -np 4 "$bin/walk_combined" "${args[@]}"
 MSSP_SPECULATION=off check "speculation off, 2 slaves" \
+  $mpirun -np 1 "$bin/walk_master" "${args[@]}" : -np 2 "$bin/walk_slave"
+MSSP_HEAD_ON_MASTER=off check "every block on the slaves, 2 slaves" \
   $mpirun -np 1 "$bin/walk_master" "${args[@]}" : -np 2 "$bin/walk_slave"
 echo "all runs agree"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # MSSP_STATS and MSSP_TRACE write JSON with the promised keys; the trace has one complete
-# slice per committed instance. Usage: trace_and_stats.sh MPIRUN BIN_DIR
+# slice per committed instance, on the row of the slave (or the master) that ran it. Usage: trace_and_stats.sh MPIRUN BIN_DIR
 set -euo pipefail
 mpirun=$1
 bin=$2
@@ -26,7 +26,10 @@ committed = [s for s in slices if s["args"]["outcome"] == "committed"]
 squashed = [s for s in slices if s["args"]["outcome"] == "squashed"]
 assert len(committed) == 34, len(committed)
 assert len(squashed) == stats["instances_squashed"], (len(squashed), stats["instances_squashed"])
-assert all(s["dur"] >= 0 and s["tid"] in (1, 2) for s in slices)
+assert all(s["dur"] >= 0 and s["tid"] in (0, 1, 2) for s in slices)
+# Row 0 is the master: it runs tiny plain blocks (advance) that reach the head, never squashed.
+assert all(s["name"].startswith("advance ") and s["args"]["outcome"] == "committed"
+           for s in slices if s["tid"] == 0), [s["name"] for s in slices if s["tid"] == 0]
 assert all(s["args"]["issued_us"] <= s["ts"] <= s["args"]["ended_us"] for s in slices)
 marks = [e["name"] for e in trace["traceEvents"] if e.get("ph") == "i"]
 assert sum(m.startswith("value misprediction: ") for m in marks) == stats["value_mispredictions"], marks
