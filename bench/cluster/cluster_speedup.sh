@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The cluster solver against the sequential solver on the same work (office scene, deferred
-# unshot), by the wall_seconds each writes in its JSON summary; best of N interleaved pairs,
-# since the two cores are shared. Then the bytes moved with and without the version cache, and
-# the speculation statistics of one run. Prints Markdown.
-# Usage: bench/cluster/cluster_speedup.sh [LINES=2e6] [PAIRS=3]   (BUILD=build by default)
+# unshot), by the wall_seconds each writes in its JSON summary, over N interleaved pairs since
+# the two cores are shared: the best of each side, and the ratio within each pair. Then the
+# bytes moved with and without the version cache, and the speculation statistics of one run.
+# Prints Markdown.
+# Usage: bench/cluster/cluster_speedup.sh [LINES=2e6] [PAIRS=10]   (BUILD=build by default)
 set -euo pipefail
 top="$(cd "$(dirname "$0")/../.." && pwd)"
 bin="${BUILD:-$top/build}/bin"
-lines=${1:-2e6} pairs=${2:-3}
+lines=${1:-2e6} pairs=${2:-10}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 options=(--scene office --lines "$lines" --unshot deferred)
