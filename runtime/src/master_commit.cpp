@@ -211,8 +211,9 @@ bool MasterEngine::commit_head() {
 void MasterEngine::trace_run(const Entry& entry, const char* outcome, double end) {
   if (config_.trace_path.empty()) return;
   const BlockInfo& block = program_.blocks[entry.block];
+  const int rank = entry.slave < 0 ? 0 : session_.slaves[entry.slave].rank;  // 0: run by the master
   session_.trace.add({std::string(block.name) + " [" + std::to_string(entry.lo) + "," + std::to_string(entry.hi) + ")",
-                      entry.slave < 0 ? 0 : session_.slaves[entry.slave].rank, entry.sent_at, end, entry.issued_at, session_.now(), outcome,
+                      rank, entry.sent_at, end, entry.issued_at, session_.now(), outcome,
                       !entry.predictions.empty(), entry.sequence, entry.bytes_sent,
                       static_cast<std::int64_t>(entry.result.size()), entry.slave_seconds});
 }
