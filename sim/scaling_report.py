@@ -94,8 +94,8 @@ def _findings(rows, chunk, sequential, slowdown, link, models):
                    " reads goes to each one from the master (the geometry once, the shares every iteration).")
     out.append("- What is left on the master (sim/README.md): per chunk, a small result to receive and"
                " commit and the merge orders; per slave and iteration, the new shares (one per-patch array)"
-               " to send; per iteration, two small blocks (absorb, shares), each a round trip to a slave; and"
-               " the in-order commit, which waits for the slowest chunk of a pass. On the paper's 1 Gb/s"
+               " to send; per iteration, two small blocks (absorb, shares) it runs itself, the pass waiting"
+               " for them; and the in-order commit, which waits for the slowest chunk of a pass. On the paper's 1 Gb/s"
                " links the shares bend the curve: the master's outgoing link is the busiest part of the run"
                " past the peak. What would move the peak out: fields every slave reads sent down a tree of"
                " slaves (each forwarding to two) instead of once per slave from the master.")
