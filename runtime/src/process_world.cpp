@@ -51,6 +51,45 @@ void prefer_eager_shared_memory_sends() {
   for (const char* name : kLimits) setenv(name, "131072", 0);
 }
 
+#ifndef SMPI_H  // SMPI has no MPI_T
+template <class T>
+std::size_t read_cvar(MPI_T_cvar_handle handle) {
+  T value{};
+  return MPI_T_cvar_read(handle, &value) == MPI_SUCCESS ? static_cast<std::size_t>(value) : 0;
+}
+std::size_t read_size_cvar(MPI_T_cvar_handle handle, MPI_Datatype type) {
+  if (type == MPI_UNSIGNED_LONG) return read_cvar<unsigned long>(handle);
+  if (type == MPI_UNSIGNED_LONG_LONG) return read_cvar<unsigned long long>(handle);
+  if (type == MPI_UNSIGNED || type == MPI_INT) return read_cvar<unsigned>(handle);
+  return 0;
+}
+
+// The eager limit Open MPI's shared-memory transport runs with, as MPI_T reports it: 0 when
+// that transport is not in use (excluded from OMPI_MCA_btl, one rank only, or another MPI).
+std::size_t shared_memory_eager_limit() {
+  int provided = 0;
+  if (MPI_T_init_thread(MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS) return 0;
+  std::size_t limit = 0;
+  int index = -1;
+  if (MPI_T_cvar_get_index("btl_vader_eager_limit", &index) == MPI_SUCCESS) {
+    MPI_Datatype type = MPI_DATATYPE_NULL;
+    int verbosity = 0, binding = 0, scope = 0;
+    MPI_T_enum enumtype;
+    MPI_T_cvar_get_info(index, nullptr, nullptr, &verbosity, &type, &enumtype, nullptr, nullptr, &binding, &scope);
+    MPI_T_cvar_handle handle;
+    int count = 0;
+    if (MPI_T_cvar_handle_alloc(index, nullptr, &handle, &count) == MPI_SUCCESS) {
+      if (count == 1) limit = read_size_cvar(handle, type);
+      MPI_T_cvar_handle_free(&handle);
+    }
+  }
+  MPI_T_finalize();
+  return limit;
+}
+#else
+std::size_t shared_memory_eager_limit() { return 0; }
+#endif
+
 }  // namespace
 
 const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
@@ -76,6 +115,8 @@ const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
       world.idle_policy = IdlePolicy::Sleep;
       break;
   }
+  // Only when every rank is on this node is the master surely reached through shared memory.
+  if (ranks_on_node == world.size) world.eager_bytes_to_master = shared_memory_eager_limit();
   // MPI's name of the node (the host name on a real cluster; the simulated node's name under
   // SMPI, where every rank is an actor of one process, so a slave's pid is no process to ask).
   char host[MPI_MAX_PROCESSOR_NAME] = {};

@@ -24,6 +24,8 @@ namespace {
 
 constexpr int kMaster = 0;
 constexpr auto kHeartbeatPeriod = std::chrono::milliseconds(1000);
+// Open MPI's eager limit counts its own header too (16 bytes in ob1): a margin for it.
+constexpr std::size_t kEagerHeaderBytes = 64;
 
 // While a block runs, tells the master every second that this slave is alive (not on
 // simulated MPI, where a slave is never lost and a second thread may not call MPI).
@@ -294,11 +296,19 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
         continue;
       }
       if (message.tag != kRun) throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
-      channel.send(kMaster, kResult, slave.run(message.body, heartbeat));
-      // A large result goes by rendezvous: it moves only while this slave calls MPI, so it
-      // must be through before the next block computes for milliseconds. Partials on their
-      // way to other slaves move on too, as far as their receivers let them.
-      channel.flush();
+      Buffer result = slave.run(message.body, heartbeat);
+      // A result sent eagerly is out whole at once: waiting until the master has taken it
+      // would only wait for the master to get a core (3 ranks on 2 cores: about 0.15 ms a
+      // result). A larger one goes by rendezvous: it moves only while this slave calls MPI,
+      // so it must be through before the next block computes for milliseconds. Partials on
+      // their way to other slaves move on too, as far as their receivers let them.
+      const bool eager = result.size() + kEagerHeaderBytes <= world.eager_bytes_to_master;
+      channel.send(kMaster, kResult, std::move(result));
+      if (eager) {
+        channel.progress();
+      } else {
+        channel.flush();
+      }
       peers.progress();
     } catch (const std::exception& e) {
       heartbeat.set_busy(false);
