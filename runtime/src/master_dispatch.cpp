@@ -86,23 +86,41 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
   return r;
 }
 
+bool MasterEngine::has_room(int s) const {
+  const auto queue = static_cast<std::size_t>(config_.slave_queue);
+  const std::vector<OutstandingRun>& runs = outstanding_[s];
+  if (runs.size() < queue) return true;
+  if (runs.size() >= kLongestQueue * queue) return false;
+  // With 3 ranks on 2 cores the master gets a core to take results and send more only when a
+  // slave stops: two 0.3 ms exchange chunks in flight left a slave idle 0.2 ms in every 0.8.
+  double seconds = 0;
+  for (const OutstandingRun& r : runs) {
+    if (block_seconds_[r.block] < 0) return false;  // not timed yet: maybe long
+    seconds += block_seconds_[r.block];
+  }
+  return seconds < kQueuedWorkSeconds;
+}
+
+int MasterEngine::slaves_with_room() const {
+  int count = 0;
+  for (std::size_t s = 0; s < outstanding_.size(); ++s) count += has_room(static_cast<int>(s)) ? 1 : 0;
+  return count;
+}
+
 int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
   const BlockInfo& block = program_.blocks[entry.block];
   const std::size_t n = session_.slaves.size();
   // Rows of a scratch field exist only where they were made: the instance goes there or waits.
   const int keeper = readiness.keeper;
-  if (keeper >= 0)
-    return outstanding_[keeper].size() < static_cast<std::size_t>(config_.slave_queue) ? keeper : -1;
-  const auto free_slaves = std::count_if(outstanding_.begin(), outstanding_.end(), [this](const auto& runs) {
-    return runs.size() < static_cast<std::size_t>(config_.slave_queue);
-  });
+  if (keeper >= 0) return has_room(keeper) ? keeper : -1;
+  const int free_slaves = slaves_with_room();
   int best = -1;
   std::int64_t best_cost = 0;
   std::size_t best_load = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const int s = static_cast<int>((next_slave_ + k) % n);
     const std::size_t load = outstanding_[s].size();
-    if (load >= static_cast<std::size_t>(config_.slave_queue)) continue;
+    if (!has_room(s)) continue;
     if (best < 0 && free_slaves == 1) {  // no choice to make: spare the affinity scan
       best = s;
       break;
@@ -128,9 +146,7 @@ int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
 }
 
 bool MasterEngine::dispatch() {
-  const auto queue = static_cast<std::size_t>(config_.slave_queue);
-  auto free_slaves = std::count_if(outstanding_.begin(), outstanding_.end(),
-                                   [queue](const std::vector<OutstandingRun>& runs) { return runs.size() < queue; });
+  int free_slaves = slaves_with_room();
   bool sent = false;
   for (Entry& entry : rob_) {
     if (free_slaves == 0) break;
@@ -147,7 +163,7 @@ bool MasterEngine::dispatch() {
     const int slave = choose_slave(entry, r);
     if (slave < 0) continue;  // the slave it needs is full
     send_run(entry, slave, std::move(r));
-    if (outstanding_[slave].size() == queue) --free_slaves;
+    if (!has_room(slave)) --free_slaves;
     sent = true;
   }
   return sent;

@@ -85,6 +85,13 @@ class MasterEngine {
   // `field`, or 0 if none does.
   std::int64_t older_writer(const Entry& entry, int field, ElementRange range) const;
   int choose_slave(const Entry& entry, const Readiness& readiness);
+  // Whether slave s may take one more instance: fewer than MSSP_SLAVE_QUEUE in flight, or
+  // those in flight are short (under kQueuedWorkSeconds in all, by their blocks' last run
+  // times) and fewer than kLongestQueue times the queue.
+  bool has_room(int s) const;
+  int slaves_with_room() const;
+  static constexpr double kQueuedWorkSeconds = 1e-3;  // what a master short of a core may take to answer
+  static constexpr std::size_t kLongestQueue = 4;
   // Scratch fields (master_scratch.cpp).
   // Where the instance's scratch rows allow it to run: nullopt while rows must come back
   // first, else the one slave that keeps what it reads (-1: any slave).
