@@ -16,6 +16,9 @@ class IdleWaiter {
   explicit IdleWaiter(IdlePolicy policy) : policy_(policy) {}
   void pause();
   void progressed() { idle_since_valid_ = false; sleep_us_ = 1; }
+  // The caller expects no message for this long: when ranks outnumber cores, the next pause
+  // sleeps half of it (at most kLongestQuietSleep) instead of polling.
+  void expect_quiet(double seconds) { quiet_seconds_ = seconds; }
 
   // Shortens the kernel's timer slack, so a 1 us sleep is not 50 us (done once per process).
   static void tighten_timer_slack();
@@ -25,6 +28,7 @@ class IdleWaiter {
   bool idle_since_valid_ = false;
   std::chrono::steady_clock::time_point idle_since_;
   long sleep_us_ = 1;
+  double quiet_seconds_ = 0;
 };
 
 }  // namespace mssp

@@ -44,7 +44,9 @@ void MasterEngine::handle_message(Message& message) {
   const auto it = std::find_if(runs.begin(), runs.end(), [run](const OutstandingRun& r) { return r.run == run; });
   if (it == runs.end()) throw ProtocolError("result for run " + std::to_string(run) + ", which it was not running");
   const OutstandingRun finished = *it;
+  const bool was_first = it == runs.begin();
   runs.erase(it);
+  if (was_first && !runs.empty()) runs.front().started_at = session_.now();  // a slave runs them in order
   if (message.tag == kFailure)
     session_.fail("slave rank " + std::to_string(message.source) + " failed in " +
                   describe_instance(program_.blocks[finished.block], finished.lo, finished.hi) + ": " +

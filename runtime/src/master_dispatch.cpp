@@ -262,6 +262,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   stats_.value_predictions += static_cast<std::int64_t>(entry.predictions.size());
   if (outstanding_[slave].empty()) session_.slaves[slave].last_heard = entry.sent_at;  // silence counts from now
   outstanding_[slave].push_back({run, entry.block, entry.lo, entry.hi});
+  if (outstanding_[slave].size() == 1) outstanding_[slave].front().started_at = entry.sent_at;
   session_.channel.send(session_.slaves[slave].rank, kRun, std::move(body));
 }
 

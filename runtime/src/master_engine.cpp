@@ -2,6 +2,8 @@
 #include "master_engine.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "field_generation.h"
@@ -105,6 +107,7 @@ Stats MasterEngine::run() {
     }
     session_.channel.progress();
     const double idle_from = session_.now();
+    waiter_.expect_quiet(quiet_seconds());
     session_.channel.idle(waiter_);
     stats_.master_idle_seconds += session_.now() - idle_from;
   }
@@ -139,6 +142,18 @@ bool MasterEngine::can_step() const { return !ended_ && !pending_.active && !rob
 
 bool MasterEngine::no_runs_outstanding() const {
   return std::all_of(outstanding_.begin(), outstanding_.end(), [](const auto& runs) { return runs.empty(); });
+}
+
+double MasterEngine::quiet_seconds() const {
+  if (fetches_in_flight_ != 0 || sums_awaited_ != 0) return 0;
+  double first_due = std::numeric_limits<double>::infinity();
+  for (const std::vector<OutstandingRun>& runs : outstanding_) {
+    if (runs.empty()) continue;
+    const double seconds = block_seconds_[runs.front().block];
+    if (seconds < 0) return 0;
+    first_due = std::min(first_due, runs.front().started_at + seconds);
+  }
+  return std::isinf(first_due) ? 0 : std::max(0.0, first_due - session_.now());
 }
 
 void MasterEngine::call_step() {

@@ -53,6 +53,7 @@ class MasterEngine {
     std::int64_t run;
     int block;
     std::int64_t lo, hi;
+    double started_at = -1;  // session clock; kept for the first of a slave's runs in flight
   };
   struct Readiness {
     bool ready = true;
@@ -90,6 +91,9 @@ class MasterEngine {
   // times) and fewer than kLongestQueue times the queue.
   bool has_room(int s) const;
   int slaves_with_room() const;
+  // How long no result is due: until the first run in flight should end by its block's last
+  // run time; 0 when a run's length is unknown or something other than a result is awaited.
+  double quiet_seconds() const;
   static constexpr double kQueuedWorkSeconds = 1e-3;  // what a master short of a core may take to answer
   static constexpr std::size_t kLongestQueue = 4;
   // Scratch fields (master_scratch.cpp).
