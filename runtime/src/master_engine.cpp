@@ -146,14 +146,17 @@ bool MasterEngine::no_runs_outstanding() const {
 
 double MasterEngine::quiet_seconds() const {
   if (fetches_in_flight_ != 0 || sums_awaited_ != 0) return 0;
-  double first_due = std::numeric_limits<double>::infinity();
+  double first_dry = std::numeric_limits<double>::infinity();
   for (const std::vector<OutstandingRun>& runs : outstanding_) {
     if (runs.empty()) continue;
-    const double seconds = block_seconds_[runs.front().block];
-    if (seconds < 0) return 0;
-    first_due = std::min(first_due, runs.front().started_at + seconds);
+    double dry = runs.front().started_at;
+    for (const OutstandingRun& r : runs) {
+      if (block_seconds_[r.block] < 0) return 0;
+      dry += block_seconds_[r.block];
+    }
+    first_dry = std::min(first_dry, dry);
   }
-  return std::isinf(first_due) ? 0 : std::max(0.0, first_due - session_.now());
+  return std::isinf(first_dry) ? 0 : std::max(0.0, first_dry - session_.now());
 }
 
 void MasterEngine::call_step() {

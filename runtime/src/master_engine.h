@@ -91,8 +91,10 @@ class MasterEngine {
   // times) and fewer than kLongestQueue times the queue.
   bool has_room(int s) const;
   int slaves_with_room() const;
-  // How long no result is due: until the first run in flight should end by its block's last
-  // run time; 0 when a run's length is unknown or something other than a result is awaited.
+  // How long every slave has work: until the first one should have run all it has in flight,
+  // by its blocks' last run times; 0 when a run's length is unknown or something other than a
+  // result is awaited. Results that come sooner wait for the master's next turn: waking for
+  // each one cost the busy slaves more than the wait (a tenth of the office's iterations).
   double quiet_seconds() const;
   static constexpr double kQueuedWorkSeconds = 1e-3;  // what a master short of a core may take to answer
   static constexpr std::size_t kLongestQueue = 4;
