@@ -90,9 +90,11 @@ bool MasterEngine::has_room(int s) const {
   const auto queue = static_cast<std::size_t>(config_.slave_queue);
   const std::vector<OutstandingRun>& runs = outstanding_[s];
   if (runs.size() < queue) return true;
-  if (runs.size() >= kLongestQueue * queue) return false;
   // With 3 ranks on 2 cores the master gets a core to take results and send more only when a
   // slave stops: two 0.3 ms exchange chunks in flight left a slave idle 0.2 ms in every 0.8.
+  // A master with a core of its own answers at once (and on the simulated 128-slave cluster
+  // deeper queues were slower: 0.32 s against 0.34 to 0.37 s).
+  if (!master_shares_a_core_ || runs.size() >= kLongestQueue * queue) return false;
   double seconds = 0;
   for (const OutstandingRun& r : runs) {
     if (block_seconds_[r.block] < 0) return false;  // not timed yet: maybe long

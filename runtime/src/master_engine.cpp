@@ -49,6 +49,7 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       }),
       btb_(session.program.branch_sites.size()),
       outstanding_(session.slaves.size()),
+      master_shares_a_core_(!kSimulatedMpi && session.world.idle_policy != IdlePolicy::Spin),
       waiter_(session.world.idle_policy),
       block_writes_field_(session.program.blocks.size(), std::vector<bool>(session.program.fields.size(), false)),
       block_seconds_(session.program.blocks.size(), -1.0) {

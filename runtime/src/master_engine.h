@@ -86,9 +86,10 @@ class MasterEngine {
   // `field`, or 0 if none does.
   std::int64_t older_writer(const Entry& entry, int field, ElementRange range) const;
   int choose_slave(const Entry& entry, const Readiness& readiness);
-  // Whether slave s may take one more instance: fewer than MSSP_SLAVE_QUEUE in flight, or
-  // those in flight are short (under kQueuedWorkSeconds in all, by their blocks' last run
-  // times) and fewer than kLongestQueue times the queue.
+  // Whether slave s may take one more instance: fewer than MSSP_SLAVE_QUEUE in flight, or,
+  // when the master shares a core with the slaves, those in flight are short (under
+  // kQueuedWorkSeconds in all, by their blocks' last run times) and fewer than kLongestQueue
+  // times the queue.
   bool has_room(int s) const;
   int slaves_with_room() const;
   // How long every slave has work: until the first one should have run all it has in flight,
@@ -184,6 +185,9 @@ class MasterEngine {
   std::map<int, std::int64_t> last_trained_occurrence_;                        // block -> occurrence
   std::map<int, bool> forced_outcomes_;                                        // site -> outcome
   std::vector<std::vector<OutstandingRun>> outstanding_;                       // per slave
+  // Ranks outnumber the node's cores, so the master never spins (never so on simulated MPI,
+  // where the master is a node of its own).
+  const bool master_shares_a_core_;
   IdleWaiter waiter_;
   Stats stats_;
 
