@@ -73,9 +73,10 @@ std::size_t shared_memory_eager_limit() {
   int index = -1;
   if (MPI_T_cvar_get_index("btl_vader_eager_limit", &index) == MPI_SUCCESS) {
     MPI_Datatype type = MPI_DATATYPE_NULL;
-    int verbosity = 0, binding = 0, scope = 0;
+    int no_name = 0, no_description = 0, verbosity = 0, binding = 0, scope = 0;  // lengths 0: no strings
     MPI_T_enum enumtype;
-    MPI_T_cvar_get_info(index, nullptr, nullptr, &verbosity, &type, &enumtype, nullptr, nullptr, &binding, &scope);
+    MPI_T_cvar_get_info(index, nullptr, &no_name, &verbosity, &type, &enumtype, nullptr, &no_description, &binding,
+                        &scope);
     MPI_T_cvar_handle handle;
     int count = 0;
     if (MPI_T_cvar_handle_alloc(index, nullptr, &handle, &count) == MPI_SUCCESS) {
