@@ -108,7 +108,7 @@ Stats MasterEngine::run() {
     }
     session_.channel.progress();
     const double idle_from = session_.now();
-    waiter_.expect_quiet(quiet_seconds());
+    if (master_shares_a_core_) waiter_.expect_quiet(quiet_seconds());
     session_.channel.idle(waiter_);
     stats_.master_idle_seconds += session_.now() - idle_from;
   }

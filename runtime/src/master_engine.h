@@ -186,7 +186,7 @@ class MasterEngine {
   std::map<int, bool> forced_outcomes_;                                        // site -> outcome
   std::vector<std::vector<OutstandingRun>> outstanding_;                       // per slave
   // Ranks outnumber the node's cores, so the master never spins (never so on simulated MPI,
-  // where the master is a node of its own).
+  // where the master is a node of its own): short queues deepen, and idleness sleeps.
   const bool master_shares_a_core_;
   IdleWaiter waiter_;
   Stats stats_;
