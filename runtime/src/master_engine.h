@@ -185,8 +185,9 @@ class MasterEngine {
   std::map<int, std::int64_t> last_trained_occurrence_;                        // block -> occurrence
   std::map<int, bool> forced_outcomes_;                                        // site -> outcome
   std::vector<std::vector<OutstandingRun>> outstanding_;                       // per slave
-  // Ranks outnumber the node's cores, so the master never spins (never so on simulated MPI,
-  // where the master is a node of its own): short queues deepen, and idleness sleeps.
+  // The master never spins (ranks outnumber the node's cores, or MSSP_WAIT says so), so it
+  // answers only when it gets a core: short queues deepen, and idleness sleeps. Never so on
+  // simulated MPI, where the master is a node of its own.
   const bool master_shares_a_core_;
   IdleWaiter waiter_;
   Stats stats_;
