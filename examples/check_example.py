@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Runs a translated example under mpirun with several slave counts and checks its output
-against the sequential build's, the promise of DESIGN.md section 3:
+against the sequential build's: the promise of the pragma language (docs/DESIGN.md, "The
+promise"):
 
 - every line is identical, except
 - lines 'reduced NAME HEX' (values computed from floating-point reductions, printed with %a):

@@ -1,5 +1,10 @@
-// Small scenes built in memory for the solver's tests, and the closed forms they are checked
-// against (../shared/ORACLES.md).
+// Small scenes built in memory for the solver's tests, and the exact answers they are checked
+// against: form factors of rectangles from Howell's catalogue of configuration factors, and
+// closed scenes whose radiosity is known in closed form (the white world: E = 1 - rho on every
+// patch gives B = 1 everywhere; a closed room of uniform rho: sum A B = emitted / (1 - rho);
+// the six-patch unit cube with an emitting floor, whose face radiosities are tabulated in
+// closed_scene_test.cpp). Monte Carlo answers are compared within a tolerance derived from the
+// number of lines: the error falls as 1/sqrt(N), sigma ~ sqrt(F (1 - F) / n) for a form factor.
 #pragma once
 
 #include <algorithm>
@@ -61,7 +66,7 @@ inline void addSolidBox(Scene& scene, const Vec3& lo, const Vec3& hi, int materi
     std::reverse(scene.polygons[i].corners.begin(), scene.polygons[i].corners.end());
 }
 
-// The unit cube of ORACLES.md: the floor emits E = 1, every face has reflectance rho.
+// The unit cube, one patch per face: the floor emits E = 1, every face has reflectance rho.
 inline Scene unitCube(double rho, bool asTriangles = false) {
   Scene scene;
   scene.source = "unit cube";
