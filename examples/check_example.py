@@ -5,7 +5,10 @@ promise"):
 
 - every line is identical, except
 - lines 'reduced NAME HEX' (values computed from floating-point reductions, printed with %a):
-  the same bits for every slave count, and within 1e-12 relative of the sequential value.
+  the same bits for every slave count, and within 1e-12 relative of the sequential value
+  (--reduced-tolerance sets another bound), and
+- lines that start with a prefix given by --ignore-prefix (repeatable), such as a program's
+  own timing 'time_seconds: X': not compared at all.
 
 With --expect-squashes, the runtime's statistics (MSSP_STATS) must show squashed instances
 (in one run at least: timing decides how many): mispredictions went through the generated
@@ -13,7 +16,8 @@ code and were recovered.
 
 usage: check_example.py --mpiexec MPIEXEC --launch mpmd|combined --slaves 1,2,4
                         --sequential BIN --master BIN --slave BIN --combined BIN
-                        [--expect-squashes] [-- ARGS...]
+                        [--expect-squashes] [--ignore-prefix PREFIX]... [--reduced-tolerance R]
+                        [-- ARGS...]
 """
 import argparse
 import json
@@ -31,10 +35,13 @@ def run(command, environment=None):
     return done.stdout.splitlines()
 
 
-def split(lines):
-    """Exact lines, and the reduced values by name (as written, %a)."""
+def split(lines, ignored=()):
+    """Exact lines, and the reduced values by name (as written, %a); lines that start with an
+    ignored prefix are dropped."""
     exact, reduced = [], {}
     for line in lines:
+        if any(line.startswith(prefix) for prefix in ignored):
+            continue
         words = line.split()
         if len(words) == 3 and words[0] == "reduced":
             reduced[words[1]] = words[2]
@@ -48,9 +55,12 @@ def main():
     for option in ("--mpiexec", "--launch", "--slaves", "--sequential", "--master", "--slave", "--combined"):
         parser.add_argument(option, required=True)
     parser.add_argument("--expect-squashes", action="store_true")
+    parser.add_argument("--ignore-prefix", action="append", default=[])
+    parser.add_argument("--reduced-tolerance", type=float, default=1e-12)
     parser.add_argument("arguments", nargs="*")
     options = parser.parse_args()
-    expected_exact, expected_reduced = split(run([options.sequential] + options.arguments))
+    expected_exact, expected_reduced = split(run([options.sequential] + options.arguments),
+                                             options.ignore_prefix)
     mpirun = [options.mpiexec, "--allow-run-as-root", "--oversubscribe"]
     first_bits = None
     total_squashed = 0
@@ -62,7 +72,7 @@ def main():
         label = f"{options.launch} with {slaves} slaves"
         with tempfile.TemporaryDirectory() as folder:
             stats_file = os.path.join(folder, "stats.json")
-            exact, reduced = split(run(command, dict(os.environ, MSSP_STATS=stats_file)))
+            exact, reduced = split(run(command, dict(os.environ, MSSP_STATS=stats_file)), options.ignore_prefix)
             squashed = json.load(open(stats_file))["instances_squashed"] if options.expect_squashes else 0
         total_squashed += squashed
         if exact != expected_exact:
@@ -72,7 +82,7 @@ def main():
             sys.exit(f"FAIL: {label} printed the reduced values {sorted(reduced)}, expected {sorted(expected_reduced)}")
         for name, bits in reduced.items():
             value, reference = float.fromhex(bits), float.fromhex(expected_reduced[name])
-            if abs(value - reference) > 1e-12 * abs(reference):
+            if abs(value - reference) > options.reduced_tolerance * abs(reference):
                 sys.exit(f"FAIL: {label}: {name} = {value!r}, the sequential program's is {reference!r}")
         if first_bits is None:
             first_bits = reduced
