@@ -1,0 +1,27 @@
+# Ordinary programs written the way a scientist writes them first, annotated with
+# #pragma mssp (see README.md): each is built as the plain sequential program (NAME_sequential)
+# and through mssp_add_program (NAME_master, NAME_slave, NAME). The tests run each at a small
+# size with 1 and 2 slaves and require the sequential build's output (check_example.py), but
+# for the line with the program's own compute time. run.sh measures them at full size.
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+set(bench_program_test_arguments_cg 40)
+set(bench_program_test_arguments_jacobi 48 200)
+set(bench_program_test_arguments_kmeans 20000 8)
+set(bench_program_test_arguments_sieve 20000000)
+set(bench_program_test_arguments_gravity 300 5)
+set(bench_program_test_arguments_forest 96 30)
+
+foreach(program cg jacobi kmeans sieve gravity forest)
+  add_executable(${program}_sequential ${program}.cpp)
+  target_compile_options(${program}_sequential PRIVATE -Wno-unknown-pragmas)
+  mssp_add_program(${program} ${program}.cpp)
+  add_test(NAME bench_programs_${program}
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/examples/check_example.py --mpiexec ${MPIEXEC_EXECUTABLE}
+                   --launch mpmd --slaves 1,2 --ignore-prefix time_seconds:
+                   --sequential $<TARGET_FILE:${program}_sequential>
+                   --master $<TARGET_FILE:${program}_master> --slave $<TARGET_FILE:${program}_slave>
+                   --combined $<TARGET_FILE:${program}> -- ${bench_program_test_arguments_${program}})
+  set_tests_properties(bench_programs_${program} PROPERTIES TIMEOUT 120
+                       ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+endforeach()
