@@ -8,6 +8,7 @@ add_library(mssp
   src/field_versions.cpp
   src/gathered_body.cpp
   src/idle_waiter.cpp
+  src/instance_sizing.cpp
   src/kept_partials.cpp
   src/launch.cpp
   src/master_commit.cpp

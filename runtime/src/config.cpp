@@ -45,6 +45,7 @@ Config Config::from_environment() {
   c.rob_size = static_cast<std::size_t>(integer("MSSP_ROB", 0, 1, 1 << 20));
   c.slave_queue = static_cast<int>(integer("MSSP_SLAVE_QUEUE", 2, 1, 1024));
   c.context_order = static_cast<int>(integer("MSSP_FCM_ORDER", 2, 1, 16));
+  c.instance_iterations = integer("MSSP_INSTANCE_ITERATIONS", 0, 1, 1L << 40);
   if (const char* wait = variable("MSSP_WAIT")) {
     const std::string w = wait;
     if (w == "spin") c.wait = WaitMode::Spin;

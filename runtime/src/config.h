@@ -18,6 +18,9 @@ struct Config {
   bool version_cache = true;     // MSSP_CACHE=off: send every field an instance reads, every time
   bool head_on_master = true;    // MSSP_HEAD_ON_MASTER=off: tiny blocks at the head go to slaves too
   enum class Merges { Auto, Slaves, Master } merges = Merges::Auto;  // MSSP_MERGES=slaves|master
+  // MSSP_INSTANCE_ITERATIONS: iterations per instance of every parallel_for without chunk()
+  // (rounded to an aligned run of leaves where it reduces); 0: sized by measured cost.
+  long instance_iterations = 0;
   double slave_timeout = 5.0;    // MSSP_SLAVE_TIMEOUT: seconds of silence before a slave is dead
   std::string stats_path;        // MSSP_STATS
   std::string trace_path;        // MSSP_TRACE

@@ -166,6 +166,10 @@ bool MasterEngine::commit_head() {
   while (!rob_.empty()) {
     Entry& head = rob_.head();
     if (head.kind == EntryKind::Branch) {
+      // A sum its condition reads may still be on its way from the slaves that kept it.
+      if (std::any_of(head.fields_read.begin(), head.fields_read.end(),
+                      [this](int field) { return awaiting_sum(field); }))
+        break;
       const bool outcome = head.condition(state_, head.condition_frame.data());
       btb_.update(head.site, outcome);
       if (outcome != head.predicted_outcome) {
@@ -198,6 +202,7 @@ bool MasterEngine::commit_head() {
       }
     }
     block_seconds_[head.block] = head.slave_seconds;
+    iteration_seconds_[head.block] = head.slave_seconds / static_cast<double>(head.hi - head.lo);
     trace_run(head, "committed", head.done_at);
     ++stats_.instances_committed;
     const std::int64_t occurrence = head.occurrence;

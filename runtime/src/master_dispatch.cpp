@@ -199,6 +199,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   message.put(entry.hi);
   put_bytes(message, entry.locals);
   message.put<std::uint8_t>(partials_on_slaves_ ? 1 : 0);
+  message.put(entry.leaf);
   const std::size_t count_at = message.size();
   std::uint32_t count = 0;
   message.put(count);  // filled in below

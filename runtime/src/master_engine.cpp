@@ -52,7 +52,9 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       master_shares_a_core_(!kSimulatedMpi && session.world.idle_policy != IdlePolicy::Spin),
       waiter_(session.world.idle_policy),
       block_writes_field_(session.program.blocks.size(), std::vector<bool>(session.program.fields.size(), false)),
-      block_seconds_(session.program.blocks.size(), -1.0) {
+      block_seconds_(session.program.blocks.size(), -1.0),
+      iteration_seconds_(session.program.blocks.size(), -1.0),
+      sizer_(static_cast<int>(session.slaves.size()), session.config.instance_iterations) {
   for (std::size_t b = 0; b < program_.blocks.size(); ++b)
     for (const Access& a : program_.blocks[b].accesses)
       if (writes(a)) block_writes_field_[b][a.field] = true;
@@ -199,14 +201,17 @@ void MasterEngine::issue(int block, std::int64_t lo, std::int64_t hi, Buffer loc
   if (step_not_ready_) return;  // this step call is being undone
   begin_event(true);
   const BlockInfo& info = block_at(program_, block);
-  if (info.kind == BlockKind::ParallelFor && info.chunk < 1)
+  if (info.kind == BlockKind::ParallelFor && info.chunk < 0)
     throw std::logic_error("mssp: parallel_for '" + std::string(info.name) + "' has chunk " +
-                           std::to_string(info.chunk) + "; it must be at least 1");
+                           std::to_string(info.chunk) + "; it must be at least 1, or 0 for sized instances");
   pending_.active = lo < hi;
   pending_.block = block;
   pending_.next = lo;
   pending_.hi = hi;
   pending_.chunk = info.kind == BlockKind::ParallelFor ? info.chunk : hi - lo;
+  const bool reduces = std::any_of(info.accesses.begin(), info.accesses.end(),
+                                   [](const Access& a) { return a.mode == Mode::Reduce; });
+  pending_.loop = pending_.chunk == kAutoChunk ? InstanceSizer::cut(lo, hi, reduces) : LoopCut{lo, hi, 0};
   pending_.occurrence = next_occurrence_++;
   pending_.locals = std::move(locals);
 }
@@ -235,6 +240,7 @@ bool MasterEngine::branch(int site, std::initializer_list<int> fields_read, Cond
   entry.kind = EntryKind::Branch;
   entry.site = site;
   entry.condition = condition;
+  entry.fields_read.assign(fields_read.begin(), fields_read.end());
   entry.predicted_outcome = btb_.predict(site);
   entry.restart_frame = step_start_frame_;
   entry.condition_frame = frame_;
@@ -258,12 +264,15 @@ bool MasterEngine::feed_pending() {
     Entry entry;
     entry.block = pending_.block;
     entry.lo = pending_.next;
-    entry.hi = std::min(pending_.hi, pending_.next + pending_.chunk);
+    entry.hi = pending_.chunk == kAutoChunk
+                   ? sizer_.instance_end(pending_.loop, pending_.next, iteration_seconds_[pending_.block])
+                   : std::min(pending_.hi, pending_.next + pending_.chunk);
+    entry.leaf = pending_.loop.leaf;
     entry.locals = pending_.locals;
     entry.occurrence = pending_.occurrence;
     entry.issued_at = session_.now();
+    pending_.next = entry.hi;
     rob_.push(std::move(entry));
-    pending_.next = std::min(pending_.hi, pending_.next + pending_.chunk);
     pending_.active = pending_.next < pending_.hi;
     fed = true;
   }

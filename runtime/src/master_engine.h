@@ -20,6 +20,7 @@
 #include "branch_target_buffer.h"
 #include "field_versions.h"
 #include "idle_waiter.h"
+#include "instance_sizing.h"
 #include "master_session.h"
 #include "piecewise_versions.h"
 #include "protocol.h"
@@ -46,7 +47,9 @@ class MasterEngine {
   struct PendingIssue {
     bool active = false;
     int block = 0;
-    std::int64_t next = 0, hi = 0, chunk = 1, occurrence = 0;
+    std::int64_t next = 0, hi = 0, occurrence = 0;
+    std::int64_t chunk = 1;  // iterations per instance, or kAutoChunk: sizer_ chooses
+    LoopCut loop;            // for kAutoChunk
     Buffer locals;
   };
   struct OutstandingRun {
@@ -199,6 +202,8 @@ class MasterEngine {
   std::int64_t readiness_epoch_ = 0;  // bumped by what can make a waiting instance ready
   std::vector<std::vector<bool>> block_writes_field_;  // [block][field]
   std::vector<double> block_seconds_;  // [block]: its last committed instance's run time; -1: none yet
+  std::vector<double> iteration_seconds_;  // [block]: the same per iteration, for sizer_
+  InstanceSizer sizer_;
   std::size_t next_slave_ = 0;  // round-robin start among equal candidates
   bool ended_ = false;
   bool step_blocked_ = false;  // a wait_for or branch was not ready: step again after a commit

@@ -27,7 +27,7 @@ void MasterEngine::add_to_tree(const Entry& entry, int field, KeptPartial holder
     throw ProtocolError(std::string("partial of field '") + program_.fields[field].name +
                         "' from a new loop before the last one's sum");
   }
-  order_merges(field, reduction.tree.add(holder));
+  order_merges(field, reduction.tree.add(holder, InstanceSizer::leaves_of(entry.leaf, entry.lo, entry.hi)));
 }
 
 void MasterEngine::order_merges(int field, const std::vector<PartialMerge>& merges) {

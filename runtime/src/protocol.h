@@ -2,7 +2,8 @@
 //
 //   Hello     slave -> master  int32 pid, uint64 program fingerprint, string host
 //   Run       master -> slave  int64 run, int32 block, int64 lo, int64 hi, bytes locals,
-//                              uint8 keep_partials, uint32 n,
+//                              uint8 keep_partials, int64 leaf (iterations per reduction leaf
+//                              of a sized loop, instance_sizing.h; 0: one partial), uint32 n,
 //                              n x Update {int32 field, uint8 UpdateKind, int64 a, b, data}
 //   Result    slave -> master  int64 run, double seconds, uint32 n,
 //                              n x Write {int32 field, uint8 WriteKind, int64 lo, hi, bytes data}
@@ -41,8 +42,8 @@ enum Tag : int {
 enum class UpdateKind : std::uint8_t { Resize, Whole, Range };
 // Whole: the field as written. Range: elements [lo, hi). Partial: a reduce(+) partial sum.
 // Kept: elements [lo, hi) of a scratch field (Residence::Slaves), no data: they stay on the slave.
-// A reduce(+) partial sum of kTreePartialBytes or more is added in the order of a ReductionTree,
-// a smaller one in chunk order; the size of a field's encoding does not depend on the slave
+// A reduce(+) partial sum of kTreePartialBytes or more, and every partial of a sized loop (a
+// Run's leaf > 0), is added in the order of a ReductionTree, a smaller one in chunk order; the size of a field's encoding does not depend on the slave
 // count, so neither does the order of the adds. TreePartial: such a partial, sent back (the
 // master combines, for a few slaves); KeptPartial: no data, it stays on the slave until the
 // master orders it combined there (for many slaves: keep_partials in the Run).

@@ -1,6 +1,7 @@
 #include "reduction_tree.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace mssp {
 
@@ -13,8 +14,11 @@ PartialMerge ReductionTree::merge_top_two() {
   return merge;
 }
 
-std::vector<PartialMerge> ReductionTree::add(KeptPartial chunk) {
-  subtrees_.push_back({chunk, 1, 0});
+std::vector<PartialMerge> ReductionTree::add(KeptPartial chunk, std::int64_t leaves) {
+  if (leaves < 1 || (leaves & (leaves - 1)) != 0 || (!subtrees_.empty() && subtrees_.back().chunks < leaves))
+    throw std::logic_error("reduction tree: a chunk of " + std::to_string(leaves) +
+                           " leaves that is not an aligned power of two");
+  subtrees_.push_back({chunk, leaves, 0});
   std::vector<PartialMerge> merges;
   while (subtrees_.size() >= 2 && subtrees_[subtrees_.size() - 2].chunks == subtrees_.back().chunks)
     merges.push_back(merge_top_two());

@@ -28,8 +28,9 @@ struct PartialMerge {
 class ReductionTree {
  public:
   bool empty() const { return subtrees_.empty(); }
-  // The next chunk's partial; the merges it completes.
-  std::vector<PartialMerge> add(KeptPartial chunk);
+  // The next chunk's partial; the merges it completes. A chunk of 2^k leaves (a sized loop,
+  // instance_sizing.h) starts at a multiple of 2^k and comes merged in this tree's order.
+  std::vector<PartialMerge> add(KeptPartial chunk, std::int64_t leaves = 1);
   // No more chunks: the subtrees left, oldest first, for the fold. The tree is empty after.
   std::vector<KeptPartial> take_subtrees();
 

@@ -31,6 +31,7 @@ struct Entry {
   // Instance
   int block = -1;
   std::int64_t lo = 0, hi = 0;
+  std::int64_t leaf = 0;  // iterations per reduction leaf of a sized loop (instance_sizing.h), or 0
   Buffer locals;
   InstanceStatus status = InstanceStatus::Waiting;
   // The master's readiness epoch when this waiting instance was last found not ready: until
@@ -50,6 +51,7 @@ struct Entry {
   // Branch
   int site = -1;
   Condition condition = nullptr;
+  std::vector<int> fields_read;  // the condition's: resolved only once they are committed
   bool predicted_outcome = false;
   std::vector<std::uint8_t> restart_frame;   // the frame when the step that branched began
   std::vector<std::uint8_t> condition_frame; // the frame at the branch, for the condition

@@ -14,6 +14,7 @@
 #include "config.h"
 #include "field_generation.h"
 #include "idle_waiter.h"
+#include "instance_access.h"
 #include "kept_partials.h"
 #include "mpi_channel.h"
 #include "protocol.h"
@@ -109,17 +110,18 @@ class Slave {
     const auto hi = message.get<std::int64_t>();
     Buffer locals = get_bytes(message);
     keep_partials_ = message.get<std::uint8_t>() != 0;
+    leaf_ = message.get<std::int64_t>();
+    if (leaf_ < 0) throw ProtocolError("negative reduction leaf");
     apply_updates(message);
     if (message.remaining() != 0) throw ProtocolError("run message has trailing bytes");
-    for (const Access& a : block.accesses) {
-      if (a.mode != Mode::Reduce) continue;
-      const FieldInfo& f = field_at(program_, a.field);
-      if (!f.zero) throw ProtocolError(std::string("reduce on field '") + f.name + "', which is not reducible");
-      f.zero(state_.get());  // the block adds into zero: its partial sum
-    }
     heartbeat.set_busy(true);
     const auto started = std::chrono::steady_clock::now();
-    block.run(state_.get(), locals, lo, hi);
+    if (leaf_ > 0 && hi - lo > leaf_) {
+      run_leaves(block, locals, lo, hi);
+    } else {
+      zero_reduced(block);  // the block adds into zero: its partial sum
+      block.run(state_.get(), locals, lo, hi);
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     heartbeat.set_busy(false);
     return result(block, lo, hi, seconds);
@@ -149,6 +151,61 @@ class Slave {
   }
 
  private:
+  void zero_reduced(const BlockInfo& block) {
+    for (const Access& a : block.accesses) {
+      if (a.mode != Mode::Reduce) continue;
+      const FieldInfo& f = field_at(program_, a.field);
+      if (!f.zero) throw ProtocolError(std::string("reduce on field '") + f.name + "', which is not reducible");
+      f.zero(state_.get());
+    }
+  }
+
+  // An instance of a sized loop covers an aligned run of 2^k leaves (instance_sizing.h): each
+  // leaf adds into zeroed partials of its own, and they merge as the master's ReductionTree
+  // merges one-leaf instances, so the sum has the same bits however the loop was cut.
+  void run_leaves(const BlockInfo& block, Buffer& locals, std::int64_t lo, std::int64_t hi) {
+    struct Subtree {
+      std::vector<Buffer> partials;  // one per reduce access, in the block's order
+      std::int64_t leaves = 1;
+    };
+    std::vector<Subtree> subtrees;
+    for (std::int64_t first = lo; first < hi; first += leaf_) {
+      zero_reduced(block);
+      locals.rewind();
+      block.run(state_.get(), locals, first, std::min(hi, first + leaf_));
+      Subtree leaf;
+      for (const Access& a : block.accesses) {
+        if (a.mode != Mode::Reduce) continue;
+        leaf.partials.emplace_back();
+        program_.fields[a.field].save(state_.get(), leaf.partials.back());
+      }
+      subtrees.push_back(std::move(leaf));
+      while (subtrees.size() >= 2 && subtrees[subtrees.size() - 2].leaves == subtrees.back().leaves) {
+        Subtree right = std::move(subtrees.back());
+        subtrees.pop_back();
+        Subtree& left = subtrees.back();
+        std::size_t i = 0;
+        for (const Access& a : block.accesses) {
+          if (a.mode != Mode::Reduce) continue;
+          left.partials[i].rewind();
+          right.partials[i].rewind();
+          left.partials[i] = add_partials(program_.fields[a.field], scratch_.get(), left.partials[i], right.partials[i]);
+          ++i;
+        }
+        left.leaves += right.leaves;
+      }
+    }
+    if (subtrees.size() != 1)
+      throw ProtocolError("instance " + describe_instance(block, lo, hi) + " is not an aligned run of 2^k leaves of " +
+                          std::to_string(leaf_) + " iterations");
+    std::size_t i = 0;
+    for (const Access& a : block.accesses) {
+      if (a.mode != Mode::Reduce) continue;
+      subtrees.front().partials[i].rewind();
+      program_.fields[a.field].load(state_.get(), subtrees.front().partials[i++]);
+    }
+  }
+
   void apply_updates(Buffer& message) {
     const auto count = message.get<std::uint32_t>();
     for (std::uint32_t i = 0; i < count; ++i) {
@@ -188,7 +245,8 @@ class Slave {
       if (a.mode == Mode::Reduce) {
         Buffer partial;
         f.save(state_.get(), partial);
-        if (partial.size() < kTreePartialBytes) {
+        // A loop cut into leaves adds every partial in its tree's order, whatever its size.
+        if (partial.size() < kTreePartialBytes && leaf_ == 0) {
           kind = WriteKind::Partial;
         } else if (keep_partials_) {
           partials_.keep(a.field, run_, std::move(partial));
@@ -223,6 +281,7 @@ class Slave {
   KeptPartials partials_;
   std::int64_t run_ = 0;
   bool keep_partials_ = false;  // the master's choice for the current run
+  std::int64_t leaf_ = 0;       // the current run's iterations per reduction leaf; 0: one partial
 };
 
 }  // namespace

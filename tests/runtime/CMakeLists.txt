@@ -15,6 +15,7 @@ add_executable(runtime_unit_tests
   unit/codec_test.cpp
   unit/field_versions_test.cpp
   unit/gathered_body_test.cpp
+  unit/instance_sizing_test.cpp
   unit/kept_partials_test.cpp
   unit/piecewise_versions_test.cpp
   unit/reduction_tree_test.cpp

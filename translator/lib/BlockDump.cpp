@@ -130,7 +130,7 @@ std::string dumpBlocks(const ProgramModel& model) {
            ", \"kind\": \"" + kindName(block.kind) + "\", \"at\": " + place(block.place);
     if (block.kind == BlockKind::ParallelFor)
       out += ", \"induction\": " + JsonWriter::quote(block.induction_variable) + ", \"chunk\": " +
-             (block.chunk > 0 ? std::to_string(block.chunk) : std::string("\"default\""));
+             (block.chunk > 0 ? std::to_string(block.chunk) : std::string("\"auto\""));
     out += ",\n     \"accesses\": [";
     for (size_t a = 0; a < block.accesses.size(); ++a)
       out += std::string(a ? ",\n                  " : "") + access(model, block.accesses[a]);

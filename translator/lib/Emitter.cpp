@@ -307,8 +307,11 @@ class ProgramEmitter {
       std::vector<std::string> speculate;
       for (const Speculation& speculation : block.speculate)
         speculate.push_back("{" + fieldId(speculation.field) + ", " + predictorEnum(speculation.predictor) + "}");
-      int64_t chunk = block.kind == BlockKind::ParallelFor ? (block.chunk > 0 ? block.chunk : kDefaultChunk) : 1;
-      blocks.push_back("{\"" + block.name + "\", " + kindEnum(block.kind) + ", " + std::to_string(chunk) +
+      // Without chunk(), the runtime sizes a parallel_for's instances by their measured cost.
+      const std::string chunk = block.kind != BlockKind::ParallelFor ? "1"
+                                : block.chunk > 0                     ? std::to_string(block.chunk)
+                                                                      : "mssp::kAutoChunk";
+      blocks.push_back("{\"" + block.name + "\", " + kindEnum(block.kind) + ", " + chunk +
                        ",\n        {" + accessList(block) + "},\n        {" + join(speculate, ", ") + "},\n        " +
                        quoted(block.place.file + ":" + std::to_string(block.place.line) + ":" +
                               std::to_string(block.place.column)) +
@@ -409,7 +412,6 @@ class ProgramEmitter {
            "    default:\n      return false;\n  }\n}\n\n";
   }
 
-  static constexpr int64_t kDefaultChunk = 64;
   const ProgramModel& model_;
   std::string qualifier_;
 };

@@ -80,10 +80,14 @@ struct Speculation {
 
 enum class BlockKind : std::uint8_t { Block, ParallelFor, SequentialFor };
 
+// BlockInfo::chunk of a parallel_for written without chunk(): the runtime sizes its instances
+// by measured cost (runtime/README.md, "Sized instances").
+constexpr std::int64_t kAutoChunk = 0;
+
 struct BlockInfo {
   const char* name;
   BlockKind kind;
-  std::int64_t chunk;  // iterations per instance for a parallel_for, else 1
+  std::int64_t chunk;  // iterations per instance for a parallel_for (or kAutoChunk), else 1
   std::vector<Access> accesses;
   std::vector<Speculation> speculate;
   const char* source_location;  // "file.cpp:line:col" of the pragma

@@ -49,6 +49,29 @@ TEST(ReductionTree, HoldersComeFromTheChunks) {
   EXPECT_TRUE(tree.empty());
 }
 
+// A sized loop's instance covers an aligned run of 2^k leaves, merged on its slave in this
+// tree's order: the tree takes it as that subtree, and what is left over is the same as for
+// one-leaf chunks (9 leaves: 8 + 1).
+TEST(ReductionTree, ChunksOfSeveralLeavesAreTheirSubtrees) {
+  ReductionTree tree;
+  std::string out;
+  int run = 0;
+  for (std::int64_t leaves : {2, 1, 1, 4, 1})
+    for (const PartialMerge& m : tree.add({0, ++run}, leaves))
+      out += std::to_string(m.into.run) + "+=" + std::to_string(m.from.run) + "#" + std::to_string(m.step) + " ";
+  out += "|";
+  for (const KeptPartial& s : tree.take_subtrees()) out += " " + std::to_string(s.run);
+  EXPECT_EQ(out, "2+=3#0 1+=2#0 1+=4#1 | 1 5");
+  EXPECT_EQ(plan(9), "1+=2#0 3+=4#0 1+=3#1 5+=6#0 7+=8#0 5+=7#1 1+=5#2 | 1 9");
+}
+
+TEST(ReductionTree, ChunksOfLeavesMustBeAlignedPowersOfTwo) {
+  ReductionTree tree;
+  EXPECT_THROW(tree.add({0, 1}, 3), std::logic_error);
+  tree.add({0, 2}, 1);
+  EXPECT_THROW(tree.add({0, 3}, 2), std::logic_error);  // would start at leaf 1
+}
+
 TEST(ReductionTree, FinishingAnEmptyTreeIsAnError) {
   ReductionTree tree;
   EXPECT_THROW(tree.take_subtrees(), std::logic_error);

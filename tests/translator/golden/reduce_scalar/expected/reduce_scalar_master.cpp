@@ -40,7 +40,7 @@ static const mssp::Program& mssp_program() {
       {mssp::field<&Vectors::a>("a"),
        mssp::field<&Vectors::b>("b"),
        mssp::field<&Vectors::dot>("dot")},
-      {{"multiply", mssp::BlockKind::ParallelFor, 64,
+      {{"multiply", mssp::BlockKind::ParallelFor, mssp::kAutoChunk,
         {{mssp_field::a, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
          {mssp_field::b, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
          {mssp_field::dot, mssp::Mode::Reduce}},

@@ -56,7 +56,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::particles, mssp::Mode::Write, mssp::Extent::Partitioned}},
         {},
         "two_files.cpp:18:1", &mssp_run_move},
-       {"measure", mssp::BlockKind::ParallelFor, 64,
+       {"measure", mssp::BlockKind::ParallelFor, mssp::kAutoChunk,
         {{mssp_field::particles, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
          {mssp_field::energy, mssp::Mode::Reduce}},
         {},

@@ -1,0 +1,47 @@
+#include "instance_sizing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mssp {
+namespace {
+std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return (a + b - 1) / b; }
+}  // namespace
+
+LoopCut InstanceSizer::cut(std::int64_t lo, std::int64_t hi, bool reduces) {
+  return {lo, hi, reduces ? std::max<std::int64_t>(1, ceil_div(hi - lo, kLeavesPerLoop)) : 0};
+}
+
+std::int64_t InstanceSizer::wanted_iterations(std::int64_t trip_count, double seconds_per_iteration) const {
+  if (forced_ > 0) return forced_;
+  const std::int64_t balanced = ceil_div(trip_count, kInstancesPerSlave * slaves_);
+  if (seconds_per_iteration < 0) return balanced;  // not measured yet: a few per slave
+  // A loop too short for a few instances of kMinInstanceSeconds each gets fewer, longer ones,
+  // but still one per slave.
+  const double for_min_seconds =
+      seconds_per_iteration > 0 ? std::ceil(kMinInstanceSeconds / seconds_per_iteration)
+                                : std::numeric_limits<double>::infinity();
+  const std::int64_t one_per_slave = ceil_div(trip_count, slaves_);
+  const std::int64_t long_enough =
+      for_min_seconds >= static_cast<double>(one_per_slave) ? one_per_slave : static_cast<std::int64_t>(for_min_seconds);
+  return std::max(balanced, long_enough);
+}
+
+std::int64_t InstanceSizer::instance_end(const LoopCut& loop, std::int64_t next, double seconds_per_iteration) const {
+  const std::int64_t wanted = std::max<std::int64_t>(1, wanted_iterations(loop.hi - loop.lo, seconds_per_iteration));
+  if (loop.leaf == 0) return std::min(loop.hi, next + wanted);
+  // An aligned run of 2^k leaves is one subtree of the loop's reduction tree.
+  const std::int64_t leaf_count = ceil_div(loop.hi - loop.lo, loop.leaf);
+  const std::int64_t index = (next - loop.lo) / loop.leaf;
+  std::int64_t leaves = 1;
+  while (leaves * 2 * loop.leaf <= wanted) leaves *= 2;
+  while (index % leaves != 0 || index + leaves > leaf_count) leaves /= 2;
+  return std::min(loop.hi, loop.lo + (index + leaves) * loop.leaf);
+}
+
+std::int64_t InstanceSizer::leaves_of(std::int64_t leaf, std::int64_t lo, std::int64_t hi) {
+  return leaf == 0 ? 1 : ceil_div(hi - lo, leaf);
+}
+
+}  // namespace mssp

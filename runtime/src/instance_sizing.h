@@ -1,0 +1,52 @@
+// How a parallel_for without chunk() is cut into instances (BlockInfo::chunk == kAutoChunk).
+//
+// An instance's length is chosen as the loop is fed into the reorder buffer: big enough that
+// the round trip to a slave is small against its work (kMinInstanceSeconds, by the block's
+// measured cost per iteration), small enough that every slave gets a few (kInstancesPerSlave)
+// for balance. 64 iterations a chunk, the old default, had made a 250 000-iteration stencil
+// 15 million instances and 150 times slower than the sequential program.
+//
+// Sizing must not change a reduction's bits. A loop with reduce accesses is divided into
+// leaves: fixed runs of `leaf` iterations that depend only on the trip count. An instance covers
+// an aligned run of 2^k leaves; its slave runs each leaf into a zeroed partial and merges them
+// as a binary counter does (reduction_tree.h), so what it sends is exactly the subtree the
+// master's tree would have built from 2^k one-leaf instances. The sum has the same bits for
+// any number of slaves and any instance lengths.
+#pragma once
+
+#include <cstdint>
+
+#include "mssp/program.h"  // kAutoChunk
+
+namespace mssp {
+
+struct LoopCut {
+  std::int64_t lo = 0, hi = 0;  // the loop's iterations
+  std::int64_t leaf = 0;        // iterations per reduction leaf; 0: no leaves (nothing reduced)
+};
+
+class InstanceSizer {
+ public:
+  static constexpr double kMinInstanceSeconds = 1e-3;
+  static constexpr std::int64_t kInstancesPerSlave = 4;
+  // Leaves per loop: enough that 128 slaves get a few instances each, few enough that zeroing
+  // and merging a partial per leaf stays small against the loop.
+  static constexpr std::int64_t kLeavesPerLoop = 1024;
+
+  // `forced_iterations` > 0 fixes every instance's length (MSSP_INSTANCE_ITERATIONS, for tests).
+  InstanceSizer(int slaves, std::int64_t forced_iterations) : slaves_(slaves), forced_(forced_iterations) {}
+
+  static LoopCut cut(std::int64_t lo, std::int64_t hi, bool reduces);
+  // The end of the instance that starts at `next` (lo <= next < hi); `seconds_per_iteration`
+  // is the block's measured cost, or < 0 while unknown.
+  std::int64_t instance_end(const LoopCut& loop, std::int64_t next, double seconds_per_iteration) const;
+  // The leaves an instance [lo, hi) of the loop covers (a power of two, or 1 without leaves).
+  static std::int64_t leaves_of(std::int64_t leaf, std::int64_t lo, std::int64_t hi);
+
+ private:
+  std::int64_t wanted_iterations(std::int64_t trip_count, double seconds_per_iteration) const;
+  int slaves_;
+  std::int64_t forced_;
+};
+
+}  // namespace mssp

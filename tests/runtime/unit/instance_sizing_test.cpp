@@ -1,0 +1,62 @@
+// How loops without chunk() are cut: a few instances per slave while the cost is unknown,
+// a millisecond of work or more once measured, and, where the loop reduces, aligned runs of
+// 2^k leaves whose length depends on the trip count alone.
+#include "instance_sizing.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace mssp {
+namespace {
+
+std::vector<std::int64_t> cuts(const InstanceSizer& sizer, const LoopCut& loop, double seconds_per_iteration) {
+  std::vector<std::int64_t> ends;
+  for (std::int64_t next = loop.lo; next < loop.hi; next = ends.back())
+    ends.push_back(sizer.instance_end(loop, next, seconds_per_iteration));
+  return ends;
+}
+
+TEST(InstanceSizer, UnmeasuredLoopsGetFourInstancesPerSlave) {
+  const InstanceSizer sizer(2, 0);
+  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(0, 800, false), -1), (std::vector<std::int64_t>{100, 200, 300, 400, 500, 600, 700, 800}));
+}
+
+TEST(InstanceSizer, CheapIterationsMakeLongerInstancesButOnePerSlaveAtLeast) {
+  const InstanceSizer sizer(4, 0);
+  const LoopCut loop = InstanceSizer::cut(0, 1000000, false);
+  // 1 ns an iteration: 1 ms is 1e6 iterations, more than a slave's share (250 000).
+  EXPECT_EQ(cuts(sizer, loop, 1e-9).size(), 4u);
+  // 100 ns: 10 000 iterations would be 1 ms, but balance keeps 16 instances of 62 500.
+  EXPECT_EQ(cuts(sizer, loop, 1e-7).size(), 16u);
+}
+
+TEST(InstanceSizer, ForcedLengthIsKept) {
+  const InstanceSizer sizer(3, 7);
+  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(5, 20, false), 1.0), (std::vector<std::int64_t>{12, 19, 20}));
+}
+
+TEST(InstanceSizer, LeavesDependOnTheTripCountOnly) {
+  EXPECT_EQ(InstanceSizer::cut(0, 1024 * 10, true).leaf, 10);
+  EXPECT_EQ(InstanceSizer::cut(0, 1024 * 10 + 1, true).leaf, 11);
+  EXPECT_EQ(InstanceSizer::cut(0, 100, true).leaf, 1);
+  EXPECT_EQ(InstanceSizer::cut(0, 100, false).leaf, 0);
+}
+
+TEST(InstanceSizer, ReducingInstancesAreAlignedPowersOfTwoOfLeaves) {
+  const LoopCut loop{0, 10, 1};  // 10 leaves of one iteration
+  for (std::int64_t forced : {1, 2, 3, 5, 6, 8, 100}) {
+    const InstanceSizer sizer(2, forced);
+    std::int64_t start = 0;
+    for (std::int64_t end : cuts(sizer, loop, -1)) {
+      const std::int64_t leaves = InstanceSizer::leaves_of(loop.leaf, start, end);
+      EXPECT_EQ(leaves & (leaves - 1), 0) << "forced " << forced << ": [" << start << ", " << end << ")";
+      EXPECT_EQ(start % leaves, 0) << "forced " << forced << ": [" << start << ", " << end << ")";
+      start = end;
+    }
+  }
+  EXPECT_EQ(cuts(InstanceSizer(2, 6), loop, -1), (std::vector<std::int64_t>{4, 8, 10}));
+}
+
+}  // namespace
+}  // namespace mssp
