@@ -1,5 +1,5 @@
 // The multipath radiosity solver as an annotated program: one state struct, one program
-// function made of control flow and blocks (DESIGN.md section 3). g++ ignores the pragmas and
+// function made of control flow and blocks (docs/DESIGN.md). g++ ignores the pragmas and
 // this is the sequential solver; msspc turns it into the cluster solver in generated/.
 #include <algorithm>
 #include <atomic>
