@@ -1,8 +1,12 @@
 // multipath: the sequential multipath radiosity solver's command line.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <regex>
 #include <sstream>
 
 #include "output_files.h"
@@ -14,17 +18,94 @@ using namespace radiosity;
 
 namespace {
 
+// What a number option accepts: a finite number from `lowest` (or above it, when
+// `lowestExcluded`) to `highest`, a whole one when `whole`.
+struct NumberRange {
+  double lowest, highest;
+  bool lowestExcluded = false;
+  bool whole = false;
+};
+
+constexpr double kMostLines = 1e12;  // a million lines take about a second: 1e12 take weeks
+constexpr int kLargestImageSide = 16384;
+
+std::string describe(const NumberRange& range) {
+  char text[96];
+  if (range.whole)
+    std::snprintf(text, sizeof text, "a whole number from %.15g to %.15g", range.lowest, range.highest);
+  else if (range.highest == DBL_MAX)
+    std::snprintf(text, sizeof text, "a finite number %s %.15g", range.lowestExcluded ? "above" : "from", range.lowest);
+  else
+    std::snprintf(text, sizeof text, "a number in %s%.15g, %.15g]", range.lowestExcluded ? "(" : "[", range.lowest,
+                  range.highest);
+  return text;
+}
+
+// `text` as a number, when all of it is one and it is finite (no overflow, no underflow).
+std::optional<double> finiteNumber(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+// The check of a number option on the text as given: CLI11's ranges let nan through, and the
+// refusal names the value and what is allowed.
+CLI::Validator numberIn(const NumberRange& range) {
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        const std::optional<double> v = finiteNumber(text);
+        const bool inRange = v && (range.lowestExcluded ? *v > range.lowest : *v >= range.lowest) &&
+                             *v <= range.highest && (!range.whole || *v == std::floor(*v));
+        return inRange ? std::string() : "'" + text + "' is not " + describe(range);
+      },
+      describe(range));
+}
+
+// The seed takes all of 0 to 2^64 - 1, which a double cannot tell apart: checked as digits.
+CLI::Validator seedNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        errno = 0;
+        char* end = nullptr;
+        std::strtoull(text.c_str(), &end, 10);
+        const bool digitsOnly = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        return digitsOnly && *end == '\0' && errno != ERANGE
+                   ? std::string()
+                   : "'" + text + "' is not a whole number from 0 to 18446744073709551615";
+      },
+      "0 to 2^64 - 1");
+}
+
+// --camera EX,EY,EZ,TX,TY,TZ,FOV.
 Camera parseCamera(const std::string& text) {
   std::vector<double> v;
   std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');) v.push_back(std::stod(part));
-  if (v.size() != 7 || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
-    throw InputError("--camera: expected EX,EY,EZ,TX,TY,TZ,FOV (seven numbers), got '" + text + "'");
+  bool allNumbers = true;
+  for (std::string part; std::getline(in, part, ',');) {
+    const std::optional<double> number = finiteNumber(part);
+    allNumbers = allNumbers && number;
+    v.push_back(number.value_or(0));
+  }
+  if (!allNumbers || v.size() != 7)
+    throw InputError("--camera: expected EX,EY,EZ,TX,TY,TZ,FOV (seven finite numbers), got '" + text + "'");
   Camera camera;
   camera.eye = {v[0], v[1], v[2]};
   camera.target = {v[3], v[4], v[5]};
   camera.verticalFovDegrees = v[6];
   return camera;
+}
+
+// --image-size WIDTHxHEIGHT, each side from 1 to kLargestImageSide pixels.
+std::pair<int, int> parseImageSize(const std::string& text) {
+  std::smatch sides;
+  const bool shaped = std::regex_match(text, sides, std::regex("([0-9]{1,6})x([0-9]{1,6})"));
+  const int width = shaped ? std::stoi(sides[1]) : 0, height = shaped ? std::stoi(sides[2]) : 0;
+  if (width < 1 || height < 1 || width > kLargestImageSide || height > kLargestImageSide)
+    throw InputError("--image-size: expected WIDTHxHEIGHT, each from 1 to " + std::to_string(kLargestImageSide) +
+                     ", got '" + text + "'");
+  return {width, height};
 }
 
 // --hierarchy off | auto | N (1 to 16 levels).
@@ -51,19 +132,24 @@ int main(int argc, char** argv) {
   CLI::App app{"Sequential Monte Carlo multipath radiosity (global lines on Embree 3, one thread)."};
   std::string sceneArg = "cornell_box", csvPath, pngPath, jsonPath, cameraArg, imageSize = "512x512";
   SolverOptions options;
-  double lines = double(options.lines), firstShotLines = -1;
+  // Counts are read as doubles so that 1e6 is accepted, and checked whole and in range before
+  // they become integers.
+  double lines = double(options.lines), firstShotLines = -1, linesPerBundle = double(options.linesPerBundle),
+         maxIterations = double(options.maxIterations);
+  const NumberRange lineCount{1, kMostLines, false, true};
   app.add_option("--scene", sceneArg, "OBJ file, or a built-in scene: cornell_box, office, cube")
       ->capture_default_str();
   app.add_option("--lines", lines, "global lines cast and stored for the multipath iterations")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(numberIn(lineCount));
   app.add_option("--first-shot-lines", firstShotLines, "rays shot from the emitters for direct light (default: --lines)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--lines-per-bundle", options.linesPerBundle,
+      ->check(numberIn(lineCount));
+  app.add_option("--lines-per-bundle", linesPerBundle,
                  "lines (and first-shot rays) per unit of work: a row of stored transfers, one cluster chunk")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--seed", options.seed, "seed of the counter-based random numbers")->capture_default_str();
+      ->capture_default_str()->check(numberIn({1, 1e9, false, true}));
+  app.add_option("--seed", options.seed, "seed of the counter-based random numbers")->capture_default_str()
+      ->check(seedNumber());
   app.add_option("--patch-area", options.patchArea, "largest patch area, in scene units squared")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(numberIn({0, DBL_MAX, true}));
   std::string unshotArg = "immediate", shareByArg = "actual";
   app.add_option("--unshot", unshotArg, "immediate (the original algorithm) or deferred (the parallel form)")
       ->check(CLI::IsMember({"immediate", "deferred"}))->capture_default_str();
@@ -71,18 +157,18 @@ int main(int argc, char** argv) {
                  "split a patch's unshot power by the actual or the expected number of lines crossing it")
       ->check(CLI::IsMember({"actual", "expected"}))->capture_default_str();
   app.add_option("--tolerance", options.tolerance, "stop when the unshot power left is under this fraction of the emitted")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--iterations", options.maxIterations, "stop after this many iterations at the latest")
-      ->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(numberIn({0, 1, true}));
+  app.add_option("--iterations", maxIterations, "stop after this many iterations at the latest")
+      ->capture_default_str()->check(numberIn({0, 1e9, false, true}));
   std::string hierarchyArg = "off";
   app.add_option("--hierarchy", hierarchyArg,
                  "off (flat multipath), auto (the scene decides) or N: levels of subscenes, the whole scene included")
       ->capture_default_str();
   app.add_option("--vp-grid", options.hierarchy.vpGrid, "each virtual wall is cut into N x N virtual patches")
-      ->capture_default_str()->check(CLI::Range(1, 64));
+      ->capture_default_str()->check(numberIn({1, 64, false, true}));
   app.add_option("--ar-grid", options.hierarchy.arGrid,
                  "the hemisphere over each virtual patch is cut into N x N angular regions")
-      ->capture_default_str()->check(CLI::Range(1, 64));
+      ->capture_default_str()->check(numberIn({1, 64, false, true}));
   std::string sharingArg = "density";
   app.add_option("--line-sharing", sharingArg,
                  "how --lines is shared among subscenes: density (one density everywhere) or patches "
@@ -103,26 +189,23 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (std::fmod(lines, 1) != 0 || (firstShotLines > 0 && std::fmod(firstShotLines, 1) != 0))
-      throw InputError("--lines and --first-shot-lines take whole numbers (1e6 is fine)");
     options.lines = static_cast<std::int64_t>(lines);
+    options.firstShotLines = static_cast<std::int64_t>(firstShotLines);
+    options.linesPerBundle = static_cast<std::int64_t>(linesPerBundle);
+    options.maxIterations = static_cast<std::int64_t>(maxIterations);
     options.unshot = unshotArg == "deferred" ? UnshotMode::Deferred : UnshotMode::Immediate;
     options.shareBy = shareByArg == "expected" ? ShareBy::ExpectedCrossings : ShareBy::ActualCrossings;
-    options.firstShotLines = static_cast<std::int64_t>(firstShotLines);
     options.hierarchy.mode = parseHierarchyMode(hierarchyArg, options.hierarchy.levels);
     options.hierarchy.sharing =
         sharingArg == "patches" ? HierarchyRequest::Sharing::Patches : HierarchyRequest::Sharing::Density;
-    int width = 0, height = 0;
-    char x = 0;
-    std::istringstream size(imageSize);
-    if (!(size >> width >> x >> height) || x != 'x' || width <= 0 || height <= 0)
-      throw InputError("--image-size: expected WIDTHxHEIGHT, got '" + imageSize + "'");
+    const auto [width, height] = parseImageSize(imageSize);
     const std::optional<Camera> camera = cameraArg.empty() ? std::nullopt : std::optional(parseCamera(cameraArg));
 
     const Scene scene = loadScene(resolveScenePath(sceneArg));
     if (scene.droppedDegenerateFaces > 0)
       std::fprintf(stderr, "multipath: warning: %s: %d zero-area faces dropped\n", scene.source.c_str(),
                    scene.droppedDegenerateFaces);
+
     const Solution solution = solve(scene, options);
     const RunSummary& s = solution.summary;
     std::fprintf(stderr, "multipath: %lld patches, %d channel(s), %lld lines, %lld iterations, unshot left %.3g of emitted\n",

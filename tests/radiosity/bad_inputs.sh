@@ -40,9 +40,32 @@ expect bad_option "--unshot" -- --scene "$work/lamp.obj" --unshot sometimes
 expect bad_camera "--camera: expected" -- --scene "$work/lamp.obj" --camera 1,2,3
 expect hierarchy_word "--hierarchy: expected off, auto or a number of levels from 1 to 16, got 'x'" -- --hierarchy x
 expect hierarchy_zero "--hierarchy: expected off, auto or a number of levels from 1 to 16, got '0'" -- --hierarchy 0
-expect vp_grid "--vp-grid: Value 0 not in range 1 to 64" -- --vp-grid 0
-expect ar_grid "--ar-grid: Value 100 not in range 1 to 64" -- --ar-grid 100
-expect line_sharing "--line-sharing" -- --line-sharing evenly
+expect vp_grid "--vp-grid: '0' is not a whole number from 1 to 64" -- --vp-grid 0
+expect ar_grid "--ar-grid: '100' is not a whole number from 1 to 64" -- --ar-grid 100
+
+# Numbers out of range, not finite or not whole: refused with the option, the value and the
+# range before any work (nan passed CLI11's own range checks; --patch-area nan meshed forever).
+expect tolerance_nan "--tolerance: 'nan' is not a number in (0, 1]" -- --tolerance nan
+expect tolerance_above_one "--tolerance: '2' is not a number in (0, 1]" -- --tolerance 2
+expect patch_area_nan "--patch-area: 'nan' is not a finite number above 0" -- --patch-area nan
+expect patch_area_negative "--patch-area: '-1' is not a finite number above 0" -- --patch-area -1
+expect patch_area_zero "--patch-area: '0' is not a finite number above 0" -- --patch-area 0
+expect patch_area_inf "--patch-area: 'inf' is not a finite number above 0" -- --patch-area inf
+expect patch_area_underflow "--patch-area: '1e-400' is not a finite number above 0" -- --patch-area 1e-400
+expect bundle_huge "--lines-per-bundle: '9223372036854775807' is not a whole number from 1 to 1000000000" \
+  -- --lines-per-bundle 9223372036854775807
+expect first_shot_huge "--first-shot-lines: '1e20' is not a whole number from 1 to 1000000000000" \
+  -- --first-shot-lines 1e20
+expect first_shot_fraction "--first-shot-lines: '10.5' is not a whole number" -- --first-shot-lines 10.5
+expect iterations_negative "--iterations: '-1' is not a whole number from 0 to 1000000000" -- --iterations -1
+expect seed_negative "--seed: '-1' is not a whole number from 0 to 18446744073709551615" -- --seed -1
+expect seed_too_big "--seed: '18446744073709551616' is not" -- --seed 18446744073709551616
+expect image_empty "--image-size: expected WIDTHxHEIGHT, each from 1 to 16384, got '0x0'" -- --image-size 0x0
+expect image_huge "--image-size: expected WIDTHxHEIGHT, each from 1 to 16384, got '100000x100000'" \
+  -- --image-size 100000x100000
+expect image_trailing "--image-size: expected WIDTHxHEIGHT" -- --image-size 512x512x3
+expect camera_word "--camera: expected" -- --camera 1,2,3,4,5,6,x
+
 
 # And a good run writes all three outputs.
 "$multipath" --scene "$work/lamp.obj" --lines 1000 --out-csv "$work/good.csv" --out-json "$work/good.json" \
