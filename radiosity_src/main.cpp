@@ -78,7 +78,7 @@ CLI::Validator seedNumber() {
       "0 to 2^64 - 1");
 }
 
-// --camera EX,EY,EZ,TX,TY,TZ,FOV.
+// --camera EX,EY,EZ,TX,TY,TZ,FOV or EX,EY,EZ,TX,TY,TZ,UX,UY,UZ,FOV.
 Camera parseCamera(const std::string& text) {
   std::vector<double> v;
   std::stringstream in(text);
@@ -88,13 +88,16 @@ Camera parseCamera(const std::string& text) {
     allNumbers = allNumbers && number;
     v.push_back(number.value_or(0));
   }
-  if (!allNumbers || v.size() != 7)
-    throw InputError("--camera: expected EX,EY,EZ,TX,TY,TZ,FOV (seven finite numbers), got '" + text + "'");
+  if (!allNumbers || (v.size() != 7 && v.size() != 10))
+    throw InputError("--camera: expected EX,EY,EZ,TX,TY,TZ,FOV or EX,EY,EZ,TX,TY,TZ,UX,UY,UZ,FOV (finite numbers), got '" +
+                     text + "'");
   Camera camera;
   camera.eye = {v[0], v[1], v[2]};
   camera.target = {v[3], v[4], v[5]};
-  camera.verticalFovDegrees = v[6];
-  return camera;
+  const bool upGiven = v.size() == 10;
+  if (upGiven) camera.up = {v[6], v[7], v[8]};
+  camera.verticalFovDegrees = v.back();
+  return checkedCamera(camera, upGiven, "--camera");
 }
 
 // --image-size WIDTHxHEIGHT, each side from 1 to kLargestImageSide pixels.
@@ -177,7 +180,8 @@ int main(int argc, char** argv) {
   app.add_option("--out-csv", csvPath, "per-patch radiosity (CSV)");
   app.add_option("--out-png", pngPath, "image of the solution from the scene's camera (PNG)");
   app.add_option("--out-json", jsonPath, "run summary (JSON)");
-  app.add_option("--camera", cameraArg, "EX,EY,EZ,TX,TY,TZ,FOV: eye, target and vertical field of view in degrees");
+  app.add_option("--camera", cameraArg,
+                 "EX,EY,EZ,TX,TY,TZ[,UX,UY,UZ],FOV: eye, target, optionally up, and vertical field of view in degrees");
   app.add_option("--image-size", imageSize, "WIDTHxHEIGHT of the PNG")->capture_default_str();
   try {
     app.parse(argc, argv);

@@ -87,6 +87,7 @@ ObjCheck checkObjText(const std::string& file, std::istream& text) {
       if (in >> word && word == "camera") {
         // # camera eye X Y Z target X Y Z up X Y Z fov DEGREES
         Camera camera;
+        bool upGiven = false;
         std::string part;
         while (in >> part) {
           if (part == "fov") {
@@ -97,10 +98,12 @@ ObjCheck checkObjText(const std::string& file, std::istream& text) {
           const Vec3 p{v[0], v[1], v[2]};
           if (part == "eye") camera.eye = p;
           else if (part == "target") camera.target = p;
-          else if (part == "up") camera.up = p;
-          else fail(file, lineNo, "unknown camera word '" + part + "' (eye, target, up, fov)");
+          else if (part == "up") {
+            camera.up = p;
+            upGiven = true;
+          } else fail(file, lineNo, "unknown camera word '" + part + "' (eye, target, up, fov)");
         }
-        check.camera = camera;
+        check.camera = checkedCamera(camera, upGiven, file + ":" + std::to_string(lineNo));
       }
     }
   }
@@ -130,6 +133,19 @@ std::ifstream openOrFail(const std::string& path) {
 }
 
 }  // namespace
+
+Camera checkedCamera(Camera camera, bool upGiven, const std::string& where) {
+  const Vec3 view = camera.target - camera.eye;
+  if (length(view) == 0) throw InputError(where + ": the camera's eye and target are the same point");
+  if (!(camera.verticalFovDegrees > 0 && camera.verticalFovDegrees < 180))
+    throw InputError(where + ": the camera's field of view must lie in (0, 180) degrees");
+  if (length(camera.up) == 0) throw InputError(where + ": the camera's up vector is zero");
+  // Rendering takes the image's right from view x up: nothing is left of it when they are parallel.
+  const bool upAlongView = length(cross(normalize(view), normalize(camera.up))) < 1e-6;
+  if (upAlongView && upGiven) throw InputError(where + ": the camera's up vector lies along its view direction");
+  if (upAlongView) camera.up = Vec3{0, 0, dot(view, camera.up) < 0 ? -1.0 : 1.0};
+  return camera;
+}
 
 std::string resolveScenePath(const std::string& nameOrPath) {
   for (const char* builtin : {"cornell_box", "office", "cube"})

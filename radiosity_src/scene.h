@@ -38,12 +38,18 @@ struct Camera {
   double verticalFovDegrees = 40;
 };
 
+// A camera that can render, or InputError naming `where` (FILE:LINE or the option): eye and
+// target apart, a field of view in (0, 180) degrees, an up not along the view. When the up was
+// not given (`upGiven` false) and the camera looks straight down or up, the image's up becomes
+// -z (looking down) or +z (looking up) instead of failing.
+Camera checkedCamera(Camera camera, bool upGiven, const std::string& where);
+
 struct Scene {
   std::string source;  // file it came from, for messages
   std::vector<Polygon> polygons;
   std::vector<Material> materials;
   std::vector<std::string> objectNames;
-  std::optional<Camera> camera;  // from a `# camera ...` line in the OBJ, if any
+  std::optional<Camera> camera;  // from a `# camera ...` line in the OBJ, if any (checked)
   int droppedDegenerateFaces = 0;
 };
 

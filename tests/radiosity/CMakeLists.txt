@@ -4,6 +4,7 @@ add_executable(radiosity_tests
   effects_test.cpp
   form_factor_test.cpp
   hierarchy_test.cpp
+  run_checks_test.cpp
   scene_loading_test.cpp
   stability_test.cpp
 )

@@ -66,11 +66,34 @@ expect image_huge "--image-size: expected WIDTHxHEIGHT, each from 1 to 16384, go
 expect image_trailing "--image-size: expected WIDTHxHEIGHT" -- --image-size 512x512x3
 expect camera_word "--camera: expected" -- --camera 1,2,3,4,5,6,x
 
+# Cameras that cannot render: refused before the solve, where they used to abort in Embree
+# after the CSV was written.
+printf "${square}# camera eye 0 0 1 target 0 0 1 up 0 1 0 fov 40\nusemtl lamp\nf 1 2 3 4\n" > "$work/same_point.obj"
+printf "${square}# camera eye 0 5 0 target 0 0 0 up 0 1 0 fov 40\nusemtl lamp\nf 1 2 3 4\n" > "$work/up_along_view.obj"
+printf "${square}# camera eye 0 0 5 target 0 0 0 fov 180\nusemtl lamp\nf 1 2 3 4\n" > "$work/wide.obj"
+expect camera_same_point "same_point.obj:6: the camera's eye and target are the same point" -- --scene "$work/same_point.obj"
+expect camera_up_along_view "up_along_view.obj:6: the camera's up vector lies along its view direction" \
+  -- --scene "$work/up_along_view.obj"
+expect camera_fov "wide.obj:6: the camera's field of view must lie in (0, 180) degrees" -- --scene "$work/wide.obj"
+expect camera_option_up "--camera: the camera's up vector lies along its view direction" \
+  -- --scene "$work/lamp.obj" --camera 0,5,0,0,0,0,0,-2,0,40
+expect camera_option_fov "--camera: the camera's field of view" -- --scene "$work/lamp.obj" --camera 0,0,5,0,0,0,0
+expect line_sharing "--line-sharing" -- --line-sharing evenly
 
 # And a good run writes all three outputs.
 "$multipath" --scene "$work/lamp.obj" --lines 1000 --out-csv "$work/good.csv" --out-json "$work/good.json" \
   --out-png "$work/good.png" 2>/dev/null || { echo "FAIL good: exit status $?"; failures=$((failures + 1)); }
 for f in good.csv good.json good.png; do [ -s "$work/$f" ] || { echo "FAIL good: no $f"; failures=$((failures + 1)); }; done
+
+# A camera looking straight down or up with no up given renders: the image's up becomes -z or +z.
+printf "${square}# camera eye 0.5 5 0.5 target 0.5 0 0.5 fov 40\nusemtl lamp\nf 1 2 3 4\nf 4 3 2 1\n" > "$work/down.obj"
+for view in "--scene $work/down.obj" "--scene $work/lamp.obj --camera 0.5,-5,0.5,0.5,0,0.5,40" \
+            "--scene $work/lamp.obj --camera 0.5,5,0.5,0.5,0,0.5,0,0,1,40"; do
+  # shellcheck disable=SC2086
+  "$multipath" $view --lines 1000 --out-png "$work/view.png" 2>/dev/null && [ -s "$work/view.png" ] ||
+    { echo "FAIL vertical view '$view': no image"; failures=$((failures + 1)); }
+  rm -f "$work/view.png"
+done
 
 [ "$failures" -eq 0 ] && echo "all bad inputs rejected cleanly"
 exit $((failures > 0))
