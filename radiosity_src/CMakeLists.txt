@@ -17,6 +17,7 @@ add_library(radiosity STATIC
   polygon_geometry.cpp
   power_exchange.cpp
   progress.cpp
+  run_resources.cpp
   scene.cpp
   subscene_hierarchy.cpp
   subscene_lines.cpp

@@ -7,20 +7,38 @@
 
 namespace radiosity {
 
-BoundingSphere boundingSphere(const std::vector<Patch>& patches) {
+namespace {
+
+// The sphere around the box of the points `forEachPoint` visits, with a little slack so no point
+// touches the sphere, where lines start.
+template <typename ForEachPoint>
+BoundingSphere sphereAround(const ForEachPoint& forEachPoint) {
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  for (const auto& p : patches)
-    for (const auto& c : p.corners) {
-      lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
-      hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
-    }
+  forEachPoint([&](const Vec3& c) {
+    lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+    hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
+  });
   BoundingSphere sphere;
   sphere.centre = (lo + hi) * 0.5;
-  for (const auto& p : patches)
-    for (const auto& c : p.corners) sphere.radius = std::max(sphere.radius, length(c - sphere.centre));
-  // A little slack so no patch touches the sphere, where lines start.
+  forEachPoint([&](const Vec3& c) { sphere.radius = std::max(sphere.radius, length(c - sphere.centre)); });
   sphere.radius *= 1.001;
   return sphere;
+}
+
+}  // namespace
+
+BoundingSphere boundingSphere(const std::vector<Patch>& patches) {
+  return sphereAround([&](const auto& visit) {
+    for (const auto& p : patches)
+      for (const auto& c : p.corners) visit(c);
+  });
+}
+
+BoundingSphere boundingSphere(const std::vector<Polygon>& polygons) {
+  return sphereAround([&](const auto& visit) {
+    for (const auto& p : polygons)
+      for (const auto& c : p.corners) visit(c);
+  });
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "patch.h"
+#include "scene.h"
 
 namespace radiosity {
 
@@ -16,6 +17,8 @@ struct BoundingSphere {
 };
 
 BoundingSphere boundingSphere(const std::vector<Patch>& patches);
+// The same sphere from the scene's polygons, before they are meshed.
+BoundingSphere boundingSphere(const std::vector<Polygon>& polygons);
 
 struct Line {
   Vec3 origin;  // on the sphere, entering it

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "output_files.h"
+#include "run_resources.h"
 #include "scene.h"
 #include "solver.h"
 #include "stopwatch.h"
@@ -206,6 +207,9 @@ int main(int argc, char** argv) {
     const std::optional<Camera> camera = cameraArg.empty() ? std::nullopt : std::optional(parseCamera(cameraArg));
 
     const Scene scene = loadScene(resolveScenePath(sceneArg));
+    // Everything that can be refused is refused here, before the solve.
+    const std::int64_t pixels = pngPath.empty() ? 0 : std::int64_t(width) * height;
+    requireResources(estimateResources(scene, options, pixels), availableMemory());
     if (scene.droppedDegenerateFaces > 0)
       std::fprintf(stderr, "multipath: warning: %s: %d zero-area faces dropped\n", scene.source.c_str(),
                    scene.droppedDegenerateFaces);

@@ -30,10 +30,11 @@ Vec3 bilinear(const std::vector<Vec3>& q, double u, double v) {
 }
 
 // Grid sizes nu x nv whose largest cell is within maxArea (cells of a non-parallelogram differ).
-void quadGrid(const std::vector<Vec3>& q, double maxArea, int& nu, int& nv) {
+// In doubles, so that estimatedPatchCount can count a grid too large for an int.
+std::array<double, 2> quadGrid(const std::vector<Vec3>& q, double maxArea) {
   const double side = std::sqrt(maxArea);
-  nu = std::max(1, static_cast<int>(std::ceil(std::max(length(q[1] - q[0]), length(q[2] - q[3])) / side)));
-  nv = std::max(1, static_cast<int>(std::ceil(std::max(length(q[3] - q[0]), length(q[2] - q[1])) / side)));
+  double nu = std::max(1.0, std::ceil(std::max(length(q[1] - q[0]), length(q[2] - q[3])) / side));
+  double nv = std::max(1.0, std::ceil(std::max(length(q[3] - q[0]), length(q[2] - q[1])) / side));
   for (;;) {
     double largest = 0;
     for (double u : {0.0, 1.0 - 1.0 / nu})
@@ -41,16 +42,19 @@ void quadGrid(const std::vector<Vec3>& q, double maxArea, int& nu, int& nv) {
         largest = std::max(largest, polygonArea({bilinear(q, u, v), bilinear(q, u + 1.0 / nu, v),
                                                  bilinear(q, u + 1.0 / nu, v + 1.0 / nv),
                                                  bilinear(q, u, v + 1.0 / nv)}));
-    if (largest <= maxArea) return;
+    if (largest <= maxArea) return {nu, nv};
     ++nu;
     ++nv;
   }
 }
 
+// Cuts per side of a triangle of this area: n^2 similar triangles of area at most maxArea.
+double triangleCuts(double area, double maxArea) { return std::max(1.0, std::ceil(std::sqrt(area / maxArea))); }
+
 void meshQuad(const Polygon& polygon, int index, double maxArea, std::vector<Patch>& out) {
   const auto& q = polygon.corners;
-  int nu = 0, nv = 0;
-  quadGrid(q, maxArea, nu, nv);
+  const auto grid = quadGrid(q, maxArea);
+  const int nu = static_cast<int>(grid[0]), nv = static_cast<int>(grid[1]);
   for (int cell = 0; cell < nu * nv; ++cell) {
     const double u0 = double(cell % nu) / nu, u1 = double(cell % nu + 1) / nu;
     const double v0 = double(cell / nu) / nv, v1 = double(cell / nu + 1) / nv;
@@ -65,7 +69,7 @@ void meshTriangle(const std::array<Vec3, 3>& t, const Polygon& polygon, int inde
                   std::vector<Patch>& out) {
   const double area = 0.5 * length(cross(t[1] - t[0], t[2] - t[0]));
   if (area <= 0) return;  // collinear corners of a degenerate ear
-  const int n = std::max(1, static_cast<int>(std::ceil(std::sqrt(area / maxArea))));
+  const int n = static_cast<int>(triangleCuts(area, maxArea));
   const Vec3 du = (t[1] - t[0]) / n, dv = (t[2] - t[0]) / n;
   auto at = [&](int i, int j) { return t[0] + du * i + dv * j; };
   for (int j = 0; j < n; ++j)
@@ -76,14 +80,34 @@ void meshTriangle(const std::array<Vec3, 3>& t, const Polygon& polygon, int inde
     }
 }
 
+bool cutAsQuadGrid(const Polygon& polygon) {
+  return polygon.corners.size() == 4 && isConvexPlanar(polygon.corners);
+}
+
 }  // namespace
+
+double estimatedPatchCount(const Scene& scene, double maxPatchArea) {
+  double count = 0;
+  for (const Polygon& polygon : scene.polygons) {
+    if (cutAsQuadGrid(polygon)) {
+      const auto [nu, nv] = quadGrid(polygon.corners, maxPatchArea);
+      count += nu * nv;
+    } else {
+      for (const auto& t : triangulate(polygon.corners)) {
+        const double area = 0.5 * length(cross(t[1] - t[0], t[2] - t[0]));
+        if (area > 0) count += std::pow(triangleCuts(area, maxPatchArea), 2);
+      }
+    }
+  }
+  return count;
+}
 
 std::vector<Patch> meshScene(const Scene& scene, double maxPatchArea) {
   std::vector<Patch> patches;
   for (size_t p = 0; p < scene.polygons.size(); ++p) {
     const Polygon& polygon = scene.polygons[p];
     const int index = static_cast<int>(p);
-    if (polygon.corners.size() == 4 && isConvexPlanar(polygon.corners)) {
+    if (cutAsQuadGrid(polygon)) {
       meshQuad(polygon, index, maxPatchArea, patches);
     } else {
       for (const auto& triangle : triangulate(polygon.corners))

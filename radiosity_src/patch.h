@@ -28,4 +28,8 @@ struct Scene;
 // anything else into triangles each cut into n^2 similar triangles.
 std::vector<Patch> meshScene(const Scene& scene, double maxPatchArea);
 
+// The number of patches meshScene would cut, without cutting them: so a run can be refused
+// before it meshes.
+double estimatedPatchCount(const Scene& scene, double maxPatchArea);
+
 }  // namespace radiosity

@@ -11,7 +11,7 @@ failures=0
 expect() {
   local name=$1 fragment=$2; shift 3
   local out="$work/$name"
-  "$multipath" "$@" --lines 1000 --out-csv "$out.csv" --out-png "$out.png" --out-json "$out.json" 2> "$out.err"
+  "$multipath" "$@" --lines "${EXPECT_LINES:-1000}" --out-csv "$out.csv" --out-png "$out.png" --out-json "$out.json" 2> "$out.err"
   local status=$?
   local lines; lines=$(grep -c . "$out.err")
   if [ "$status" -ne 2 ]; then echo "FAIL $name: exit status $status, expected 2"; failures=$((failures + 1)); fi
@@ -65,6 +65,18 @@ expect image_huge "--image-size: expected WIDTHxHEIGHT, each from 1 to 16384, go
   -- --image-size 100000x100000
 expect image_trailing "--image-size: expected WIDTHxHEIGHT" -- --image-size 512x512x3
 expect camera_word "--camera: expected" -- --camera 1,2,3,4,5,6,x
+
+# Runs too big for the machine: refused with the numbers in well under a second, where they
+# used to run into std::bad_alloc or the OOM killer after minutes.
+expect_quickly() {
+  local start; start=$(date +%s%N)
+  expect "$@"
+  local took=$(( ($(date +%s%N) - start) / 1000000 ))
+  if [ "$took" -gt 2000 ]; then echo "FAIL $1: took $took ms to refuse"; failures=$((failures + 1)); fi
+}
+expect_quickly tiny_patches "the solver indexes at most 2^31 - 1 patches" -- --scene "$work/lamp.obj" --patch-area 1e-12
+expect_quickly memory_patches "of memory (1.94e+09 patches" -- --patch-area 1e-9
+EXPECT_LINES=1e10 expect_quickly memory_lines "(59 patches, 1.33e+10 stored line crossings) but" --
 
 # Cameras that cannot render: refused before the solve, where they used to abort in Embree
 # after the CSV was written.

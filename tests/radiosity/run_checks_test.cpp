@@ -1,10 +1,65 @@
-// What a run is refused on before it starts: a camera that cannot render.
+// What a run is refused on before it starts: the resources it would need, estimated before
+// meshing and casting, and a camera that cannot render.
 #include <gtest/gtest.h>
 
+#include "patch.h"
+#include "run_resources.h"
 #include "scene.h"
+#include "solver.h"
 
 namespace radiosity {
 namespace {
+
+// The estimate is what refuses a run, so it must not fall short of the real count; and if it
+// ran far above it would refuse runs that fit.
+TEST(ResourceEstimate, PatchCountMatchesTheMeshing) {
+  for (const char* name : {"cornell_box", "office", "cube"}) {
+    const Scene scene = loadScene(resolveScenePath(name));
+    for (double area : {0.05, 0.003, 0.0004}) {
+      const double estimated = estimatedPatchCount(scene, area);
+      const double meshed = double(meshScene(scene, area).size());
+      EXPECT_GE(estimated, 0.97 * meshed) << name << " at " << area;
+      EXPECT_LE(estimated, 1.03 * meshed) << name << " at " << area;
+    }
+  }
+}
+
+TEST(ResourceEstimate, StoredCrossingsMatchTheLinesCast) {
+  for (const char* name : {"cornell_box", "office"}) {
+    const Scene scene = loadScene(resolveScenePath(name));
+    SolverOptions options;
+    options.lines = 100000;
+    options.maxIterations = 1;
+    const ResourceEstimate need = estimateResources(scene, options, 0);
+    const double stored = double(solve(scene, options).summary.transfersStored);
+    EXPECT_NEAR(need.storedCrossings, stored, 0.05 * stored) << name;
+    EXPECT_GT(need.bytes, 8 * stored) << name;
+  }
+}
+
+TEST(ResourceEstimate, TooMuchIsRefusedWithTheNumbers) {
+  ResourceEstimate need;
+  need.patches = 1e6;
+  need.storedCrossings = 2e9;
+  need.bytes = 40e9;
+  try {
+    requireResources(need, {16e9, "MemAvailable"});
+    ADD_FAILURE() << "not refused";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "the run needs about 40.0 GB of memory (1e+06 patches, 2e+09 stored line crossings) but 16.0 GB is "
+                 "available (MemAvailable): raise --patch-area or lower --lines");
+  }
+  EXPECT_NO_THROW(requireResources(need, {41e9, "MemAvailable"}));
+  need.patches = 3e9;  // more than a 32-bit patch index can name, however much memory there is
+  EXPECT_THROW(requireResources(need, {1e15, "MemAvailable"}), InputError);
+}
+
+TEST(ResourceEstimate, SomeMemoryIsAvailable) {
+  const AvailableMemory available = availableMemory();
+  EXPECT_GT(available.bytes, 0);
+  EXPECT_FALSE(available.source.empty());
+}
 
 Camera lookingFrom(const Vec3& eye, const Vec3& target) {
   Camera camera;
