@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <regex>
@@ -133,6 +134,9 @@ HierarchyRequest::Mode parseHierarchyMode(const std::string& text, int& levels) 
 
 int main(int argc, char** argv) {
   const Stopwatch wall;
+  // Past `ulimit -f` a write then fails with EFBIG, reported like a full disk, instead of the
+  // signal killing the run with its temporaries left behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"Sequential Monte Carlo multipath radiosity (global lines on Embree 3, one thread)."};
   std::string sceneArg = "cornell_box", csvPath, pngPath, jsonPath, cameraArg, imageSize = "512x512";
   SolverOptions options;
@@ -208,6 +212,7 @@ int main(int argc, char** argv) {
 
     const Scene scene = loadScene(resolveScenePath(sceneArg));
     // Everything that can be refused is refused here, before the solve.
+    OutputFiles outputs({{"--out-csv", csvPath}, {"--out-png", pngPath}, {"--out-json", jsonPath}}, scene.files);
     const std::int64_t pixels = pngPath.empty() ? 0 : std::int64_t(width) * height;
     requireResources(estimateResources(scene, options, pixels), availableMemory());
     if (scene.droppedDegenerateFaces > 0)
@@ -219,9 +224,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "multipath: %lld patches, %d channel(s), %lld lines, %lld iterations, unshot left %.3g of emitted\n",
                  static_cast<long long>(s.patches), s.channels, static_cast<long long>(s.linesCast),
                  static_cast<long long>(s.iterations), s.unshotPowerLeft / s.emittedPower);
-    if (!csvPath.empty()) writeCsv(csvPath, solution, scene);
-    if (!pngPath.empty()) writePng(pngPath, solution, camera ? *camera : defaultCamera(scene, solution), width, height);
-    if (!jsonPath.empty()) writeJsonSummary(jsonPath, solution, options, sceneArg, wall.seconds());
+    if (outputs.wanted("--out-csv")) outputs.write("--out-csv", csvText(solution, scene));
+    if (outputs.wanted("--out-png"))
+      outputs.write("--out-png", pngBytes(solution, camera ? *camera : defaultCamera(scene, solution), width, height));
+    if (outputs.wanted("--out-json"))
+      outputs.write("--out-json", jsonSummaryText(solution, options, sceneArg, wall.seconds()));
+    outputs.publish();
   } catch (const InputError& e) {
     std::fprintf(stderr, "multipath: error: %s\n", e.what());
     return 2;

@@ -3,12 +3,17 @@
 #include <nlohmann/json.hpp>
 #include <stb/stb_image_write.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <functional>
+#include <cstring>
+#include <filesystem>
 #include <map>
+#include <stdexcept>
 #include <tuple>
 
 #include "embree_scene.h"
@@ -16,27 +21,6 @@
 
 namespace radiosity {
 namespace {
-
-// Writes through `write` into PATH.tmp, then renames it to PATH.
-void writeAtomically(const std::string& path, const std::function<bool(const std::string&)>& write) {
-  const std::string temporary = path + ".tmp";
-  if (!write(temporary)) {
-    std::remove(temporary.c_str());
-    throw InputError(path + ": cannot write the file");
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw InputError(path + ": cannot move the finished file into place");
-  }
-}
-
-void writeText(const std::string& path, const std::string& text) {
-  writeAtomically(path, [&](const std::string& file) {
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-    return static_cast<bool>(out.flush());
-  });
-}
 
 // Radiosity at each patch corner: the area-weighted mean of the patches of the same polygon that
 // meet there, so the image is smooth across a wall but keeps the edges between walls.
@@ -98,7 +82,7 @@ unsigned char toSrgb(double linear) {
 
 }  // namespace
 
-void writeCsv(const std::string& path, const Solution& solution, const Scene& scene) {
+std::string csvText(const Solution& solution, const Scene& scene) {
   std::string text = "patch,material,area,cx,cy,cz,B_r,B_g,B_b\n";
   char row[512];
   for (size_t i = 0; i < solution.patches.size(); ++i) {
@@ -109,11 +93,11 @@ void writeCsv(const std::string& path, const Solution& solution, const Scene& sc
                   b[0], b[1], b[2]);
     text += row;
   }
-  writeText(path, text);
+  return text;
 }
 
-void writeJsonSummary(const std::string& path, const Solution& solution, const SolverOptions& options,
-                      const std::string& scene, double wallSeconds) {
+std::string jsonSummaryText(const Solution& solution, const SolverOptions& options, const std::string& scene,
+                            double wallSeconds) {
   const RunSummary& s = solution.summary;
   nlohmann::ordered_json json;
   json["scene"] = scene;
@@ -164,7 +148,7 @@ void writeJsonSummary(const std::string& path, const Solution& solution, const S
   }
   json["hierarchy"] = hierarchy;
   json["effects"] = s.effects;
-  writeText(path, json.dump(2) + "\n");
+  return json.dump(2) + "\n";
 }
 
 Camera defaultCamera(const Scene& scene, const Solution& solution) {
@@ -177,7 +161,7 @@ Camera defaultCamera(const Scene& scene, const Solution& solution) {
   return camera;
 }
 
-void writePng(const std::string& path, const Solution& solution, const Camera& camera, int width, int height) {
+std::string pngBytes(const Solution& solution, const Camera& camera, int width, int height) {
   const EmbreeScene bvh(solution.patches);
   const auto corners = cornerRadiosity(solution);
   const Vec3 forward = normalize(camera.target - camera.eye);
@@ -212,9 +196,135 @@ void writePng(const std::string& path, const Solution& solution, const Camera& c
   std::vector<unsigned char> rgb(size_t(width) * height * 3);
   for (size_t i = 0; i < pixels.size(); ++i)
     for (int k = 0; k < 3; ++k) rgb[3 * i + k] = toSrgb(pixels[i][k] / white);
-  writeAtomically(path, [&](const std::string& file) {
-    return stbi_write_png(file.c_str(), width, height, 3, rgb.data(), width * 3) != 0;
-  });
+  // Encoded in memory: stbi_write_png to a file does not report a failed write.
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, width, height, 3, rgb.data(), width * 3))
+    throw std::runtime_error("cannot encode the PNG image");
+  return png;
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string withReason(const std::string& what) { return what + ": " + std::strerror(errno); }
+
+// The file that `path` names with every symbolic link followed (for comparing files), whether
+// or not it exists yet.
+fs::path resolvedFile(const std::string& path) {
+  std::error_code error;
+  fs::path file = fs::exists(path, error) ? fs::canonical(path, error) : fs::weakly_canonical(path, error);
+  return error ? fs::absolute(path) : file;
+}
+
+bool sameFile(const fs::path& a, const fs::path& b) {
+  std::error_code error;
+  return a == b || fs::equivalent(a, b, error);  // equivalent: hard links too
+}
+
+// Fails unless `folder` takes a new file: it exists, is a folder, and a file can be made there
+// (tried, not judged by permission bits, which root does not obey and a read-only mount
+// ignores).
+void requireFolderTakesFiles(const fs::path& folder, const std::string& where) {
+  std::string probe = (folder / ".multipath-probe-XXXXXX").string();
+  const int fd = mkstemp(probe.data());
+  if (fd < 0) throw InputError(withReason(where + ": cannot create a file in " + folder.string()));
+  close(fd);
+  unlink(probe.c_str());
+}
+
+// Gives `fd` the permission bits `mode`, writes all of `bytes` to it, syncs and closes it;
+// false (errno set) on any failure.
+bool fillAndClose(int fd, const std::string& bytes, mode_t mode) {
+  size_t done = 0;
+  bool ok = fchmod(fd, mode) == 0;
+  while (ok && done < bytes.size()) {
+    const ssize_t wrote = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (wrote < 0 && errno == EINTR) continue;
+    ok = wrote > 0;
+    if (ok) done += size_t(wrote);
+  }
+  ok = ok && fsync(fd) == 0;  // a full disk may only tell here
+  const int savedErrno = errno;
+  const bool closed = close(fd) == 0;
+  if (!ok) errno = savedErrno;
+  return ok && closed;
+}
+
+// The permission bits the output gets: those of the file it replaces, else what a new file gets.
+mode_t outputMode(const std::string& target) {
+  struct stat existing;
+  if (stat(target.c_str(), &existing) == 0) return existing.st_mode & 07777;
+  const mode_t mask = umask(0);
+  umask(mask);
+  return 0666 & ~mask;
+}
+
+}  // namespace
+
+OutputFiles::OutputFiles(const std::vector<Request>& requests, const std::vector<std::string>& inputs) {
+  std::vector<std::pair<fs::path, std::string>> taken;  // file, what it is (for the message)
+  for (const auto& input : inputs) taken.push_back({resolvedFile(input), "the input file " + input});
+  for (const Request& request : requests) {
+    if (request.path.empty()) continue;
+    const std::string where = request.option + " " + request.path;
+    std::error_code error;
+    const fs::file_status link = fs::symlink_status(request.path, error);
+    const fs::file_status file = fs::status(request.path, error);
+    if (fs::is_symlink(link) && !fs::exists(file))
+      throw InputError(where + ": a symbolic link to a missing file");
+    if (fs::is_directory(file) || fs::path(request.path).filename().empty())
+      throw InputError(where + ": names a folder, not a file");
+    // Outputs are renamed over their target: that would replace a device or a pipe, not write to it.
+    if (fs::exists(file) && !fs::is_regular_file(file))
+      throw InputError(where + ": not a regular file (outputs are written beside it and renamed over it)");
+    const fs::path target = resolvedFile(request.path);
+    for (const auto& [other, what] : taken)
+      if (sameFile(target, other)) throw InputError(where + ": the same file as " + what);
+    requireFolderTakesFiles(target.parent_path(), where);
+    taken.push_back({target, request.option + " " + request.path});
+    outputs_.push_back({request.option, request.path, target.string(), ""});
+  }
+}
+
+OutputFiles::~OutputFiles() {
+  for (const Output& output : outputs_)
+    if (!output.temporary.empty()) unlink(output.temporary.c_str());
+}
+
+bool OutputFiles::wanted(const std::string& option) const {
+  return std::any_of(outputs_.begin(), outputs_.end(), [&](const Output& o) { return o.option == option; });
+}
+
+OutputFiles::Output& OutputFiles::find(const std::string& option) {
+  for (Output& output : outputs_)
+    if (output.option == option) return output;
+  throw std::logic_error("OutputFiles: " + option + " was not asked for");
+}
+
+void OutputFiles::write(const std::string& option, const std::string& bytes) {
+  Output& output = find(option);
+  const std::string where = output.option + " " + output.given;
+  std::string temporary = output.target + ".tmp-XXXXXX";
+  const int fd = mkstemp(temporary.data());
+  if (fd < 0) throw std::runtime_error(withReason(where + ": cannot create a temporary file beside it"));
+  output.temporary = temporary;  // removed by the destructor unless published
+  if (!fillAndClose(fd, bytes, outputMode(output.target)))
+    throw std::runtime_error(withReason(where + ": cannot write " + temporary));
+}
+
+void OutputFiles::publish() {
+  for (const Output& output : outputs_)
+    if (output.temporary.empty()) throw std::logic_error("OutputFiles: " + output.option + " was not written");
+  for (Output& output : outputs_) {
+    if (std::rename(output.temporary.c_str(), output.target.c_str()) != 0)
+      throw std::runtime_error(withReason(output.option + " " + output.given + ": cannot rename " +
+                                          output.temporary + " onto it"));
+    output.temporary.clear();
+  }
 }
 
 }  // namespace radiosity

@@ -1,22 +1,59 @@
-// The solver's outputs: the per-patch CSV, the JSON run summary and the rendered PNG.
-// Each is written to a temporary file and renamed into place, so no half-written file is left.
+// The solver's outputs: the per-patch CSV, the JSON run summary and the rendered PNG, and the
+// set of files they go to.
 #pragma once
 
-#include <optional>
 #include <string>
+#include <vector>
 
 #include "scene.h"
 #include "solver.h"
 
 namespace radiosity {
 
-void writeCsv(const std::string& path, const Solution& solution, const Scene& scene);
-void writeJsonSummary(const std::string& path, const Solution& solution, const SolverOptions& options,
-                      const std::string& scene, double wallSeconds);
-// Renders from `camera`, radiosity interpolated at patch corners, tone-mapped to sRGB.
-void writePng(const std::string& path, const Solution& solution, const Camera& camera, int width, int height);
+std::string csvText(const Solution& solution, const Scene& scene);
+std::string jsonSummaryText(const Solution& solution, const SolverOptions& options, const std::string& scene,
+                            double wallSeconds);
+// Renders from `camera` (checked: see checkedCamera), radiosity interpolated at patch corners,
+// tone-mapped to sRGB; returns the PNG file's bytes.
+std::string pngBytes(const Solution& solution, const Camera& camera, int width, int height);
 
 // The scene's own camera, or one that looks at the whole scene from its front (+z side).
 Camera defaultCamera(const Scene& scene, const Solution& solution);
+
+// The run's output files, all or none. Every path is checked when the set is made, before any
+// work: each must be a new name or a regular file (a symbolic link is written through to its
+// target), its folder must take a new file, no two outputs and no output and input may be the
+// same file. Contents are written to temporaries beside their targets, every write checked, and
+// only when all were written are they renamed into place; a failure leaves every earlier file
+// as it was and no temporary behind.
+class OutputFiles {
+ public:
+  struct Request {
+    std::string option;  // --out-csv: names the file in messages
+    std::string path;    // empty: not asked for
+  };
+  // Throws InputError naming the option and the path.
+  OutputFiles(const std::vector<Request>& requests, const std::vector<std::string>& inputs);
+  ~OutputFiles();
+  OutputFiles(const OutputFiles&) = delete;
+  OutputFiles& operator=(const OutputFiles&) = delete;
+
+  bool wanted(const std::string& option) const;
+  // Writes the output of `option` to its temporary; throws std::runtime_error on a failed write.
+  void write(const std::string& option, const std::string& bytes);
+  // Renames every temporary onto its target; throws std::runtime_error when one was not written
+  // or a rename fails (which, the folders having been checked, takes the file system changing
+  // under the run).
+  void publish();
+
+ private:
+  struct Output {
+    std::string option, given;  // for messages
+    std::string target;         // the file replaced: symbolic links followed
+    std::string temporary;      // written, not yet renamed onto the target
+  };
+  Output& find(const std::string& option);
+  std::vector<Output> outputs_;
+};
 
 }  // namespace radiosity

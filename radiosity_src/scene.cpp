@@ -181,6 +181,8 @@ Scene loadScene(const std::string& objPath) {
 
   Scene scene;
   scene.source = objPath;
+  scene.files.push_back(objPath);
+  for (const auto& mtl : check.mtlFiles) scene.files.push_back(dir + "/" + mtl);
   scene.camera = check.camera;
   for (const auto& m : reader.GetMaterials()) {
     Material material;

@@ -50,6 +50,7 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<std::string> objectNames;
   std::optional<Camera> camera;  // from a `# camera ...` line in the OBJ, if any (checked)
+  std::vector<std::string> files;  // the OBJ and the MTL files read: no output may replace one
   int droppedDegenerateFaces = 0;
 };
 

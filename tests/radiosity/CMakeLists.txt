@@ -12,3 +12,4 @@ target_link_libraries(radiosity_tests PRIVATE radiosity_program GTest::gtest_mai
 gtest_discover_tests(radiosity_tests TEST_PREFIX radiosity. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_test(NAME radiosity.bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.sh $<TARGET_FILE:multipath>)
+add_test(NAME radiosity.output_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_files.sh $<TARGET_FILE:multipath>)
