@@ -214,7 +214,11 @@ int main(int argc, char** argv) {
     // Everything that can be refused is refused here, before the solve.
     OutputFiles outputs({{"--out-csv", csvPath}, {"--out-png", pngPath}, {"--out-json", jsonPath}}, scene.files);
     const std::int64_t pixels = pngPath.empty() ? 0 : std::int64_t(width) * height;
-    requireResources(estimateResources(scene, options, pixels), availableMemory());
+    ResourceEstimate need = estimateResources(scene, options, pixels);
+    const AvailableMemory available = availableMemory();
+    requireResources(need, available);
+    addHierarchyRegions(need, scene, options);
+    requireResources(need, available);
     if (scene.droppedDegenerateFaces > 0)
       std::fprintf(stderr, "multipath: warning: %s: %d zero-area faces dropped\n", scene.source.c_str(),
                    scene.droppedDegenerateFaces);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "global_lines.h"
 #include "patch.h"
 #include "polygon_geometry.h"
+#include "subscene_hierarchy.h"
 
 namespace radiosity {
 namespace {
@@ -23,6 +25,9 @@ constexpr double kBytesPerPatch = 1000;
 constexpr double kBytesPerTransfer = 16;
 // Hierarchical lines also store their crossings of virtual walls, in 12-byte elements.
 constexpr double kBytesPerLineElement = 2 * 24;
+// Per region: five doubles and two indices, six doubles per channel (power in transit), and
+// the region frames built while transmittances are measured.
+constexpr double kBytesPerRegion = 256;
 constexpr double kBytesPerPixel = 40;  // linear RGB in doubles, luminance, sRGB bytes, the PNG
 constexpr double kBaseBytes = 32e6;    // the program, Embree and the libraries
 
@@ -76,6 +81,16 @@ ResourceEstimate estimateResources(const Scene& scene, const SolverOptions& opti
   return need;
 }
 
+void addHierarchyRegions(ResourceEstimate& need, const Scene& scene, const SolverOptions& options) {
+  if (options.hierarchy.mode == HierarchyRequest::Mode::Off || !anyReflects(scene)) return;
+  const HierarchyPlan plan = planHierarchy(scene, meshScene(scene, options.patchArea), options.hierarchy);
+  if (!plan.hierarchical) return;
+  const double grid = double(options.hierarchy.vpGrid) * options.hierarchy.arGrid;
+  // In doubles: the hierarchy's own 32-bit count may have wrapped.
+  need.regions = double(plan.hierarchy.boxes.size() - 1) * 6 * grid * grid;
+  need.bytes += kBytesPerRegion * need.regions;
+}
+
 AvailableMemory availableMemory() {
   AvailableMemory available;
   const double kilobytes = numberAfter("/proc/meminfo", "MemAvailable:");
@@ -95,15 +110,22 @@ void requireResources(const ResourceEstimate& need, const AvailableMemory& avail
   char counts[160];
   std::snprintf(counts, sizeof counts, "%.3g patches, %.3g stored line crossings", need.patches,
                 need.storedCrossings);
-  // Patch indices are 32-bit in the stored transfers and in Embree.
-  constexpr double kMostPatches = std::numeric_limits<std::int32_t>::max();
-  if (need.patches > kMostPatches)
+  if (need.regions > 0)
+    std::snprintf(counts + std::strlen(counts), sizeof counts - std::strlen(counts), ", %.3g angular regions",
+                  need.regions);
+  // Patch and region indices are 32-bit (in the stored transfers, in Embree, in the hierarchy).
+  constexpr double kMostIndexed = std::numeric_limits<std::int32_t>::max();
+  if (need.patches > kMostIndexed)
     throw InputError("the run would cut " + std::string(counts) + "; the solver indexes at most 2^31 - 1 patches " +
                      "(raise --patch-area)");
+  if (need.regions > kMostIndexed)
+    throw InputError("the run would lay out " + std::string(counts) + "; the solver indexes at most 2^31 - 1 " +
+                     "regions (lower --vp-grid or --ar-grid)");
   if (need.bytes > available.bytes)
     throw InputError("the run needs about " + gigabytes(need.bytes) + " of memory (" + counts + ") but " +
                      gigabytes(available.bytes) + " is available (" + available.source +
-                     "): raise --patch-area or lower --lines");
+                     "): raise --patch-area or lower --lines" +
+                     (need.regions > 0 ? ", --vp-grid or --ar-grid" : ""));
 }
 
 }  // namespace radiosity

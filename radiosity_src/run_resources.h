@@ -14,10 +14,17 @@ namespace radiosity {
 struct ResourceEstimate {
   double patches = 0;
   double storedCrossings = 0;  // transfers (or line elements) kept for all the iterations
+  double regions = 0;          // angular regions of the hierarchy's virtual walls
   double bytes = 0;            // peak memory, with some margin
 };
 
 ResourceEstimate estimateResources(const Scene& scene, const SolverOptions& options, std::int64_t imagePixels);
+
+// Adds the angular regions of the hierarchy the run would lay out (6 vp^2 ar^2 per box, each
+// holding a dozen numbers: 64 x 64 grids take 20 GB a box). How many boxes depends on how the
+// objects cluster, so this meshes the scene and plans the hierarchy as the solve will: call it
+// only once the patches are known to fit.
+void addHierarchyRegions(ResourceEstimate& need, const Scene& scene, const SolverOptions& options);
 
 // Memory a new allocation can get without swapping: MemAvailable of /proc/meminfo (else free
 // physical pages), lowered to what the cgroup still allows when it sets a limit.
@@ -27,8 +34,8 @@ struct AvailableMemory {
 };
 AvailableMemory availableMemory();
 
-// Throws InputError, with the numbers, when the run needs more patches than the solver can
-// index or more memory than is available.
+// Throws InputError, with the numbers, when the run needs more patches or regions than the
+// solver can index or more memory than is available.
 void requireResources(const ResourceEstimate& need, const AvailableMemory& available);
 
 }  // namespace radiosity

@@ -37,6 +37,21 @@ TEST(ResourceEstimate, StoredCrossingsMatchTheLinesCast) {
   }
 }
 
+TEST(ResourceEstimate, RegionsAreThoseTheHierarchyLaysOut) {
+  const Scene office = loadScene(resolveScenePath("office"));
+  SolverOptions options;
+  options.lines = 10000;
+  options.maxIterations = 1;
+  options.hierarchy.mode = HierarchyRequest::Mode::Auto;
+  ResourceEstimate need = estimateResources(office, options, 0);
+  const double flatBytes = need.bytes;
+  addHierarchyRegions(need, office, options);
+  const HierarchySummary laidOut = solve(office, options).summary.hierarchy;
+  ASSERT_TRUE(laidOut.hierarchical);
+  EXPECT_EQ(need.regions, laidOut.regions);
+  EXPECT_GT(need.bytes, flatBytes + 100 * need.regions);
+}
+
 TEST(ResourceEstimate, TooMuchIsRefusedWithTheNumbers) {
   ResourceEstimate need;
   need.patches = 1e6;
@@ -51,7 +66,10 @@ TEST(ResourceEstimate, TooMuchIsRefusedWithTheNumbers) {
                  "available (MemAvailable): raise --patch-area or lower --lines");
   }
   EXPECT_NO_THROW(requireResources(need, {41e9, "MemAvailable"}));
-  need.patches = 3e9;  // more than a 32-bit patch index can name, however much memory there is
+  need.patches = 3e9;  // more than a 32-bit index can name, however much memory there is
+  EXPECT_THROW(requireResources(need, {1e15, "MemAvailable"}), InputError);
+  need.patches = 1e6;
+  need.regions = 3e9;
   EXPECT_THROW(requireResources(need, {1e15, "MemAvailable"}), InputError);
 }
 
