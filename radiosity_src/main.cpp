@@ -148,12 +148,12 @@ int main(int argc, char** argv) {
   app.add_option("--scene", sceneArg, "OBJ file, or a built-in scene: cornell_box, office, cube")
       ->capture_default_str();
   app.add_option("--lines", lines, "global lines cast and stored for the multipath iterations")
-      ->capture_default_str()->check(numberIn(lineCount));
+      ->capture_default_str()->type_name("N")->check(numberIn(lineCount));
   app.add_option("--first-shot-lines", firstShotLines, "rays shot from the emitters for direct light (default: --lines)")
-      ->check(numberIn(lineCount));
+      ->type_name("N")->check(numberIn(lineCount));
   app.add_option("--lines-per-bundle", linesPerBundle,
                  "lines (and first-shot rays) per unit of work: a row of stored transfers, one cluster chunk")
-      ->capture_default_str()->check(numberIn({1, 1e9, false, true}));
+      ->capture_default_str()->type_name("N")->check(numberIn({1, 1e9, false, true}));
   app.add_option("--seed", options.seed, "seed of the counter-based random numbers")->capture_default_str()
       ->check(seedNumber());
   app.add_option("--patch-area", options.patchArea, "largest patch area, in scene units squared")
@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
   app.add_option("--tolerance", options.tolerance, "stop when the unshot power left is under this fraction of the emitted")
       ->capture_default_str()->check(numberIn({0, 1, true}));
   app.add_option("--iterations", maxIterations, "stop after this many iterations at the latest")
-      ->capture_default_str()->check(numberIn({0, 1e9, false, true}));
+      ->capture_default_str()->type_name("N")->check(numberIn({0, 1e9, false, true}));
   std::string hierarchyArg = "off";
   app.add_option("--hierarchy", hierarchyArg,
                  "off (flat multipath), auto (the scene decides) or N: levels of subscenes, the whole scene included")
