@@ -41,9 +41,17 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mpirun=(mpirun --allow-run-as-root --oversubscribe)
 
+# Which runtime the build holds: that of the source tree it was configured from.
+source_dir=$(sed -n 's/^mssp_SOURCE_DIR:STATIC=//p' "$bin/../CMakeCache.txt" 2>/dev/null)
+if commit=$(git -C "$source_dir" log -1 --format=%h -- runtime 2>/dev/null) && [[ -n $commit ]]; then
+  runtime="runtime as of commit $commit"
+  [[ -z $(git -C "$source_dir" status --porcelain -- runtime translator) ]] ||
+    runtime+=" plus uncommitted changes in runtime/ or translator/"
+else
+  runtime="runtime of ${source_dir:-an unknown source tree} (not a git checkout)"
+fi
 echo "load at start: $(uptime)"
-echo "runtime as of commit $(git -C "$here" log -1 --format=%h -- "$here/../../runtime" 2>/dev/null || echo unknown)," \
-     "$(date -u '+%Y-%m-%d %H:%M UTC'), $repeat run(s) of each"
+echo "$runtime; $(date -u '+%Y-%m-%d %H:%M UTC'); $repeat run(s) of each"
 # One run: NAME KIND K REP, where KIND is seq or cluster; records a line of results.tsv:
 # program kind K rep status output-file stats-file (status: ok, timeout or exit-N).
 run_one() {
