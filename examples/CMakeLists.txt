@@ -53,17 +53,20 @@ set_tests_properties(translator_example_rows_rewrite PROPERTIES TIMEOUT 300
                      ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 
 # Loops without chunk(): the runtime sizes their instances by measured cost. However it cuts
-# them (by cost, or forced to 1, 7 or 100000 iterations an instance), and on any number of
-# slaves, the output has the same bits, reductions included (reduction leaves, tree order).
+# them (by cost, or forced to 1, 7 or 100000 iterations an instance), wherever their rows live
+# (kept on the slaves that wrote them, or back on the master), and on any number of slaves, the
+# output has the same bits, reductions included (reduction leaves, tree order).
 add_test(NAME translator_example_sized_same_bits_any_sizing
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_same_bits.py --mpiexec ${MPIEXEC_EXECUTABLE}
-                 --combined $<TARGET_FILE:sized> --slaves 1,2,3 --iterations auto,1,7,100000 -- 20000 1024)
+                 --combined $<TARGET_FILE:sized> --slaves 1,2,3 --vary MSSP_INSTANCE_ITERATIONS=unset,1,7,100000
+                 --vary MSSP_RESIDENCE=owner,master -- 20000 1024)
 set_tests_properties(translator_example_sized_same_bits_any_sizing PROPERTIES TIMEOUT 300
                      ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 # The same with the partials kept on the slaves and merged there (the default from 8 slaves on):
 # the loop condition reads a sum that is still on its way from them.
 add_test(NAME translator_example_sized_same_bits_merged_on_slaves
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_same_bits.py --mpiexec ${MPIEXEC_EXECUTABLE}
-                 --combined $<TARGET_FILE:sized> --slaves 1,3 --iterations auto,1,100000 -- 20000 1024)
+                 --combined $<TARGET_FILE:sized> --slaves 1,3 --vary MSSP_INSTANCE_ITERATIONS=unset,1,100000
+                 --vary MSSP_MERGES=slaves -- 20000 1024)
 set_tests_properties(translator_example_sized_same_bits_merged_on_slaves PROPERTIES TIMEOUT 300
-                     ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none;MSSP_MERGES=slaves")
+                     ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")

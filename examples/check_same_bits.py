@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
-"""Runs a translated example (the combined program) with several slave counts and several
-instance sizings (MSSP_INSTANCE_ITERATIONS, unset = sized by measured cost) and requires the
-same output, byte for byte, from every run: how a parallel_for without chunk() is cut must
-not change a single bit, reductions included.
+"""Runs a translated example (the combined program) with several slave counts and every
+combination of the runtime settings given with --vary, and requires the same output, byte for
+byte, from every run: how a loop is cut into instances (MSSP_INSTANCE_ITERATIONS) or where its
+rows live (MSSP_RESIDENCE) must not change a single bit, reductions included.
 
 usage: check_same_bits.py --mpiexec MPIEXEC --combined BIN --slaves 1,2,3
-                          --iterations auto,1,7,100000 [-- ARGS...]
+                          [--vary NAME=V1,V2,...]... [-- ARGS...]
+A value 'unset' leaves the variable out of the environment (the runtime's default).
 """
 import argparse
+import itertools
 import os
 import subprocess
 import sys
@@ -15,22 +17,29 @@ import sys
 
 def main():
     parser = argparse.ArgumentParser()
-    for option in ("--mpiexec", "--combined", "--slaves", "--iterations"):
+    for option in ("--mpiexec", "--combined", "--slaves"):
         parser.add_argument(option, required=True)
+    parser.add_argument("--vary", action="append", default=[], metavar="NAME=V1,V2")
     parser.add_argument("arguments", nargs="*")
     options = parser.parse_args()
+    names, choices = [], []
+    for vary in options.vary:
+        name, _, values = vary.partition("=")
+        names.append(name)
+        choices.append(values.split(","))
     reference, reference_run = None, None
-    for sizing in options.iterations.split(","):
+    for values in itertools.product(*choices):
         environment = dict(os.environ)
-        environment.pop("MSSP_INSTANCE_ITERATIONS", None)
-        if sizing != "auto":
-            environment["MSSP_INSTANCE_ITERATIONS"] = sizing
+        for name, value in zip(names, values):
+            environment.pop(name, None)
+            if value != "unset":
+                environment[name] = value
         for slaves in options.slaves.split(","):
-            command = [options.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(int(slaves) + 1), options.combined,
-                       *options.arguments]
+            command = [options.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(int(slaves) + 1),
+                       options.combined, *options.arguments]
             done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=300,
                                   env=environment)
-            run = f"{slaves} slaves, MSSP_INSTANCE_ITERATIONS={sizing}"
+            run = ", ".join([f"{slaves} slaves"] + [f"{n}={v}" for n, v in zip(names, values)])
             if done.returncode != 0:
                 sys.exit(f"FAIL: {run}: exited with {done.returncode}\n{done.stderr}")
             if reference is None:

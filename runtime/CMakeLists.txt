@@ -16,7 +16,7 @@ add_library(mssp
   src/master_engine.cpp
   src/master_head_runs.cpp
   src/master_partials.cpp
-  src/master_scratch.cpp
+  src/master_kept_rows.cpp
   src/master_session.cpp
   src/mpi_channel.cpp
   src/piecewise_versions.cpp

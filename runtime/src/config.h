@@ -21,6 +21,9 @@ struct Config {
   // MSSP_INSTANCE_ITERATIONS: iterations per instance of every parallel_for without chunk()
   // (rounded to an aligned run of leaves where it reduces); 0: sized by measured cost.
   long instance_iterations = 0;
+  // MSSP_RESIDENCE=owner|master: partitioned writes of vector fields stay on the slave that
+  // made them (owner), or come back to the master (scratch fields stay on the slaves either way).
+  bool owner_residence = true;
   double slave_timeout = 5.0;    // MSSP_SLAVE_TIMEOUT: seconds of silence before a slave is dead
   std::string stats_path;        // MSSP_STATS
   std::string trace_path;        // MSSP_TRACE

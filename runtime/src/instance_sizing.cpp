@@ -9,8 +9,13 @@ namespace {
 std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return (a + b - 1) / b; }
 }  // namespace
 
-LoopCut InstanceSizer::cut(std::int64_t lo, std::int64_t hi, bool reduces) {
-  return {lo, hi, reduces ? std::max<std::int64_t>(1, ceil_div(hi - lo, kLeavesPerLoop)) : 0};
+LoopCut InstanceSizer::cut(std::int64_t lo, std::int64_t hi) {
+  return {lo, hi, std::max<std::int64_t>(1, ceil_div(hi - lo, kLeavesPerLoop))};
+}
+
+int InstanceSizer::home(const LoopCut& loop, std::int64_t first) const {
+  const std::int64_t leaf_count = ceil_div(loop.hi - loop.lo, loop.leaf);
+  return static_cast<int>((first - loop.lo) / loop.leaf * slaves_ / leaf_count);
 }
 
 std::int64_t InstanceSizer::wanted_iterations(std::int64_t trip_count, double seconds_per_iteration) const {

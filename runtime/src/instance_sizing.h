@@ -6,12 +6,15 @@
 // for balance. 64 iterations a chunk, the old default, had made a 250 000-iteration stencil
 // 15 million instances and 150 times slower than the sequential program.
 //
-// Sizing must not change a reduction's bits. A loop with reduce accesses is divided into
-// leaves: fixed runs of `leaf` iterations that depend only on the trip count. An instance covers
-// an aligned run of 2^k leaves; its slave runs each leaf into a zeroed partial and merges them
-// as a binary counter does (reduction_tree.h), so what it sends is exactly the subtree the
-// master's tree would have built from 2^k one-leaf instances. The sum has the same bits for
-// any number of slaves and any instance lengths.
+// A loop is divided into leaves: fixed runs of `leaf` iterations that depend only on the trip
+// count, and an instance covers an aligned run of 2^k leaves. So the instances of two loops of
+// the same length nest whatever their lengths, and each goes to the slave that owns its first
+// leaf (home()): the rows one loop writes are on the slave where the next loop reads them.
+//
+// Sizing must not change a reduction's bits: the slave runs each leaf into a zeroed partial and
+// merges them as a binary counter does (reduction_tree.h), so what it sends is exactly the
+// subtree the master's tree would have built from 2^k one-leaf instances. The sum has the same
+// bits for any number of slaves and any instance lengths.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +25,7 @@ namespace mssp {
 
 struct LoopCut {
   std::int64_t lo = 0, hi = 0;  // the loop's iterations
-  std::int64_t leaf = 0;        // iterations per reduction leaf; 0: no leaves (nothing reduced)
+  std::int64_t leaf = 0;        // iterations per leaf; 0: instances of chunk() iterations, no leaves
 };
 
 class InstanceSizer {
@@ -36,12 +39,15 @@ class InstanceSizer {
   // `forced_iterations` > 0 fixes every instance's length (MSSP_INSTANCE_ITERATIONS, for tests).
   InstanceSizer(int slaves, std::int64_t forced_iterations) : slaves_(slaves), forced_(forced_iterations) {}
 
-  static LoopCut cut(std::int64_t lo, std::int64_t hi, bool reduces);
+  static LoopCut cut(std::int64_t lo, std::int64_t hi);
   // The end of the instance that starts at `next` (lo <= next < hi); `seconds_per_iteration`
   // is the block's measured cost, or < 0 while unknown.
   std::int64_t instance_end(const LoopCut& loop, std::int64_t next, double seconds_per_iteration) const;
   // The leaves an instance [lo, hi) of the loop covers (a power of two, or 1 without leaves).
   static std::int64_t leaves_of(std::int64_t leaf, std::int64_t lo, std::int64_t hi);
+  // The slave that owns the instance starting at `first`: the loop's leaves in `slaves` equal
+  // shares, in order.
+  int home(const LoopCut& loop, std::int64_t first) const;
 
  private:
   std::int64_t wanted_iterations(std::int64_t trip_count, double seconds_per_iteration) const;

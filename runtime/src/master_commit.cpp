@@ -32,7 +32,10 @@ void MasterEngine::handle_message(Message& message) {
   const int slave = session_.slave_index(message.source);
   session_.slaves[slave].last_heard = session_.now();
   if (message.tag == kHeartbeat) return;
-  if (message.tag == kFetched) return receive_fetched(slave, message.body);
+  if (message.tag == kFetched) {
+    stats_.bytes_received += static_cast<std::int64_t>(message.body.size());
+    return receive_fetched(slave, message.body);
+  }
   if (message.tag == kGiven) {
     stats_.bytes_received += static_cast<std::int64_t>(message.body.size());
     return receive_sum(message.body);
@@ -129,9 +132,9 @@ void MasterEngine::apply_write(const Entry& entry, std::int64_t version, const F
       f.load(state_, data);
       versions_.resize(id, f.size(state_), version);
       versions_.commit(id, {0, f.size(state_)}, version, entry.slave, entry.run);
-      if (f.residence == Residence::Slaves) {
-        scratch_keepers_[id].assign_all(f.size(state_), -1);
-        scratch_fetching_[id].assign_all(f.size(state_), 0);
+      if (keeps_rows(id)) {
+        row_keepers_[id].assign_all(f.size(state_), -1);
+        rows_fetching_[id].assign_all(f.size(state_), 0);
       }
       break;
     case WriteKind::Range:
@@ -149,12 +152,12 @@ void MasterEngine::apply_write(const Entry& entry, std::int64_t version, const F
       versions_.commit(id, {0, f.size(state_)}, version, -1, entry.run);  // no slave holds the value
       break;
     case WriteKind::Kept:
-      if (f.residence != Residence::Slaves)
-        throw ProtocolError(std::string("kept rows of field '") + f.name + "', which is not a scratch field");
+      if (!keeps_rows(id))
+        throw ProtocolError(std::string("kept rows of field '") + f.name + "', which no slave keeps");
       if (range.first < 0 || range.first > range.second || range.second > versions_.size(id))
         throw ProtocolError(std::string("kept rows outside field '") + f.name + "'");
       versions_.commit(id, range, version, entry.slave, entry.run);
-      scratch_keepers_[id].assign(range, entry.slave);
+      row_keepers_[id].assign(range, entry.slave);
       break;
     default:
       throw ProtocolError("unknown write kind " + std::to_string(static_cast<int>(write.kind)));
@@ -166,9 +169,11 @@ bool MasterEngine::commit_head() {
   while (!rob_.empty()) {
     Entry& head = rob_.head();
     if (head.kind == EntryKind::Branch) {
-      // A sum its condition reads may still be on its way from the slaves that kept it.
+      // A sum its condition reads may still be on its way from the slaves that kept it, and
+      // rows it reads may be kept by a slave (they are fetched).
       if (std::any_of(head.fields_read.begin(), head.fields_read.end(),
-                      [this](int field) { return awaiting_sum(field); }))
+                      [this](int field) { return awaiting_sum(field); }) ||
+          bring_home(head.fields_read))
         break;
       const bool outcome = head.condition(state_, head.condition_frame.data());
       btb_.update(head.site, outcome);

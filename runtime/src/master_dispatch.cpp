@@ -73,10 +73,10 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
     if (!config_.predict_always && !predictor(entry.block, *speculation).confident()) return {false, {}};
     to_predict.push_back(&*speculation);
   }
-  const std::optional<int> keeper = scratch_placement(entry);
-  if (!keeper) return {false, {}};
+  const Placement placement = kept_rows_placement(entry, !to_predict.empty());
+  if (!placement.ready) return placement.waits_for != 0 ? not_ready_until(placement.waits_for) : Readiness{false, {}};
   Readiness r;
-  r.keeper = *keeper;
+  r.keeper = placement.slave;
   const std::int64_t distance = to_predict.empty() ? 0 : prediction_distance(entry);
   for (const Speculation* speculation : to_predict) {
     const auto guess = predictor(entry.block, *speculation).predict_ahead(distance);
@@ -115,6 +115,7 @@ int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
   // Rows of a scratch field exist only where they were made: the instance goes there or waits.
   const int keeper = readiness.keeper;
   if (keeper >= 0) return has_room(keeper) ? keeper : -1;
+  if (entry.home >= 0) return has_room(entry.home) ? entry.home : -1;
   const int free_slaves = slaves_with_room();
   int best = -1;
   std::int64_t best_cost = 0;
@@ -200,6 +201,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   put_bytes(message, entry.locals);
   message.put<std::uint8_t>(partials_on_slaves_ ? 1 : 0);
   message.put(entry.leaf);
+  message.put<std::uint8_t>(config_.owner_residence ? 1 : 0);
   const std::size_t count_at = message.size();
   std::uint32_t count = 0;
   message.put(count);  // filled in below
@@ -229,7 +231,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
     // Kept rows of a scratch field are on this slave and nowhere else: never resend them, even
     // with the version cache off.
-    const bool only_stale = config_.version_cache || f.residence == Residence::Slaves;
+    const bool only_stale = config_.version_cache || keeps_rows(a.field);
     const std::vector<ElementRange> to_send =
         only_stale ? versions_.stale(slave, a.field, range) : std::vector<ElementRange>{range};
     for (const ElementRange& stale : to_send) {

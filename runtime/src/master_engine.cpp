@@ -69,15 +69,15 @@ Stats MasterEngine::run() {
     bump_field_generation(static_cast<int>(f));
   }
   versions_.reset(sizes, ++commit_version_);
-  scratch_keepers_.assign(program_.fields.size(), PiecewiseVersions());
+  row_keepers_.assign(program_.fields.size(), PiecewiseVersions());
   reductions_.assign(program_.fields.size(), FieldReduction());
   open_reductions_.clear();
   sums_awaited_ = 0;
-  scratch_fetching_.assign(program_.fields.size(), PiecewiseVersions());
+  rows_fetching_.assign(program_.fields.size(), PiecewiseVersions());
   for (std::size_t f = 0; f < program_.fields.size(); ++f) {
-    if (program_.fields[f].residence != Residence::Slaves) continue;
-    scratch_keepers_[f].assign_all(sizes[f], -1);
-    scratch_fetching_[f].assign_all(sizes[f], 0);
+    if (!keeps_rows(static_cast<int>(f))) continue;
+    row_keepers_[f].assign_all(sizes[f], -1);
+    rows_fetching_[f].assign_all(sizes[f], 0);
   }
 
   bool changed = true;  // dispatch decisions change only with messages, commits and issues
@@ -100,9 +100,10 @@ Stats MasterEngine::run() {
       changed = true;
       continue;
     }
-    if (ended_ && !pending_.active && rob_.empty() && fetches_in_flight_ == 0 && sums_awaited_ == 0 &&
-        no_runs_outstanding())
-      break;
+    if (ended_ && !pending_.active && rob_.empty() && sums_awaited_ == 0) {
+      bring_everything_home();  // the caller sees the sequential state
+      if (fetches_in_flight_ == 0 && no_runs_outstanding()) break;
+    }
     if (changed) {
       waiter_.progressed();
       changed = false;
@@ -184,7 +185,7 @@ void MasterEngine::begin_event(bool enters_buffer) {
   if (enters_buffer) step_entered_buffer_ = true;
 }
 
-bool MasterEngine::fields_committed(std::initializer_list<int> fields) const {
+bool MasterEngine::fields_committed(const std::vector<int>& fields) const {
   for (int f : fields) {
     field_at(program_, f);  // checks the id
     if (awaiting_sum(f)) return false;
@@ -195,6 +196,10 @@ bool MasterEngine::fields_committed(std::initializer_list<int> fields) const {
       if (writes(a) && std::find(fields.begin(), fields.end(), a.field) != fields.end()) return false;
   }
   return true;
+}
+
+bool MasterEngine::readable_here(const std::vector<int>& fields) {
+  return fields_committed(fields) && !bring_home(fields);
 }
 
 void MasterEngine::issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals) {
@@ -209,15 +214,14 @@ void MasterEngine::issue(int block, std::int64_t lo, std::int64_t hi, Buffer loc
   pending_.next = lo;
   pending_.hi = hi;
   pending_.chunk = info.kind == BlockKind::ParallelFor ? info.chunk : hi - lo;
-  const bool reduces = std::any_of(info.accesses.begin(), info.accesses.end(),
-                                   [](const Access& a) { return a.mode == Mode::Reduce; });
-  pending_.loop = pending_.chunk == kAutoChunk ? InstanceSizer::cut(lo, hi, reduces) : LoopCut{lo, hi, 0};
+  pending_.loop = pending_.chunk == kAutoChunk ? InstanceSizer::cut(lo, hi) : LoopCut{lo, hi, 0};
   pending_.occurrence = next_occurrence_++;
   pending_.locals = std::move(locals);
 }
 
-bool MasterEngine::branch(int site, std::initializer_list<int> fields_read, Condition condition) {
+bool MasterEngine::branch(int site, std::initializer_list<int> fields, Condition condition) {
   if (step_not_ready_) return false;
+  const std::vector<int> fields_read(fields);
   if (site < 0 || site >= static_cast<int>(program_.branch_sites.size()))
     throw std::logic_error("mssp: branch site " + std::to_string(site) + " is not in the program's tables");
   const auto forced = forced_outcomes_.find(site);
@@ -226,7 +230,7 @@ bool MasterEngine::branch(int site, std::initializer_list<int> fields_read, Cond
     forced_outcomes_.erase(forced);
     return outcome;
   }
-  if (fields_committed(fields_read)) {
+  if (readable_here(fields_read)) {
     const bool outcome = condition(state_, frame_.data());
     btb_.update(site, outcome);
     return outcome;
@@ -240,7 +244,7 @@ bool MasterEngine::branch(int site, std::initializer_list<int> fields_read, Cond
   entry.kind = EntryKind::Branch;
   entry.site = site;
   entry.condition = condition;
-  entry.fields_read.assign(fields_read.begin(), fields_read.end());
+  entry.fields_read = fields_read;
   entry.predicted_outcome = btb_.predict(site);
   entry.restart_frame = step_start_frame_;
   entry.condition_frame = frame_;
@@ -248,10 +252,11 @@ bool MasterEngine::branch(int site, std::initializer_list<int> fields_read, Cond
   return rob_.push(std::move(entry)).predicted_outcome;
 }
 
-bool MasterEngine::wait_for(std::initializer_list<int> fields) {
+bool MasterEngine::wait_for(std::initializer_list<int> field_list) {
   if (step_not_ready_) return false;
+  const std::vector<int> fields(field_list);
   if (!in_step_) throw std::logic_error("mssp: wait_for outside the step function");
-  if (fields_committed(fields)) return true;
+  if (readable_here(fields)) return true;
   if (step_entered_buffer_)
     throw std::logic_error("mssp: the step function waited for fields after an issue/branch in the same call");
   step_not_ready_ = true;
@@ -268,6 +273,7 @@ bool MasterEngine::feed_pending() {
                    ? sizer_.instance_end(pending_.loop, pending_.next, iteration_seconds_[pending_.block])
                    : std::min(pending_.hi, pending_.next + pending_.chunk);
     entry.leaf = pending_.loop.leaf;
+    if (pending_.chunk == kAutoChunk) entry.home = sizer_.home(pending_.loop, entry.lo);
     entry.locals = pending_.locals;
     entry.occurrence = pending_.occurrence;
     entry.issued_at = session_.now();

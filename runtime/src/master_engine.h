@@ -78,7 +78,7 @@ class MasterEngine {
   bool no_runs_outstanding() const;
   void call_step();
   void begin_event(bool enters_buffer);
-  bool fields_committed(std::initializer_list<int> fields) const;
+  bool fields_committed(const std::vector<int>& fields) const;
 
   bool receive_messages();
   void handle_message(Message& message);
@@ -102,12 +102,34 @@ class MasterEngine {
   double quiet_seconds() const;
   static constexpr double kQueuedWorkSeconds = 1e-3;  // what a master short of a core may take to answer
   static constexpr std::size_t kLongestQueue = 4;
-  // Scratch fields (master_scratch.cpp).
-  // Where the instance's scratch rows allow it to run: nullopt while rows must come back
-  // first, else the one slave that keeps what it reads (-1: any slave).
-  std::optional<int> scratch_placement(const Entry& entry);
+  // Kept rows (master_kept_rows.cpp).
+  struct Placement {
+    bool ready = true;
+    int slave = -1;              // the slave that keeps most of what it reads, or -1: any
+    std::int64_t waits_for = 0;  // not ready until this older entry leaves, or 0
+    static Placement anywhere() { return {}; }
+    static Placement on(int slave) { return {true, slave, 0}; }
+    static Placement not_ready(std::int64_t sequence) { return {false, -1, sequence}; }
+  };
+  // Where the instance may run as far as kept rows go; rows kept away from that slave are
+  // asked back. `guesses`: it would consume predictions (and so could be squashed).
+  Placement kept_rows_placement(const Entry& entry, bool guesses);
+  bool keeps_rows(int field) const;  // partitioned writes of the field stay on their slave
+  bool any_kept(int field, ElementRange range) const;
+  // The oldest entry older than `entry` that reads or writes `range` of `field` or, with
+  // `branches`, that could squash it (a predicted branch); 0 if none.
+  std::int64_t older_toucher(const Entry& entry, int field, ElementRange range, bool branches) const;
+  // The oldest older instance whose partitioned write of `range` will leave rows kept; 0 if none.
+  std::int64_t older_keeping_writer(const Entry& entry, int field, ElementRange range) const;
+  // Fetches the kept rows of `range` (of every row of `fields`): whether any had to be asked for.
+  bool bring_home(int field, ElementRange range);
+  bool bring_home(const std::vector<int>& fields);
+  void bring_everything_home();  // when the program function returns: all but scratch fields
   void fetch_kept_rows(int field, ElementRange range);
   void receive_fetched(int slave, Buffer& body);
+  // Whether the master's own code may read these fields now: committed, and none of their
+  // rows kept by a slave (those are fetched; the step runs again when they are in).
+  bool readable_here(const std::vector<int>& fields);
   void send_run(Entry& entry, int slave, Readiness readiness);
   // Tiny blocks at the head (master_head_runs.cpp): whether the entry runs on the master when
   // it reaches the head, and running it there, its writes committed as `version`.
@@ -162,10 +184,10 @@ class MasterEngine {
     std::shared_ptr<const Buffer> bytes;  // null until first encoded
   };
   std::vector<EncodedField> encoded_;  // [field]
-  // Per scratch field (Residence::Slaves), per element: the slave that keeps its committed
+  // Per field that keeps rows (keeps_rows()), per element: the slave that keeps its committed
   // value, or -1 while the master's copy is the committed one.
-  std::vector<PiecewiseVersions> scratch_keepers_;
-  std::vector<PiecewiseVersions> scratch_fetching_;  // 1 where a Fetch for the row is in flight
+  std::vector<PiecewiseVersions> row_keepers_;
+  std::vector<PiecewiseVersions> rows_fetching_;  // 1 where a Fetch for the row is in flight
   int fetches_in_flight_ = 0;
   struct FieldReduction {
     ReductionTree tree;            // the partials of one loop, as they commit

@@ -1,7 +1,19 @@
-// Scratch fields (Residence::Slaves): their rows stay on the slave that wrote them. An instance
-// that reads kept rows runs there; when that cannot be (rows kept by two slaves, or an
-// instance about to rewrite kept rows, whose only copy a squash would lose) the rows are
-// fetched back to the master first, and the instance waits for them.
+// Kept rows: what a partitioned write of a vector field makes stays on the slave that made it
+// (every vector field by default, MSSP_RESIDENCE=owner; scratch fields always), and the master
+// records only who keeps which rows. An instance that reads kept rows runs where most of them
+// are; the few kept elsewhere (the edge of another slave's range, a whole read) come back to
+// the master first and go out from there. The master's own code (wait_for, a branch
+// condition, a block it runs itself) and the caller, when the program function returns, get
+// the rows fetched back.
+//
+// A kept row has one committed copy: the keeper's. An instance that writes kept rows, or rows
+// an older instance in flight writes, goes only once no older instance reads or writes them;
+// over kept rows, also only when nothing can squash it: it consumed no guess and no predicted
+// branch is older than it. Then it runs wherever it is placed, and its rows are the committed
+// ones once it commits.
+#include <algorithm>
+#include <map>
+
 #include "field_generation.h"
 #include "instance_access.h"
 #include "master_engine.h"
@@ -9,44 +21,108 @@
 
 namespace mssp {
 
-std::optional<int> MasterEngine::scratch_placement(const Entry& entry) {
+bool MasterEngine::keeps_rows(int field) const {
+  const FieldInfo& f = program_.fields[field];
+  return f.residence == Residence::Slaves || (config_.owner_residence && f.shape != FieldShape::Whole);
+}
+
+bool MasterEngine::any_kept(int field, ElementRange range) const {
+  if (!keeps_rows(field)) return false;
+  bool kept = false;
+  row_keepers_[field].for_each(range, [&](std::int64_t, std::int64_t, std::int64_t slave) { kept = kept || slave >= 0; });
+  return kept;
+}
+
+std::int64_t MasterEngine::older_toucher(const Entry& entry, int field, ElementRange range, bool branches) const {
+  const std::int64_t size = versions_.size(field);
+  for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
+    if (it->kind == EntryKind::Branch) {
+      if (branches) return it->sequence;  // a wrong guess would squash the rewrite
+      continue;
+    }
+    for (const Access& a : program_.blocks[it->block].accesses) {
+      if (a.field != field) continue;
+      const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
+      if (whole || overlaps(access_range(a, it->lo, it->hi, size), range)) return it->sequence;
+    }
+  }
+  return 0;
+}
+
+std::int64_t MasterEngine::older_keeping_writer(const Entry& entry, int field, ElementRange range) const {
+  const std::int64_t size = versions_.size(field);
+  for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
+    if (it->kind != EntryKind::Instance) continue;
+    for (const Access& a : program_.blocks[it->block].accesses)
+      if (a.field == field && a.mode == Mode::Write && a.extent == Extent::Partitioned &&
+          overlaps(access_range(a, it->lo, it->hi, size), range))
+        return it->sequence;
+  }
+  return 0;
+}
+
+MasterEngine::Placement MasterEngine::kept_rows_placement(const Entry& entry, bool guesses) {
   struct Kept {
     int field;
     ElementRange range;
+    int slave;
   };
-  std::vector<Kept> reads, rewrites;
-  int keeper = -1;
-  bool several_keepers = false;
+  std::vector<Kept> reads;
+  std::map<int, std::int64_t> kept_by;  // slave -> rows of the instance's reads it keeps
   for (const Access& a : program_.blocks[entry.block].accesses) {
-    if (program_.fields[a.field].residence != Residence::Slaves) continue;
+    if (!keeps_rows(a.field)) continue;
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
-    // A rewrite waits for older writers of its rows: only once they committed is it known
-    // which rows are kept where (and must come back before they are overwritten).
-    if (writes(a) && older_writer(entry, a.field, range) != 0) return std::nullopt;
-    scratch_keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
+    if (writes(a)) {
+      // Over kept rows, or rows an older writer may leave kept on the slave this one
+      // overwrites them on: older readers and writers first.
+      const bool kept = any_kept(a.field, range);
+      if (!kept && older_keeping_writer(entry, a.field, range) == 0) continue;
+      if (kept && guesses) return Placement::not_ready(0);
+      if (const std::int64_t older = older_toucher(entry, a.field, range, kept)) return Placement::not_ready(older);
+      continue;
+    }
+    row_keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
       if (slave < 0) return;
-      if (writes(a)) {
-        rewrites.push_back({a.field, {first, last}});
-        return;
-      }
-      reads.push_back({a.field, {first, last}});
-      several_keepers = several_keepers || (keeper >= 0 && keeper != slave);
-      keeper = static_cast<int>(slave);
+      reads.push_back({a.field, {first, last}, static_cast<int>(slave)});
+      kept_by[static_cast<int>(slave)] += last - first;
     });
   }
-  if (rewrites.empty() && !several_keepers) return keeper;
-  for (const Kept& k : rewrites) fetch_kept_rows(k.field, k.range);
-  if (several_keepers)
-    for (const Kept& k : reads) fetch_kept_rows(k.field, k.range);
-  return std::nullopt;
+  if (kept_by.empty()) return Placement::anywhere();
+  const int keeper = std::max_element(kept_by.begin(), kept_by.end(),
+                                      [](const auto& x, const auto& y) { return x.second < y.second; })->first;
+  bool fetching = false;
+  for (const Kept& k : reads) {
+    if (k.slave == keeper) continue;
+    fetch_kept_rows(k.field, k.range);
+    fetching = true;
+  }
+  return fetching ? Placement::not_ready(0) : Placement::on(keeper);
+}
+
+bool MasterEngine::bring_home(int field, ElementRange range) {
+  if (!any_kept(field, range)) return false;
+  fetch_kept_rows(field, range);
+  return true;
+}
+
+bool MasterEngine::bring_home(const std::vector<int>& fields) {
+  bool fetching = false;
+  for (int field : fields) fetching |= bring_home(field, {0, versions_.size(field)});
+  return fetching;
+}
+
+void MasterEngine::bring_everything_home() {
+  // Scratch fields are the user's word that nothing outside the program function reads them.
+  for (std::size_t f = 0; f < program_.fields.size(); ++f)
+    if (program_.fields[f].residence != Residence::Slaves) bring_home(static_cast<int>(f), {0, versions_.size(f)});
 }
 
 void MasterEngine::fetch_kept_rows(int field, ElementRange range) {
   // One Fetch per keeper for the rows not already asked for.
   std::vector<std::pair<std::int64_t, ElementRange>> wanted;  // keeper, rows
-  scratch_keepers_[field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
+  row_keepers_[field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
     if (slave < 0) return;
-    scratch_fetching_[field].for_each({first, last}, [&](std::int64_t a, std::int64_t b, std::int64_t asked) {
+    rows_fetching_[field].for_each({first, last}, [&](std::int64_t a, std::int64_t b, std::int64_t asked) {
       if (!asked) wanted.push_back({slave, {a, b}});
     });
   });
@@ -57,7 +133,7 @@ void MasterEngine::fetch_kept_rows(int field, ElementRange range) {
     request.put(rows.first);
     request.put(rows.second);
     session_.channel.send(session_.slaves[slave].rank, kFetch, std::move(request));
-    scratch_fetching_[field].assign(rows, 1);
+    rows_fetching_[field].assign(rows, 1);
     ++fetches_in_flight_;
   }
 }
@@ -69,20 +145,21 @@ void MasterEngine::receive_fetched(int slave, Buffer& body) {
     const auto lo = body.get<std::int64_t>();
     const auto hi = body.get<std::int64_t>();
     const FieldInfo& f = field_at(program_, field);
-    if (f.residence != Residence::Slaves) throw ProtocolError(std::string("fetched rows of field '") + f.name + "', which is not scratch");
+    if (!keeps_rows(field)) throw ProtocolError(std::string("fetched rows of field '") + f.name + "', which no slave keeps");
     bool asked = true;
-    scratch_keepers_[field].for_each({lo, hi}, [&](std::int64_t, std::int64_t, std::int64_t keeper) {
+    row_keepers_[field].for_each({lo, hi}, [&](std::int64_t, std::int64_t, std::int64_t keeper) {
       asked = asked && keeper == slave;
     });
     if (!asked) throw ProtocolError(std::string("fetched rows of field '") + f.name + "' that this slave does not keep");
     get_bytes_in_place(body, f, [&](Buffer& data) { load_checked_range(f, state_, lo, hi, data); });
     bump_field_generation(field);
-    scratch_keepers_[field].assign({lo, hi}, -1);  // the master's copy is the committed one again
-    scratch_fetching_[field].assign({lo, hi}, 0);
+    row_keepers_[field].assign({lo, hi}, -1);  // the master's copy is the committed one again
+    rows_fetching_[field].assign({lo, hi}, 0);
     --fetches_in_flight_;
   }
   if (body.remaining() != 0) throw ProtocolError("fetched rows have trailing bytes");
   ++readiness_epoch_;  // instances waiting for these rows may go
+  step_blocked_ = false;  // and so may the master's own code
 }
 
 }  // namespace mssp

@@ -3,7 +3,8 @@
 //   Hello     slave -> master  int32 pid, uint64 program fingerprint, string host
 //   Run       master -> slave  int64 run, int32 block, int64 lo, int64 hi, bytes locals,
 //                              uint8 keep_partials, int64 leaf (iterations per reduction leaf
-//                              of a sized loop, instance_sizing.h; 0: one partial), uint32 n,
+//                              of a sized loop, instance_sizing.h; 0: one partial),
+//                              uint8 keep_rows (partitioned writes come back as Kept), uint32 n,
 //                              n x Update {int32 field, uint8 UpdateKind, int64 a, b, data}
 //   Result    slave -> master  int64 run, double seconds, uint32 n,
 //                              n x Write {int32 field, uint8 WriteKind, int64 lo, hi, bytes data}
@@ -41,7 +42,8 @@ enum Tag : int {
 // Resize: the vector gets a elements. Whole: data is the field. Range: data holds elements [a, b).
 enum class UpdateKind : std::uint8_t { Resize, Whole, Range };
 // Whole: the field as written. Range: elements [lo, hi). Partial: a reduce(+) partial sum.
-// Kept: elements [lo, hi) of a scratch field (Residence::Slaves), no data: they stay on the slave.
+// Kept: elements [lo, hi) of a partitioned write, no data: they stay on the slave (a scratch
+// field's always, every vector field's under MSSP_RESIDENCE=owner, the default).
 // A reduce(+) partial sum of kTreePartialBytes or more, and every partial of a sized loop (a
 // Run's leaf > 0), is added in the order of a ReductionTree, a smaller one in chunk order; the size of a field's encoding does not depend on the slave
 // count, so neither does the order of the adds. TreePartial: such a partial, sent back (the

@@ -112,11 +112,14 @@ class Slave {
     keep_partials_ = message.get<std::uint8_t>() != 0;
     leaf_ = message.get<std::int64_t>();
     if (leaf_ < 0) throw ProtocolError("negative reduction leaf");
+    keep_rows_ = message.get<std::uint8_t>() != 0;
     apply_updates(message);
     if (message.remaining() != 0) throw ProtocolError("run message has trailing bytes");
     heartbeat.set_busy(true);
     const auto started = std::chrono::steady_clock::now();
-    if (leaf_ > 0 && hi - lo > leaf_) {
+    const bool reduces = std::any_of(block.accesses.begin(), block.accesses.end(),
+                                     [](const Access& a) { return a.mode == Mode::Reduce; });
+    if (reduces && leaf_ > 0 && hi - lo > leaf_) {
       run_leaves(block, locals, lo, hi);
     } else {
       zero_reduced(block);  // the block adds into zero: its partial sum
@@ -258,7 +261,7 @@ class Slave {
         kind = WriteKind::Whole;
       } else {
         range = access_range(a, lo, hi, size);
-        kind = f.residence == Residence::Slaves ? WriteKind::Kept : WriteKind::Range;
+        kind = f.residence == Residence::Slaves || keep_rows_ ? WriteKind::Kept : WriteKind::Range;
       }
       put_record(message, FieldRecord<WriteKind>{a.field, kind, range.first, range.second});
       put_bytes_in_place(message, [&](Buffer& data) {
@@ -282,6 +285,7 @@ class Slave {
   std::int64_t run_ = 0;
   bool keep_partials_ = false;  // the master's choice for the current run
   std::int64_t leaf_ = 0;       // the current run's iterations per reduction leaf; 0: one partial
+  bool keep_rows_ = false;      // the current run's partitioned writes stay here (MSSP_RESIDENCE=owner)
 };
 
 }  // namespace

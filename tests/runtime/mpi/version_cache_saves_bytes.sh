@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The version cache sends less than sending every input every time, for the same result: the
-# walk's relax chunks read back the cells they wrote a round earlier on the same slave.
+# walk's relax chunks read back the cells they wrote a round earlier on the same slave. The
+# cache is measured with written rows coming back to the master (MSSP_RESIDENCE=master): rows
+# kept on a slave are never resent, cache or not. Kept there (the default), the result is the same.
 # Usage: version_cache_saves_bytes.sh MPIRUN BIN_DIR
 set -euo pipefail
 mpirun=$1
@@ -8,10 +10,13 @@ bin=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for cache in on off; do
-  MSSP_CACHE=$cache MSSP_SPECULATION=off MSSP_STATS="$work/$cache.json" \
+  MSSP_RESIDENCE=master MSSP_CACHE=$cache MSSP_SPECULATION=off MSSP_STATS="$work/$cache.json" \
     $mpirun -np 1 "$bin/walk_master" --limit 20 --cells 400 : -np 2 "$bin/walk_slave" >"$work/$cache.out"
 done
+MSSP_SPECULATION=off MSSP_STATS="$work/owner.json" \
+  $mpirun -np 1 "$bin/walk_master" --limit 20 --cells 400 : -np 2 "$bin/walk_slave" >"$work/owner.out"
 cmp "$work/on.out" "$work/off.out"
+cmp "$work/on.out" "$work/owner.out"
 python3 - "$work" <<'PY'
 import json, sys
 on, off = (json.load(open(f"{sys.argv[1]}/{c}.json")) for c in ("on", "off"))
@@ -21,4 +26,6 @@ assert on["instances_committed"] == off["instances_committed"]
 # its ~100 bytes of header, locals and bias; with it, only a chunk that moved to the other
 # slave does.
 assert on["bytes_sent"] < 0.7 * off["bytes_sent"], (on["bytes_sent"], off["bytes_sent"])
+owner = json.load(open(f"{sys.argv[1]}/owner.json"))
+print("bytes received with rows kept on the slaves", owner["bytes_received"], "coming back", on["bytes_received"])
 PY

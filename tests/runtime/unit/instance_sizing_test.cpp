@@ -19,28 +19,38 @@ std::vector<std::int64_t> cuts(const InstanceSizer& sizer, const LoopCut& loop, 
 
 TEST(InstanceSizer, UnmeasuredLoopsGetFourInstancesPerSlave) {
   const InstanceSizer sizer(2, 0);
-  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(0, 800, false), -1), (std::vector<std::int64_t>{100, 200, 300, 400, 500, 600, 700, 800}));
+  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(0, 800), -1), (std::vector<std::int64_t>{64, 128, 192, 256, 320, 384, 448, 512, 576, 640, 704, 768, 800}));
+  // 4096 leaves of one iteration... no: 1024 leaves of 4; 4 per slave is 256 leaves.
+  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(0, 4096), -1), (std::vector<std::int64_t>{512, 1024, 1536, 2048, 2560, 3072, 3584, 4096}));
+}
+
+TEST(InstanceSizer, InstancesGoToTheSlaveOwningTheirFirstLeaf) {
+  const InstanceSizer sizer(2, 0);
+  const LoopCut loop = InstanceSizer::cut(0, 4096);
+  EXPECT_EQ(sizer.home(loop, 0), 0);
+  EXPECT_EQ(sizer.home(loop, 2044), 0);
+  EXPECT_EQ(sizer.home(loop, 2048), 1);
+  EXPECT_EQ(sizer.home(loop, 4092), 1);
 }
 
 TEST(InstanceSizer, CheapIterationsMakeLongerInstancesButOnePerSlaveAtLeast) {
   const InstanceSizer sizer(4, 0);
-  const LoopCut loop = InstanceSizer::cut(0, 1000000, false);
-  // 1 ns an iteration: 1 ms is 1e6 iterations, more than a slave's share (250 000).
+  const LoopCut loop = InstanceSizer::cut(0, 1024 * 1024);  // leaves of 1024
+  // 1 ns an iteration: 1 ms is 1e6 iterations, more than a slave's share (256 leaves).
   EXPECT_EQ(cuts(sizer, loop, 1e-9).size(), 4u);
-  // 100 ns: 10 000 iterations would be 1 ms, but balance keeps 16 instances of 62 500.
+  // 100 ns: 10 000 iterations would be 1 ms, but balance keeps 16 instances of 64 leaves.
   EXPECT_EQ(cuts(sizer, loop, 1e-7).size(), 16u);
 }
 
-TEST(InstanceSizer, ForcedLengthIsKept) {
+TEST(InstanceSizer, ForcedLengthIsRoundedDownToAlignedLeaves) {
   const InstanceSizer sizer(3, 7);
-  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(5, 20, false), 1.0), (std::vector<std::int64_t>{12, 19, 20}));
+  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(5, 20), 1.0), (std::vector<std::int64_t>{9, 13, 17, 19, 20}));
 }
 
 TEST(InstanceSizer, LeavesDependOnTheTripCountOnly) {
-  EXPECT_EQ(InstanceSizer::cut(0, 1024 * 10, true).leaf, 10);
-  EXPECT_EQ(InstanceSizer::cut(0, 1024 * 10 + 1, true).leaf, 11);
-  EXPECT_EQ(InstanceSizer::cut(0, 100, true).leaf, 1);
-  EXPECT_EQ(InstanceSizer::cut(0, 100, false).leaf, 0);
+  EXPECT_EQ(InstanceSizer::cut(0, 1024 * 10).leaf, 10);
+  EXPECT_EQ(InstanceSizer::cut(0, 1024 * 10 + 1).leaf, 11);
+  EXPECT_EQ(InstanceSizer::cut(0, 100).leaf, 1);
 }
 
 TEST(InstanceSizer, ReducingInstancesAreAlignedPowersOfTwoOfLeaves) {
