@@ -264,7 +264,7 @@ class BlockAnalyzer {
     if (const clang::Expr* index = subscriptIndex(path)) {
       indexed = true;
       offset = inductionOffset(index);
-      path = uses_.climbTransparent(llvm::cast<clang::Expr>(uses_.parentStatement(path)));
+      path = uses_.climbTransparent(subscriptOf(path));
     }
     bool deeper = false;  // a member, element or row inside f or f[index]
     for (;;) {
@@ -275,8 +275,8 @@ class BlockAnalyzer {
         deeper = true;
         continue;
       }
-      if (subscriptIndex(path)) {
-        path = uses_.climbTransparent(llvm::cast<clang::Expr>(up));
+      if (const clang::Expr* subscript = subscriptOf(path)) {
+        path = uses_.climbTransparent(subscript);
         deeper = true;
         continue;
       }
@@ -338,16 +338,25 @@ class BlockAnalyzer {
   }
 
   /// The index when `expression` is the base of a subscript (built-in or operator[]).
-  const clang::Expr* subscriptIndex(const clang::Expr* expression) const {
+  /// The subscript `expression[index]` (a vector's operator[], or a built-in array's, reached
+  /// through its decay to a pointer), or nullptr.
+  const clang::Expr* subscriptOf(const clang::Expr* expression) const {
     const clang::Stmt* up = uses_.parentStatement(expression);
+    auto* decay = llvm::dyn_cast_or_null<clang::ImplicitCastExpr>(up);
+    if (decay && decay->getCastKind() == clang::CK_ArrayToPointerDecay) up = uses_.parentStatement(decay);
     if (auto* subscript = llvm::dyn_cast_or_null<clang::ArraySubscriptExpr>(up))
-      if (subscript->getBase()->IgnoreParenImpCasts() == expression->IgnoreParenImpCasts())
-        return subscript->getIdx();
+      if (subscript->getBase()->IgnoreParenImpCasts() == expression->IgnoreParenImpCasts()) return subscript;
     if (auto* call = llvm::dyn_cast_or_null<clang::CXXOperatorCallExpr>(up))
       if (call->getOperator() == clang::OO_Subscript && call->getNumArgs() == 2 &&
           call->getArg(0)->IgnoreParenImpCasts() == expression->IgnoreParenImpCasts())
-        return call->getArg(1);
+        return call;
     return nullptr;
+  }
+  const clang::Expr* subscriptIndex(const clang::Expr* expression) const {
+    const clang::Expr* subscript = subscriptOf(expression);
+    if (!subscript) return nullptr;
+    if (auto* array = llvm::dyn_cast<clang::ArraySubscriptExpr>(subscript)) return array->getIdx();
+    return llvm::cast<clang::CXXOperatorCallExpr>(subscript)->getArg(1);
   }
 
   /// i + c, c + i, i - c for the parallel_for's induction variable i and a constant c.
