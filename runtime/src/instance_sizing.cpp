@@ -14,8 +14,9 @@ LoopCut InstanceSizer::cut(std::int64_t lo, std::int64_t hi) {
 }
 
 int InstanceSizer::home(const LoopCut& loop, std::int64_t first) const {
-  const std::int64_t leaf_count = ceil_div(loop.hi - loop.lo, loop.leaf);
-  return static_cast<int>((first - loop.lo) / loop.leaf * slaves_ / leaf_count);
+  const std::int64_t leaf = std::max<std::int64_t>(1, loop.leaf);  // a loop with chunk(): its iterations
+  const std::int64_t leaf_count = ceil_div(loop.hi - loop.lo, leaf);
+  return static_cast<int>((first - loop.lo) / leaf * slaves_ / leaf_count);
 }
 
 std::int64_t InstanceSizer::wanted_iterations(std::int64_t trip_count, double seconds_per_iteration) const {

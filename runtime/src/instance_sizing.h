@@ -45,8 +45,8 @@ class InstanceSizer {
   std::int64_t instance_end(const LoopCut& loop, std::int64_t next, double seconds_per_iteration) const;
   // The leaves an instance [lo, hi) of the loop covers (a power of two, or 1 without leaves).
   static std::int64_t leaves_of(std::int64_t leaf, std::int64_t lo, std::int64_t hi);
-  // The slave that owns the instance starting at `first`: the loop's leaves in `slaves` equal
-  // shares, in order.
+  // The slave that owns the instance starting at `first`: the loop's leaves (its iterations,
+  // for a loop with chunk()) in `slaves` equal shares, in order.
   int home(const LoopCut& loop, std::int64_t first) const;
 
  private:

@@ -28,6 +28,16 @@ std::int64_t MasterEngine::older_writer(const Entry& entry, int field, ElementRa
   return 0;
 }
 
+std::int64_t MasterEngine::older_whole_writer(const Entry& entry, int field) const {
+  if (program_.fields[field].shape == FieldShape::Whole) return 0;  // its length never changes
+  for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
+    if (it->kind != EntryKind::Instance || !block_writes_field_[it->block][field]) continue;
+    for (const Access& a : program_.blocks[it->block].accesses)
+      if (a.field == field && a.mode == Mode::Write && a.extent == Extent::Whole) return it->sequence;
+  }
+  return 0;
+}
+
 std::int64_t MasterEngine::prediction_distance(const Entry& entry) const {
   // Older occurrences of the same block still uncommitted: their inputs come first.
   std::int64_t distance = 1, last_occurrence = -1;
@@ -57,6 +67,13 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
   if (block.kind == BlockKind::SequentialFor) {
     for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it)
       if (it->kind == EntryKind::Instance && it->block == entry.block) return not_ready_until(it->sequence);
+  }
+  // A whole write in flight may give a vector field another length: a partitioned write or a
+  // partial sum sized by the committed length would miss it (a block that allocates, then a
+  // parallel_for that fills).
+  for (const Access& a : block.accesses) {
+    if (a.mode == Mode::Read || (a.mode == Mode::Write && a.extent == Extent::Whole)) continue;
+    if (const std::int64_t resizer = older_whole_writer(entry, a.field)) return not_ready_until(resizer);
   }
   // First every input produced in flight must be predictable; only then are guesses made.
   std::vector<const Speculation*> to_predict;

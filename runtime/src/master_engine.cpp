@@ -54,10 +54,18 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       block_writes_field_(session.program.blocks.size(), std::vector<bool>(session.program.fields.size(), false)),
       block_seconds_(session.program.blocks.size(), -1.0),
       iteration_seconds_(session.program.blocks.size(), -1.0),
+      block_is_homed_(session.program.blocks.size(), false),
       sizer_(static_cast<int>(session.slaves.size()), session.config.instance_iterations) {
-  for (std::size_t b = 0; b < program_.blocks.size(); ++b)
-    for (const Access& a : program_.blocks[b].accesses)
+  for (std::size_t b = 0; b < program_.blocks.size(); ++b) {
+    const BlockInfo& block = program_.blocks[b];
+    for (const Access& a : block.accesses) {
       if (writes(a)) block_writes_field_[b][a.field] = true;
+      const FieldInfo& f = program_.fields[a.field];
+      if (block.kind == BlockKind::ParallelFor && config_.owner_residence && a.extent == Extent::Partitioned &&
+          f.residence != Residence::Slaves)
+        block_is_homed_[b] = true;
+    }
+  }
 }
 
 Stats MasterEngine::run() {
@@ -273,7 +281,7 @@ bool MasterEngine::feed_pending() {
                    ? sizer_.instance_end(pending_.loop, pending_.next, iteration_seconds_[pending_.block])
                    : std::min(pending_.hi, pending_.next + pending_.chunk);
     entry.leaf = pending_.loop.leaf;
-    if (pending_.chunk == kAutoChunk) entry.home = sizer_.home(pending_.loop, entry.lo);
+    if (block_is_homed_[pending_.block]) entry.home = sizer_.home(pending_.loop, entry.lo);
     entry.locals = pending_.locals;
     entry.occurrence = pending_.occurrence;
     entry.issued_at = session_.now();

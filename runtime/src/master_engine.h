@@ -88,6 +88,9 @@ class MasterEngine {
   // The sequence of the oldest in-flight instance older than `entry` that writes `range` of
   // `field`, or 0 if none does.
   std::int64_t older_writer(const Entry& entry, int field, ElementRange range) const;
+  // The oldest older instance that writes all of vector field `field` (and may change its
+  // length), or 0.
+  std::int64_t older_whole_writer(const Entry& entry, int field) const;
   int choose_slave(const Entry& entry, const Readiness& readiness);
   // Whether slave s may take one more instance: fewer than MSSP_SLAVE_QUEUE in flight, or,
   // when the master shares a core with the slaves, those in flight are short (under
@@ -225,6 +228,10 @@ class MasterEngine {
   std::vector<std::vector<bool>> block_writes_field_;  // [block][field]
   std::vector<double> block_seconds_;  // [block]: its last committed instance's run time; -1: none yet
   std::vector<double> iteration_seconds_;  // [block]: the same per iteration, for sizer_
+  // [block]: a parallel_for over rows that stay where they are written (not scratch ones):
+  // its instances go to the slave owning their share of the loop (owner computes), so a
+  // loop finds the rows the previous loop over the same range left on that slave.
+  std::vector<bool> block_is_homed_;
   InstanceSizer sizer_;
   std::size_t next_slave_ = 0;  // round-robin start among equal candidates
   bool ended_ = false;

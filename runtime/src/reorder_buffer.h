@@ -32,8 +32,9 @@ struct Entry {
   int block = -1;
   std::int64_t lo = 0, hi = 0;
   std::int64_t leaf = 0;  // iterations per reduction leaf of a sized loop (instance_sizing.h), or 0
-  // A sized loop's slave for this part of its range, or -1: the same part of every sized loop
-  // of the same length goes to the same slave, so the rows one writes are where the next reads.
+  // The slave owning this part of its loop's range (block_is_homed_), or -1: the same part of
+  // every such loop of the same length goes to the same slave, so the rows one writes are
+  // where the next reads.
   int home = -1;
   Buffer locals;
   InstanceStatus status = InstanceStatus::Waiting;
