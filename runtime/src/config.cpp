@@ -1,6 +1,7 @@
 #include "config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -57,7 +58,9 @@ Config Config::from_environment() {
   if (const char* timeout = variable("MSSP_SLAVE_TIMEOUT")) {
     char* end = nullptr;
     c.slave_timeout = std::strtod(timeout, &end);
-    if (*end != '\0' || !(c.slave_timeout > 0)) bad("MSSP_SLAVE_TIMEOUT", timeout, "a positive number of seconds");
+    // inf (or a nan, or 1e400) would turn the detection of a frozen slave off without a word.
+    if (*end != '\0' || !(c.slave_timeout > 0) || !std::isfinite(c.slave_timeout))
+      bad("MSSP_SLAVE_TIMEOUT", timeout, "a finite positive number of seconds");
   }
   if (const char* merges = variable("MSSP_MERGES")) {
     const std::string m = merges;

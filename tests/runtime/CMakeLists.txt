@@ -71,6 +71,11 @@ set_tests_properties(runtime_mpi_no_slaves PROPERTIES PASS_REGULAR_EXPRESSION "m
 add_mpi_test(runtime_mpi_bad_setting 30
   ${MPIRUN_LIST} -x MSSP_ROB=zero -np 1 ${BIN}/walk_master : -np 1 ${BIN}/walk_slave)
 set_tests_properties(runtime_mpi_bad_setting PROPERTIES PASS_REGULAR_EXPRESSION "MSSP_ROB='zero': expected an integer")
+# A timeout of inf would turn the detection of a frozen slave off without a word.
+add_mpi_test(runtime_mpi_infinite_timeout_refused 30
+  ${MPIRUN_LIST} -x MSSP_SLAVE_TIMEOUT=inf -np 1 ${BIN}/walk_master : -np 1 ${BIN}/walk_slave)
+set_tests_properties(runtime_mpi_infinite_timeout_refused PROPERTIES PASS_REGULAR_EXPRESSION
+                     "MSSP_SLAVE_TIMEOUT='inf': expected a finite positive number of seconds")
 
 # A slave that breaks the protocol: each way is one clear error from the master, non-zero exit.
 add_executable(rogue_slave mpi/rogue_slave.cpp)
