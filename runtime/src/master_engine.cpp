@@ -55,14 +55,14 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       block_seconds_(session.program.blocks.size(), -1.0),
       iteration_seconds_(session.program.blocks.size(), -1.0),
       block_is_homed_(session.program.blocks.size(), false),
+      read_whole_(fields_read_whole(session.program)),
       sizer_(static_cast<int>(session.slaves.size()), session.config.instance_iterations) {
   for (std::size_t b = 0; b < program_.blocks.size(); ++b) {
     const BlockInfo& block = program_.blocks[b];
     for (const Access& a : block.accesses) {
       if (writes(a)) block_writes_field_[b][a.field] = true;
-      const FieldInfo& f = program_.fields[a.field];
-      if (block.kind == BlockKind::ParallelFor && config_.owner_residence && a.extent == Extent::Partitioned &&
-          f.residence != Residence::Slaves)
+      if (block.kind == BlockKind::ParallelFor && a.extent == Extent::Partitioned &&
+          program_.fields[a.field].residence != Residence::Slaves && keeps_rows(a.field))
         block_is_homed_[b] = true;
     }
   }

@@ -232,6 +232,7 @@ class MasterEngine {
   // its instances go to the slave owning their share of the loop (owner computes), so a
   // loop finds the rows the previous loop over the same range left on that slave.
   std::vector<bool> block_is_homed_;
+  std::vector<bool> read_whole_;  // [field]: some block reads it whole (keeps_rows())
   InstanceSizer sizer_;
   std::size_t next_slave_ = 0;  // round-robin start among equal candidates
   bool ended_ = false;

@@ -1,6 +1,9 @@
 // Kept rows: what a partitioned write of a vector field makes stays on the slave that made it
-// (every vector field by default, MSSP_RESIDENCE=owner; scratch fields always), and the master
-// records only who keeps which rows. An instance that reads kept rows runs where most of them
+// (scratch fields always; by default, MSSP_RESIDENCE=owner, every vector field that no block
+// reads whole), and the master records only who keeps which rows. A field some block reads
+// whole comes back with each result, as before: fetching it for every whole read, one round
+// trip after the writers committed and behind the keepers' queued blocks, made an n-body's
+// force loop 1.85 times slower than having it sent back as it was made. An instance that reads kept rows runs where most of them
 // are; the few kept elsewhere (the edge of another slave's range, a whole read) come back to
 // the master first and go out from there. The master's own code (wait_for, a branch
 // condition, a block it runs itself) and the caller, when the program function returns, get
@@ -23,7 +26,8 @@ namespace mssp {
 
 bool MasterEngine::keeps_rows(int field) const {
   const FieldInfo& f = program_.fields[field];
-  return f.residence == Residence::Slaves || (config_.owner_residence && f.shape != FieldShape::Whole);
+  return f.residence == Residence::Slaves || (config_.owner_residence && f.shape != FieldShape::Whole &&
+                                              !read_whole_[field]);
 }
 
 bool MasterEngine::any_kept(int field, ElementRange range) const {

@@ -86,4 +86,14 @@ ElementRange access_range(const Access& access, std::int64_t lo, std::int64_t hi
   return {first, std::max(first, last)};
 }
 
+std::vector<bool> fields_read_whole(const Program& program) {
+  std::vector<bool> whole(program.fields.size(), false);
+  for (const BlockInfo& block : program.blocks)
+    for (const Access& a : block.accesses)
+      if (a.mode == Mode::Read && a.extent == Extent::Whole && a.field >= 0 &&
+          a.field < static_cast<int>(whole.size()))
+        whole[a.field] = true;
+  return whole;
+}
+
 }  // namespace mssp

@@ -28,6 +28,7 @@
 #include <cstring>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "mssp/buffer.h"
 #include "mssp/program.h"
@@ -109,6 +110,11 @@ void get_bytes_in_place(Buffer& b, const FieldInfo& field, Read read) {
 }
 void put_string(Buffer& b, const std::string& s);
 std::string get_string(Buffer& b);
+
+// Per field: whether some block reads it whole. Under MSSP_RESIDENCE=owner the rows of such a
+// field come back with each result instead of staying on their slave (master_kept_rows.cpp);
+// master and slave decide it from the same tables.
+std::vector<bool> fields_read_whole(const Program& program);
 
 // Same tables on both sides: names, shapes and accesses hashed.
 std::uint64_t fingerprint(const Program& program);

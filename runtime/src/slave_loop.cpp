@@ -66,6 +66,7 @@ class Slave {
  public:
   explicit Slave(const Program& program)
       : program_(program),
+        read_whole_(fields_read_whole(program)),
         state_(program.state.create(), program.state.destroy),
         scratch_(program.state.create(), program.state.destroy),
         partials_([this](int field, Buffer& into, Buffer& from) {
@@ -261,7 +262,8 @@ class Slave {
         kind = WriteKind::Whole;
       } else {
         range = access_range(a, lo, hi, size);
-        kind = f.residence == Residence::Slaves || keep_rows_ ? WriteKind::Kept : WriteKind::Range;
+        const bool kept = f.residence == Residence::Slaves || (keep_rows_ && !read_whole_[a.field]);
+        kind = kept ? WriteKind::Kept : WriteKind::Range;
       }
       put_record(message, FieldRecord<WriteKind>{a.field, kind, range.first, range.second});
       put_bytes_in_place(message, [&](Buffer& data) {
@@ -277,6 +279,7 @@ class Slave {
   }
 
   const Program& program_;
+  const std::vector<bool> read_whole_;  // [field]: fields_read_whole(program_)
   std::unique_ptr<void, void (*)(void*)> state_;
   // Merges add in a state of their own: the slave's copy of a field must stay what the
   // master's version cache believes it is.
