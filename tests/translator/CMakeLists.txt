@@ -11,6 +11,16 @@ foreach(input ${diagnostic_inputs})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnostic.cmake)
   set_tests_properties(translator_diagnostic_${name} PROPERTIES TIMEOUT 60)
 endforeach()
+# Warnings: the translation goes on, and the warning is printed where the CHECK lines say.
+file(GLOB warning_inputs ${CMAKE_CURRENT_SOURCE_DIR}/warnings/*.cpp)
+foreach(input ${warning_inputs})
+  get_filename_component(name ${input} NAME_WE)
+  add_test(NAME translator_warning_${name}
+           COMMAND ${CMAKE_COMMAND} -DMSSPC=$<TARGET_FILE:msspc> -DINPUT=${input} -DEXPECT_STATUS=0
+                   -DFILECHECK=${MSSPC_FILECHECK} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/warnings/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnostic.cmake)
+  set_tests_properties(translator_warning_${name} PROPERTIES TIMEOUT 60)
+endforeach()
 
 file(GLOB golden_cases LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/golden/*)
 foreach(case ${golden_cases})

@@ -273,11 +273,35 @@ class MsspPragmaHandler : public clang::PragmaHandler {
   Reporter& reporter_;
 };
 
+// `#pragma msp`, `#pragma MSSP` and the like: clang ignores an unknown pragma without a word,
+// and the block it was meant to mark would silently become part of another.
+class MisspelledPragmaHandler : public clang::PragmaHandler {
+ public:
+  MisspelledPragmaHandler(llvm::StringRef name, Reporter& reporter)
+      : clang::PragmaHandler(name), reporter_(reporter) {}
+
+  void HandlePragma(clang::Preprocessor& pp, clang::PragmaIntroducer, clang::Token& name) override {
+    reporter_.warning(name.getLocation(), "'#pragma " + getName().str() +
+                                              "' is not an msspc directive, and is ignored; did you mean "
+                                              "'#pragma mssp'?");
+    pp.DiscardUntilEndOfDirective();
+  }
+
+ private:
+  Reporter& reporter_;
+};
+
+// One letter off from "mssp" (left out, doubled, swapped) or in capitals.
+constexpr const char* kMisspellings[] = {"msp", "mss", "ssp", "msssp", "mmssp", "smsp", "msps",
+                                         "MSSP", "Mssp", "MSP"};
+
 }  // namespace
 
 void installPragmaHandler(clang::Preprocessor& preprocessor,
                           std::vector<Directive>& directives, Reporter& reporter) {
   preprocessor.AddPragmaHandler(new MsspPragmaHandler(directives, reporter));
+  for (const char* misspelling : kMisspellings)
+    preprocessor.AddPragmaHandler(new MisspelledPragmaHandler(misspelling, reporter));
 }
 
 }  // namespace msspc

@@ -15,6 +15,9 @@ class Reporter {
   void error(clang::SourceLocation where, llvm::StringRef message) {
     report(clang::DiagnosticsEngine::Error, where, message);
   }
+  void warning(clang::SourceLocation where, llvm::StringRef message) {
+    report(clang::DiagnosticsEngine::Warning, where, message);
+  }
   void note(clang::SourceLocation where, llvm::StringRef message) {
     report(clang::DiagnosticsEngine::Note, where, message);
   }
