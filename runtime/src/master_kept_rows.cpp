@@ -3,9 +3,9 @@
 // reads whole), and the master records only who keeps which rows. A field some block reads
 // whole comes back with each result, as before: fetching it for every whole read, one round
 // trip after the writers committed and behind the keepers' queued blocks, made an n-body's
-// force loop 1.85 times slower than having it sent back as it was made. An instance that reads kept rows runs where most of them
-// are; the few kept elsewhere (the edge of another slave's range, a whole read) come back to
-// the master first and go out from there. The master's own code (wait_for, a branch
+// force loop 1.85 times slower than having it sent back as it was made. An instance that
+// reads kept rows runs where most of them are; the few kept elsewhere (the edge of another
+// slave's range) come back to the master first and go out from there. The master's own code (wait_for, a branch
 // condition, a block it runs itself) and the caller, when the program function returns, get
 // the rows fetched back.
 //
