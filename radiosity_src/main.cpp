@@ -1,13 +1,14 @@
 // multipath: the sequential multipath radiosity solver's command line.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <regex>
 #include <sstream>
 
 #include "output_files.h"
@@ -102,11 +103,18 @@ Camera parseCamera(const std::string& text) {
   return checkedCamera(camera, upGiven, "--camera");
 }
 
+// One side of --image-size: 1 to 6 decimal digits, nothing else; 0 for anything else.
+int parseImageSide(const std::string& digits) {
+  const bool plain = !digits.empty() && digits.size() <= 6 &&
+                     std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  return plain ? std::stoi(digits) : 0;
+}
+
 // --image-size WIDTHxHEIGHT, each side from 1 to kLargestImageSide pixels.
 std::pair<int, int> parseImageSize(const std::string& text) {
-  std::smatch sides;
-  const bool shaped = std::regex_match(text, sides, std::regex("([0-9]{1,6})x([0-9]{1,6})"));
-  const int width = shaped ? std::stoi(sides[1]) : 0, height = shaped ? std::stoi(sides[2]) : 0;
+  const std::size_t x = text.find('x');
+  const int width = x == std::string::npos ? 0 : parseImageSide(text.substr(0, x));
+  const int height = x == std::string::npos ? 0 : parseImageSide(text.substr(x + 1));
   if (width < 1 || height < 1 || width > kLargestImageSide || height > kLargestImageSide)
     throw InputError("--image-size: expected WIDTHxHEIGHT, each from 1 to " + std::to_string(kLargestImageSide) +
                      ", got '" + text + "'");
