@@ -14,28 +14,20 @@ namespace mssp {
 
 std::int64_t MasterEngine::older_writer(const Entry& entry, int field, ElementRange range) const {
   const std::int64_t size = versions_.size(field);
-  for (auto it = rob_.begin(); it != rob_.end(); ++it) {
-    if (it->sequence >= entry.sequence) break;
-    if (it->kind != EntryKind::Instance || !block_writes_field_[it->block][field]) continue;
-    for (const Access& a : program_.blocks[it->block].accesses) {
-      if (!writes(a) || a.field != field) continue;
-      // A whole write may give a vector field another length (an empty field filled by a
-      // block reads as the empty range [0, 0) until it commits): it conflicts with any read.
-      const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
-      if (whole || overlaps(access_range(a, it->lo, it->hi, size), range)) return it->sequence;
-    }
-  }
-  return 0;
+  return oldest_older_access(entry, field, [&](const Access& a, const Entry& older) {
+    if (!writes(a)) return false;
+    // A whole write may give a vector field another length (an empty field filled by a
+    // block reads as the empty range [0, 0) until it commits): it conflicts with any read.
+    const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
+    return whole || overlaps(access_range(a, older.lo, older.hi, size), range);
+  });
 }
 
 std::int64_t MasterEngine::older_whole_writer(const Entry& entry, int field) const {
   if (program_.fields[field].shape == FieldShape::Whole) return 0;  // its length never changes
-  for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
-    if (it->kind != EntryKind::Instance || !block_writes_field_[it->block][field]) continue;
-    for (const Access& a : program_.blocks[it->block].accesses)
-      if (a.field == field && a.mode == Mode::Write && a.extent == Extent::Whole) return it->sequence;
-  }
-  return 0;
+  return oldest_older_access(entry, field, [](const Access& a, const Entry&) {
+    return a.mode == Mode::Write && a.extent == Extent::Whole;
+  });
 }
 
 std::int64_t MasterEngine::prediction_distance(const Entry& entry) const {

@@ -88,6 +88,17 @@ class MasterEngine {
   // The sequence of the oldest in-flight instance older than `entry` that writes `range` of
   // `field`, or 0 if none does.
   std::int64_t older_writer(const Entry& entry, int field, ElementRange range) const;
+  // The oldest instance older than `entry` with an access to `field` for which
+  // matches(access, instance) holds, or 0: what every "older ..." query scans.
+  template <class Matches>
+  std::int64_t oldest_older_access(const Entry& entry, int field, Matches matches) const {
+    for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
+      if (it->kind != EntryKind::Instance) continue;
+      for (const Access& a : program_.blocks[it->block].accesses)
+        if (a.field == field && matches(a, *it)) return it->sequence;
+    }
+    return 0;
+  }
   // The oldest older instance that writes all of vector field `field` (and may change its
   // length), or 0.
   std::int64_t older_whole_writer(const Entry& entry, int field) const;

@@ -39,30 +39,23 @@ bool MasterEngine::any_kept(int field, ElementRange range) const {
 
 std::int64_t MasterEngine::older_toucher(const Entry& entry, int field, ElementRange range, bool branches) const {
   const std::int64_t size = versions_.size(field);
-  for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
-    if (it->kind == EntryKind::Branch) {
-      if (branches) return it->sequence;  // a wrong guess would squash the rewrite
-      continue;
-    }
-    for (const Access& a : program_.blocks[it->block].accesses) {
-      if (a.field != field) continue;
-      const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
-      if (whole || overlaps(access_range(a, it->lo, it->hi, size), range)) return it->sequence;
-    }
-  }
-  return 0;
+  const std::int64_t toucher = oldest_older_access(entry, field, [&](const Access& a, const Entry& older) {
+    const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
+    return whole || overlaps(access_range(a, older.lo, older.hi, size), range);
+  });
+  if (!branches) return toucher;
+  // A predicted branch older than `entry`: a wrong guess there would squash the rewrite.
+  for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it)
+    if (it->kind == EntryKind::Branch) return toucher == 0 ? it->sequence : std::min(toucher, it->sequence);
+  return toucher;
 }
 
 std::int64_t MasterEngine::older_keeping_writer(const Entry& entry, int field, ElementRange range) const {
   const std::int64_t size = versions_.size(field);
-  for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
-    if (it->kind != EntryKind::Instance) continue;
-    for (const Access& a : program_.blocks[it->block].accesses)
-      if (a.field == field && a.mode == Mode::Write && a.extent == Extent::Partitioned &&
-          overlaps(access_range(a, it->lo, it->hi, size), range))
-        return it->sequence;
-  }
-  return 0;
+  return oldest_older_access(entry, field, [&](const Access& a, const Entry& older) {
+    return a.mode == Mode::Write && a.extent == Extent::Partitioned &&
+           overlaps(access_range(a, older.lo, older.hi, size), range);
+  });
 }
 
 MasterEngine::Placement MasterEngine::kept_rows_placement(const Entry& entry, bool guesses) {

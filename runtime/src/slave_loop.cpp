@@ -168,8 +168,11 @@ class Slave {
   // leaf adds into zeroed partials of its own, and they merge as the master's ReductionTree
   // merges one-leaf instances, so the sum has the same bits however the loop was cut.
   void run_leaves(const BlockInfo& block, Buffer& locals, std::int64_t lo, std::int64_t hi) {
+    std::vector<const FieldInfo*> reduced;  // in the block's order
+    for (const Access& a : block.accesses)
+      if (a.mode == Mode::Reduce) reduced.push_back(&program_.fields[a.field]);
     struct Subtree {
-      std::vector<Buffer> partials;  // one per reduce access, in the block's order
+      std::vector<Buffer> partials;  // one per reduced field
       std::int64_t leaves = 1;
     };
     std::vector<Subtree> subtrees;
@@ -178,23 +181,17 @@ class Slave {
       locals.rewind();
       block.run(state_.get(), locals, first, std::min(hi, first + leaf_));
       Subtree leaf;
-      for (const Access& a : block.accesses) {
-        if (a.mode != Mode::Reduce) continue;
-        leaf.partials.emplace_back();
-        program_.fields[a.field].save(state_.get(), leaf.partials.back());
-      }
+      leaf.partials.resize(reduced.size());
+      for (std::size_t k = 0; k < reduced.size(); ++k) reduced[k]->save(state_.get(), leaf.partials[k]);
       subtrees.push_back(std::move(leaf));
       while (subtrees.size() >= 2 && subtrees[subtrees.size() - 2].leaves == subtrees.back().leaves) {
         Subtree right = std::move(subtrees.back());
         subtrees.pop_back();
         Subtree& left = subtrees.back();
-        std::size_t i = 0;
-        for (const Access& a : block.accesses) {
-          if (a.mode != Mode::Reduce) continue;
-          left.partials[i].rewind();
-          right.partials[i].rewind();
-          left.partials[i] = add_partials(program_.fields[a.field], scratch_.get(), left.partials[i], right.partials[i]);
-          ++i;
+        for (std::size_t k = 0; k < reduced.size(); ++k) {
+          left.partials[k].rewind();
+          right.partials[k].rewind();
+          left.partials[k] = add_partials(*reduced[k], scratch_.get(), left.partials[k], right.partials[k]);
         }
         left.leaves += right.leaves;
       }
@@ -202,11 +199,9 @@ class Slave {
     if (subtrees.size() != 1)
       throw ProtocolError("instance " + describe_instance(block, lo, hi) + " is not an aligned run of 2^k leaves of " +
                           std::to_string(leaf_) + " iterations");
-    std::size_t i = 0;
-    for (const Access& a : block.accesses) {
-      if (a.mode != Mode::Reduce) continue;
-      subtrees.front().partials[i].rewind();
-      program_.fields[a.field].load(state_.get(), subtrees.front().partials[i++]);
+    for (std::size_t k = 0; k < reduced.size(); ++k) {
+      subtrees.front().partials[k].rewind();
+      reduced[k]->load(state_.get(), subtrees.front().partials[k]);
     }
   }
 
