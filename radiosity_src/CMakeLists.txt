@@ -22,6 +22,7 @@ add_library(radiosity STATIC
   subscene_hierarchy.cpp
   subscene_lines.cpp
   transmittance.cpp
+  vertex_radiosity.cpp
   virtual_walls.cpp
 )
 target_include_directories(radiosity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

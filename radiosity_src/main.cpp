@@ -16,6 +16,7 @@
 #include "scene.h"
 #include "solver.h"
 #include "stopwatch.h"
+#include "vertex_radiosity.h"
 
 using namespace radiosity;
 
@@ -193,6 +194,11 @@ int main(int argc, char** argv) {
   app.add_option("--out-csv", csvPath, "per-patch radiosity (CSV)");
   app.add_option("--out-png", pngPath, "image of the solution from the scene's camera (PNG)");
   app.add_option("--out-json", jsonPath, "run summary (JSON)");
+  double creaseAngle = kDefaultCreaseAngleDegrees;
+  app.add_option("--crease-angle", creaseAngle,
+                 "faces meeting at a smaller angle (degrees) are shaded smoothly across their edge in the PNG;"
+                 " larger angles stay hard edges")
+      ->capture_default_str()->type_name("DEG")->check(numberIn({0, 180}));
   app.add_option("--camera", cameraArg,
                  "EX,EY,EZ,TX,TY,TZ[,UX,UY,UZ],FOV: eye, target, optionally up, and vertical field of view in degrees");
   app.add_option("--image-size", imageSize, "WIDTHxHEIGHT of the PNG")->capture_default_str();
@@ -237,8 +243,11 @@ int main(int argc, char** argv) {
                  static_cast<long long>(s.patches), s.channels, static_cast<long long>(s.linesCast),
                  static_cast<long long>(s.iterations), s.unshotPowerLeft / s.emittedPower);
     if (outputs.wanted("--out-csv")) outputs.write("--out-csv", csvText(solution, scene));
-    if (outputs.wanted("--out-png"))
-      outputs.write("--out-png", pngBytes(solution, camera ? *camera : defaultCamera(scene, solution), width, height));
+    if (outputs.wanted("--out-png")) {
+      const VertexMesh mesh = vertexRadiosity(solution.patches, solution.radiosity, creaseAngle);
+      outputs.write("--out-png",
+                    pngBytes(render(solution, mesh, camera ? *camera : defaultCamera(scene, solution), width, height)));
+    }
     if (outputs.wanted("--out-json"))
       outputs.write("--out-json", jsonSummaryText(solution, options, sceneArg, wall.seconds()));
     outputs.publish();

@@ -12,75 +12,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <map>
 #include <stdexcept>
-#include <tuple>
 
 #include "embree_scene.h"
 #include "global_lines.h"
 
 namespace radiosity {
-namespace {
-
-// Radiosity at each patch corner: the area-weighted mean of the patches of the same polygon that
-// meet there, so the image is smooth across a wall but keeps the edges between walls.
-std::vector<std::array<std::array<double, 3>, 4>> cornerRadiosity(const Solution& solution) {
-  using Key = std::tuple<int, long long, long long, long long>;
-  const BoundingSphere sphere = boundingSphere(solution.patches);
-  const double quantum = 1e-7 * sphere.radius;
-  auto keyOf = [&](const Patch& p, const Vec3& v) {
-    return Key{p.polygon, std::llround(v.x / quantum), std::llround(v.y / quantum), std::llround(v.z / quantum)};
-  };
-  std::map<Key, std::array<double, 4>> sums;  // r, g, b, area
-  for (size_t i = 0; i < solution.patches.size(); ++i) {
-    const Patch& p = solution.patches[i];
-    for (int c = 0; c < p.cornerCount; ++c) {
-      auto& sum = sums[keyOf(p, p.corners[c])];
-      for (int k = 0; k < 3; ++k) sum[k] += solution.radiosity[i][k] * p.area;
-      sum[3] += p.area;
-    }
-  }
-  std::vector<std::array<std::array<double, 3>, 4>> corners(solution.patches.size());
-  for (size_t i = 0; i < solution.patches.size(); ++i) {
-    const Patch& p = solution.patches[i];
-    for (int c = 0; c < 4; ++c) {
-      const auto& sum = sums[keyOf(p, p.corners[std::min(c, p.cornerCount - 1)])];
-      for (int k = 0; k < 3; ++k) corners[i][c][k] = sum[k] / sum[3];
-    }
-  }
-  return corners;
-}
-
-// Barycentric weights of x in triangle abc (x in its plane).
-std::array<double, 3> barycentric(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 n = cross(b - a, c - a);
-  const double area = dot(n, n);
-  const double wa = dot(cross(c - b, x - b), n) / area;
-  const double wb = dot(cross(a - c, x - c), n) / area;
-  return {wa, wb, 1 - wa - wb};
-}
-
-std::array<double, 3> interpolate(const Patch& p, const std::array<std::array<double, 3>, 4>& values, const Vec3& x) {
-  int second = 1, third = 2;
-  auto w = barycentric(x, p.corners[0], p.corners[1], p.corners[2]);
-  if (p.cornerCount == 4 && std::min({w[0], w[1], w[2]}) < 0) {
-    second = 2;
-    third = 3;
-    w = barycentric(x, p.corners[0], p.corners[2], p.corners[3]);
-  }
-  std::array<double, 3> out{};
-  for (int k = 0; k < 3; ++k)
-    out[k] = w[0] * values[0][k] + w[1] * values[second][k] + w[2] * values[third][k];
-  return out;
-}
-
-unsigned char toSrgb(double linear) {
-  linear = std::clamp(linear, 0.0, 1.0);
-  const double v = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
-  return static_cast<unsigned char>(std::lround(255 * v));
-}
-
-}  // namespace
 
 std::string csvText(const Solution& solution, const Scene& scene) {
   std::string text = "patch,material,area,cx,cy,cz,B_r,B_g,B_b\n";
@@ -161,16 +98,18 @@ Camera defaultCamera(const Scene& scene, const Solution& solution) {
   return camera;
 }
 
-std::string pngBytes(const Solution& solution, const Camera& camera, int width, int height) {
+Rendering render(const Solution& solution, const VertexMesh& mesh, const Camera& camera, int width, int height) {
   const EmbreeScene bvh(solution.patches);
-  const auto corners = cornerRadiosity(solution);
   const Vec3 forward = normalize(camera.target - camera.eye);
   const Vec3 right = normalize(cross(forward, camera.up));
   const Vec3 up = cross(right, forward);
   const double halfHeight = std::tan(0.5 * camera.verticalFovDegrees * M_PI / 180);
   const double halfWidth = halfHeight * width / height;
 
-  std::vector<std::array<double, 3>> pixels(size_t(width) * height);
+  Rendering rendering;
+  rendering.width = width;
+  rendering.height = height;
+  rendering.pixels.assign(size_t(width) * height, {});
   std::vector<double> luminance;
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
@@ -181,27 +120,28 @@ std::string pngBytes(const Solution& solution, const Camera& camera, int width, 
       if (hit.patch < 0) continue;
       const Patch& p = solution.patches[hit.patch];
       if (dot(p.normal, direction) >= 0) continue;  // the back of a one-sided face is black
-      auto& pixel = pixels[size_t(y) * width + x];
-      pixel = interpolate(p, corners[hit.patch], camera.eye + direction * hit.distance);
+      auto& pixel = rendering.pixels[size_t(y) * width + x];
+      pixel = interpolatedRadiosity(mesh, hit.patch, camera.eye + direction * hit.distance);
       luminance.push_back(0.2126 * pixel[0] + 0.7152 * pixel[1] + 0.0722 * pixel[2]);
     }
-  // Exposure: the 95th percentile of what is seen maps to white, so a bright lamp cannot
-  // darken the whole picture.
-  double white = 1;
   if (!luminance.empty()) {
     const size_t at = luminance.size() * 95 / 100;
     std::nth_element(luminance.begin(), luminance.begin() + at, luminance.end());
-    white = std::max(luminance[at], 1e-30);
+    rendering.tone.white = std::max(luminance[at], 1e-30);
   }
-  std::vector<unsigned char> rgb(size_t(width) * height * 3);
-  for (size_t i = 0; i < pixels.size(); ++i)
-    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = toSrgb(pixels[i][k] / white);
+  return rendering;
+}
+
+std::string pngBytes(const Rendering& rendering) {
+  std::vector<unsigned char> rgb(rendering.pixels.size() * 3);
+  for (size_t i = 0; i < rendering.pixels.size(); ++i)
+    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = rendering.tone.srgb(rendering.pixels[i][k]);
   // Encoded in memory: stbi_write_png to a file does not report a failed write.
   std::string png;
   const auto append = [](void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
   };
-  if (!stbi_write_png_to_func(append, &png, width, height, 3, rgb.data(), width * 3))
+  if (!stbi_write_png_to_func(append, &png, rendering.width, rendering.height, 3, rgb.data(), rendering.width * 3))
     throw std::runtime_error("cannot encode the PNG image");
   return png;
 }

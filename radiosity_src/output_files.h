@@ -2,20 +2,34 @@
 // set of files they go to.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include "scene.h"
 #include "solver.h"
+#include "tone_map.h"
+#include "vertex_radiosity.h"
 
 namespace radiosity {
 
 std::string csvText(const Solution& solution, const Scene& scene);
 std::string jsonSummaryText(const Solution& solution, const SolverOptions& options, const std::string& scene,
                             double wallSeconds);
-// Renders from `camera` (checked: see checkedCamera), radiosity interpolated at patch corners,
-// tone-mapped to sRGB; returns the PNG file's bytes.
-std::string pngBytes(const Solution& solution, const Camera& camera, int width, int height);
+
+// The solution seen from a camera: linear radiosity per pixel, rows from the top, black where no
+// front face is seen; and the tone map whose white is the 95th percentile of what is seen, so a
+// bright lamp cannot darken the whole picture.
+struct Rendering {
+  int width = 0, height = 0;
+  std::vector<std::array<double, 3>> pixels;
+  ToneMap tone;
+};
+// Ray-casts from `camera` (checked: see checkedCamera), the vertex radiosity of `mesh` (built from
+// `solution`) interpolated across each triangle.
+Rendering render(const Solution& solution, const VertexMesh& mesh, const Camera& camera, int width, int height);
+// The rendering tone-mapped to sRGB: the PNG file's bytes.
+std::string pngBytes(const Rendering& rendering);
 
 // The scene's own camera, or one that looks at the whole scene from its front (+z side).
 Camera defaultCamera(const Scene& scene, const Solution& solution);
