@@ -13,6 +13,7 @@ add_library(radiosity STATIC
   hierarchical_exchange.cpp
   line_casting.cpp
   mesh.cpp
+  mesh_export.cpp
   output_files.cpp
   polygon_geometry.cpp
   power_exchange.cpp

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "mesh_export.h"
 #include "output_files.h"
 #include "run_resources.h"
 #include "scene.h"
@@ -194,10 +195,15 @@ int main(int argc, char** argv) {
   app.add_option("--out-csv", csvPath, "per-patch radiosity (CSV)");
   app.add_option("--out-png", pngPath, "image of the solution from the scene's camera (PNG)");
   app.add_option("--out-json", jsonPath, "run summary (JSON)");
+  std::vector<std::string> meshPaths;
+  app.add_option("--out-mesh", meshPaths,
+                 "the solution as a mesh with vertex colours and radiosity, by extension: FILE.ply (binary PLY) or "
+                 "FILE.glb (glTF 2.0); may be given more than once")
+      ->type_name("FILE")->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   double creaseAngle = kDefaultCreaseAngleDegrees;
   app.add_option("--crease-angle", creaseAngle,
-                 "faces meeting at a smaller angle (degrees) are shaded smoothly across their edge in the PNG;"
-                 " larger angles stay hard edges")
+                 "faces meeting at a smaller angle (degrees) are shaded smoothly across their edge in the PNG and "
+                 "the meshes; larger angles stay hard edges")
       ->capture_default_str()->type_name("DEG")->check(numberIn({0, 180}));
   app.add_option("--camera", cameraArg,
                  "EX,EY,EZ,TX,TY,TZ[,UX,UY,UZ],FOV: eye, target, optionally up, and vertical field of view in degrees");
@@ -223,11 +229,17 @@ int main(int argc, char** argv) {
         sharingArg == "patches" ? HierarchyRequest::Sharing::Patches : HierarchyRequest::Sharing::Density;
     const auto [width, height] = parseImageSize(imageSize);
     const std::optional<Camera> camera = cameraArg.empty() ? std::nullopt : std::optional(parseCamera(cameraArg));
+    std::vector<MeshFormat> meshFormats;
+    for (const std::string& path : meshPaths) meshFormats.push_back(meshFormatOf("--out-mesh", path));
 
     const Scene scene = loadScene(resolveScenePath(sceneArg));
     // Everything that can be refused is refused here, before the solve.
-    OutputFiles outputs({{"--out-csv", csvPath}, {"--out-png", pngPath}, {"--out-json", jsonPath}}, scene.files);
-    const std::int64_t pixels = pngPath.empty() ? 0 : std::int64_t(width) * height;
+    std::vector<OutputFiles::Request> requests{{"--out-csv", csvPath}, {"--out-png", pngPath}, {"--out-json", jsonPath}};
+    for (const std::string& path : meshPaths) requests.push_back({"--out-mesh", path});
+    OutputFiles outputs(requests, scene.files);
+    // The meshes are coloured with the image's exposure, so they render the image too.
+    const bool rendered = !pngPath.empty() || !meshPaths.empty();
+    const std::int64_t pixels = rendered ? std::int64_t(width) * height : 0;
     ResourceEstimate need = estimateResources(scene, options, pixels);
     const AvailableMemory available = availableMemory();
     requireResources(need, available);
@@ -243,10 +255,13 @@ int main(int argc, char** argv) {
                  static_cast<long long>(s.patches), s.channels, static_cast<long long>(s.linesCast),
                  static_cast<long long>(s.iterations), s.unshotPowerLeft / s.emittedPower);
     if (outputs.wanted("--out-csv")) outputs.write("--out-csv", csvText(solution, scene));
-    if (outputs.wanted("--out-png")) {
+    if (rendered) {
       const VertexMesh mesh = vertexRadiosity(solution.patches, solution.radiosity, creaseAngle);
-      outputs.write("--out-png",
-                    pngBytes(render(solution, mesh, camera ? *camera : defaultCamera(scene, solution), width, height)));
+      const Rendering rendering =
+          render(solution, mesh, camera ? *camera : defaultCamera(scene, solution), width, height);
+      if (outputs.wanted("--out-png")) outputs.write("--out-png", pngBytes(rendering));
+      for (size_t i = 0; i < meshPaths.size(); ++i)
+        outputs.write("--out-mesh", meshPaths[i], meshBytes(meshFormats[i], mesh, rendering.tone));
     }
     if (outputs.wanted("--out-json"))
       outputs.write("--out-json", jsonSummaryText(solution, options, sceneArg, wall.seconds()));

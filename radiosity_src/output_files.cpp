@@ -239,14 +239,21 @@ bool OutputFiles::wanted(const std::string& option) const {
   return std::any_of(outputs_.begin(), outputs_.end(), [&](const Output& o) { return o.option == option; });
 }
 
-OutputFiles::Output& OutputFiles::find(const std::string& option) {
+OutputFiles::Output& OutputFiles::find(const std::string& option, const std::string* path) {
   for (Output& output : outputs_)
-    if (output.option == option) return output;
-  throw std::logic_error("OutputFiles: " + option + " was not asked for");
+    if (output.option == option && (!path || output.given == *path)) return output;
+  throw std::logic_error("OutputFiles: " + option + (path ? " " + *path : "") + " was not asked for");
 }
 
 void OutputFiles::write(const std::string& option, const std::string& bytes) {
-  Output& output = find(option);
+  writeTo(find(option, nullptr), bytes);
+}
+
+void OutputFiles::write(const std::string& option, const std::string& path, const std::string& bytes) {
+  writeTo(find(option, &path), bytes);
+}
+
+void OutputFiles::writeTo(Output& output, const std::string& bytes) {
   const std::string where = output.option + " " + output.given;
   std::string temporary = output.target + ".tmp-XXXXXX";
   const int fd = mkstemp(temporary.data());

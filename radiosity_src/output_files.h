@@ -1,5 +1,5 @@
 // The solver's outputs: the per-patch CSV, the JSON run summary and the rendered PNG, and the
-// set of files they go to.
+// set of files they go to (the exported meshes are in mesh_export.h).
 #pragma once
 
 #include <array>
@@ -55,6 +55,8 @@ class OutputFiles {
   bool wanted(const std::string& option) const;
   // Writes the output of `option` to its temporary; throws std::runtime_error on a failed write.
   void write(const std::string& option, const std::string& bytes);
+  // The same for an option given more than once (--out-mesh): the request for `path`.
+  void write(const std::string& option, const std::string& path, const std::string& bytes);
   // Renames every temporary onto its target; throws std::runtime_error when one was not written
   // or a rename fails (which, the folders having been checked, takes the file system changing
   // under the run).
@@ -66,7 +68,8 @@ class OutputFiles {
     std::string target;         // the file replaced: symbolic links followed
     std::string temporary;      // written, not yet renamed onto the target
   };
-  Output& find(const std::string& option);
+  Output& find(const std::string& option, const std::string* path);  // path null: the first
+  void writeTo(Output& output, const std::string& bytes);
   std::vector<Output> outputs_;
 };
 

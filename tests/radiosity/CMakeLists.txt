@@ -4,6 +4,7 @@ add_executable(radiosity_tests
   effects_test.cpp
   form_factor_test.cpp
   hierarchy_test.cpp
+  mesh_export_test.cpp
   run_checks_test.cpp
   scene_loading_test.cpp
   stability_test.cpp
@@ -14,3 +15,4 @@ gtest_discover_tests(radiosity_tests TEST_PREFIX radiosity. DISCOVERY_TIMEOUT 60
 
 add_test(NAME radiosity.bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.sh $<TARGET_FILE:multipath>)
 add_test(NAME radiosity.output_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_files.sh $<TARGET_FILE:multipath>)
+add_test(NAME radiosity.mesh_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_outputs.sh $<TARGET_FILE:multipath>)

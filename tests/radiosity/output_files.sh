@@ -6,35 +6,14 @@
 # Usage: output_files.sh path/to/multipath
 set -u
 multipath=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
-
-printf 'newmtl white\nKd 0.5 0.5 0.5\nnewmtl lamp\nKd 0 0 0\nKe 1 1 1\n' > "$work/scene.mtl"
-printf 'mtllib scene.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nusemtl lamp\nf 1 2 3 4\nusemtl white\nf 4 3 2 1\n' \
-  > "$work/scene.obj"
-out="$work/out"
-mkdir "$out"
-run() { "$multipath" --lines 1000 "$@"; }
-scene=(--scene "$work/scene.obj")
+source "$(dirname "$0")/output_test_common.sh"
 
 # The outputs of a good run, to compare against after each refusal or failure.
 run "${scene[@]}" --out-csv "$out/r.csv" --out-png "$out/r.png" --out-json "$out/r.json" 2>/dev/null || fail "good run: exit status $?"
-snapshot() { (cd "$work" && ls -lA out && md5sum scene.obj scene.mtl $(find out -type f | sort)); }
 before=$(snapshot)
 
-# refused NAME FRAGMENT ARGS...: exit status 2, one line naming the problem, no solve run, and
-# nothing in the folder or the inputs changed.
-refused() {
-  local name=$1 fragment=$2; shift 2
-  run "${scene[@]}" "$@" 2> "$work/$name.err"
-  local status=$?
-  [ "$status" -eq 2 ] || fail "$name: exit status $status, expected 2"
-  grep -qF -- "$fragment" "$work/$name.err" || { fail "$name: stderr lacks '$fragment':"; cat "$work/$name.err"; }
-  [ "$(grep -c . "$work/$name.err")" -eq 1 ] || { fail "$name: not one line on stderr:"; cat "$work/$name.err"; }
-  [ "$(snapshot)" = "$before" ] || fail "$name: files changed"
-}
+# refused NAME FRAGMENT ARGS...: refused_run on the scene.
+refused() { refused_run "$1" "$2" "${scene[@]}" "${@:3}"; }
 
 refused same_path "--out-json $out/r.csv: the same file as --out-csv $out/r.csv" \
   --out-csv "$out/r.csv" --out-json "$out/r.csv"
