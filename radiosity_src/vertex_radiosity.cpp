@@ -24,10 +24,14 @@ struct Corner {
   }
 };
 
-// Union-find over the few patches at one position (their indices in the run of corners).
+// Union-find over the few patches at one position (their indices in the run of corners), kept
+// from one position to the next so that a million positions do not cost a million allocations.
 struct Groups {
   std::vector<std::size_t> parent;
-  explicit Groups(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t(0)); }
+  void reset(std::size_t n) {
+    parent.resize(n);
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+  }
   std::size_t root(std::size_t i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
@@ -49,6 +53,7 @@ VertexMesh vertexRadiosity(const std::vector<Patch>& patches, const std::vector<
   const double cosLimit = std::cos(creaseAngleDegrees * M_PI / 180) - 1e-12;
 
   std::vector<Corner> corners;
+  corners.reserve(4 * patches.size());
   for (std::size_t i = 0; i < patches.size(); ++i) {
     const Patch& p = patches[i];
     mesh.faces[i].count = p.cornerCount;
@@ -62,11 +67,14 @@ VertexMesh vertexRadiosity(const std::vector<Patch>& patches, const std::vector<
   if (corners.size() > std::size_t(INT32_MAX)) throw std::runtime_error("vertexRadiosity: more than 2^31 - 1 corners");
   std::sort(corners.begin(), corners.end());
 
+  Groups groups;
+  std::vector<std::int32_t> vertexOfRoot;
+  std::vector<double> areaOfVertex;  // of vertex first + v, at the position at hand
   for (std::size_t begin = 0, end; begin < corners.size(); begin = end) {
     end = begin;
     while (end < corners.size() && corners[end].position == corners[begin].position) ++end;
     const std::size_t n = end - begin;
-    Groups groups(n);
+    groups.reset(n);
     for (std::size_t a = 0; a < n; ++a)
       for (std::size_t b = a + 1; b < n; ++b) {
         const Patch& pa = patches[corners[begin + a].patch];
@@ -75,8 +83,8 @@ VertexMesh vertexRadiosity(const std::vector<Patch>& patches, const std::vector<
       }
     // One vertex per group, numbered in the order the groups' first corners come.
     const std::size_t first = mesh.vertices.size();
-    std::vector<std::int32_t> vertexOfRoot(n, -1);
-    std::vector<double> areaOfVertex;  // of vertex first + v
+    vertexOfRoot.assign(n, -1);
+    areaOfVertex.clear();
     for (std::size_t a = 0; a < n; ++a) {
       const Corner& corner = corners[begin + a];
       std::int32_t& vertex = vertexOfRoot[groups.root(a)];
