@@ -54,7 +54,7 @@ TEST(VertexRadiosity, ConstantOnASphereOfConstantRadiosity) {
   ASSERT_EQ(patches.size(), 1280u);
   const std::array<double, 3> b = {0.37, 1.91, 123.4};
   const VertexMesh mesh = vertexRadiosity(patches, std::vector<std::array<double, 3>>(patches.size(), b));
-  // The sphere is smooth at 30 degrees (neighbours are about 5 degrees apart): one vertex per
+  // The sphere is smooth at 30 degrees (neighbours are 3 to 6 degrees apart): one vertex per
   // corner of the icosphere, not one per side.
   EXPECT_EQ(mesh.vertices.size(), 642u);
   ASSERT_EQ(mesh.faces.size(), patches.size());
