@@ -202,8 +202,8 @@ int main(int argc, char** argv) {
       ->type_name("FILE")->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   double creaseAngle = kDefaultCreaseAngleDegrees;
   app.add_option("--crease-angle", creaseAngle,
-                 "faces meeting at a smaller angle (degrees) are shaded smoothly across their edge in the PNG and "
-                 "the meshes; larger angles stay hard edges")
+                 "faces meeting at this angle (degrees) or less are shaded smoothly across their edge in the PNG "
+                 "and the meshes; larger angles stay hard edges")
       ->capture_default_str()->type_name("DEG")->check(numberIn({0, 180}));
   app.add_option("--camera", cameraArg,
                  "EX,EY,EZ,TX,TY,TZ[,UX,UY,UZ],FOV: eye, target, optionally up, and vertical field of view in degrees");
@@ -234,7 +234,8 @@ int main(int argc, char** argv) {
 
     const Scene scene = loadScene(resolveScenePath(sceneArg));
     // Everything that can be refused is refused here, before the solve.
-    std::vector<OutputFiles::Request> requests{{"--out-csv", csvPath}, {"--out-png", pngPath}, {"--out-json", jsonPath}};
+    std::vector<OutputFiles::Request> requests{
+        {"--out-csv", csvPath}, {"--out-png", pngPath}, {"--out-json", jsonPath}};
     for (const std::string& path : meshPaths) requests.push_back({"--out-mesh", path});
     OutputFiles outputs(requests, scene.files);
     // The meshes are coloured with the image's exposure, so they render the image too.

@@ -14,7 +14,7 @@
 
 namespace radiosity {
 
-// Faces meeting at a vertex at a smaller angle than this are shaded as one surface. 30 degrees
+// Faces meeting at a vertex at this angle or less are shaded as one surface. 30 degrees
 // smooths a sphere of 80 triangles (18 to 22 degrees between neighbours) and keeps
 // a box's edges (90 degrees) and most bevels (45) sharp.
 constexpr double kDefaultCreaseAngleDegrees = 30;

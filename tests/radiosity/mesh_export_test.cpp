@@ -92,7 +92,8 @@ std::vector<std::array<float, 3>> vec3Accessor(const nlohmann::json& gltf, const
   const auto& view = gltf["bufferViews"][accessor["bufferView"].get<int>()];
   EXPECT_EQ(accessor["componentType"], 5126);
   EXPECT_EQ(accessor["type"], "VEC3");
-  const std::size_t count = accessor["count"], begin = view["byteOffset"].get<std::size_t>() + accessor.value("byteOffset", 0);
+  const std::size_t count = accessor["count"];
+  const std::size_t begin = view["byteOffset"].get<std::size_t>() + accessor.value("byteOffset", 0);
   EXPECT_LE(12 * count, view["byteLength"].get<std::size_t>());
   std::vector<std::array<float, 3>> out;
   for (std::size_t i = 0; i < count; ++i)
