@@ -1,7 +1,6 @@
 # The annotated sequential radiosity solver: library `radiosity` (everything the blocks call,
 # compiled into master and slave alike once translated) and the `multipath` program.
 find_package(embree 3 REQUIRED)
-find_package(tinyobjloader REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
@@ -28,7 +27,7 @@ add_library(radiosity STATIC
 )
 target_include_directories(radiosity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(radiosity PRIVATE RADIOSITY_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
-target_link_libraries(radiosity PUBLIC embree tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json PkgConfig::STB)
+target_link_libraries(radiosity PUBLIC embree nlohmann_json::nlohmann_json PkgConfig::STB)
 
 # The annotated program: the state, the program function and its blocks.
 add_library(radiosity_program STATIC multipath_program.cpp)

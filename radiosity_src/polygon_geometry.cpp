@@ -41,6 +41,17 @@ Vec3 newellNormal(const std::vector<Vec3>& corners) {
 
 double polygonArea(const std::vector<Vec3>& corners) { return 0.5 * length(newellNormal(corners)); }
 
+bool hasNoArea(const std::vector<Vec3>& corners) {
+  Vec3 twiceArea;  // Newell's normal of the corners taken from the first
+  double longestEdge = 0;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const Vec3& next = corners[(i + 1) % corners.size()];
+    twiceArea += cross(corners[i] - corners[0], next - corners[0]);
+    longestEdge = std::max(longestEdge, length(next - corners[i]));
+  }
+  return 0.5 * length(twiceArea) <= 1e-14 * longestEdge * longestEdge;
+}
+
 double relativeNonPlanarity(const std::vector<Vec3>& corners) {
   const Vec3 n = newellNormal(corners);
   const double len = length(n);

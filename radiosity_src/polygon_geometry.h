@@ -12,6 +12,12 @@ namespace radiosity {
 Vec3 newellNormal(const std::vector<Vec3>& corners);
 double polygonArea(const std::vector<Vec3>& corners);
 
+// Area under 1e-14 of its longest edge squared: corners collinear or coinciding to rounding.
+// Judged against the polygon's own size, not the scene's (one stray vertex far away must not
+// make every face small), and measured from its first corner, so that a face far from the
+// origin is judged as finely as one near it.
+bool hasNoArea(const std::vector<Vec3>& corners);
+
 // Largest distance of a corner from the polygon's mean plane, relative to the polygon's size.
 double relativeNonPlanarity(const std::vector<Vec3>& corners);
 

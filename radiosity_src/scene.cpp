@@ -1,13 +1,17 @@
 #include "scene.h"
 
-#include <tiny_obj_loader.h>
-
+#include <algorithm>
 #include <cerrno>
+#include <cfloat>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
+#include <string_view>
 
 #include "polygon_geometry.h"
 
@@ -18,8 +22,276 @@
 namespace radiosity {
 namespace {
 
-[[noreturn]] void fail(const std::string& file, int line, const std::string& what) {
-  throw InputError(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what);
+// Ear clipping costs up to corners^3 steps: a concave face of 1024 corners takes about 0.1 s,
+// one of 8192 about 20 s, and it is done twice (estimate, then mesh). Larger faces are refused.
+constexpr std::size_t kMostFaceCorners = 1024;
+
+// Embree intersects in float and multiplies three coordinates (its watertight test): past 1e12
+// the products overflow and lines miss faces, under 1e-10 they underflow. And float keeps about
+// 7 digits: a scene farther from the origin than 1e5 times its size has its faces moved.
+constexpr double kLargestCoordinate = 1e12;
+constexpr double kSmallestSceneSize = 1e-10;
+constexpr double kFarthestRelativeToSize = 1e5;
+
+// Where a message points: FILE:LINE, or FILE alone when `line` is 0.
+struct Place {
+  std::string_view file;  // a view, so that naming every line of a large file costs no copy
+  int line = 0;
+  std::string text() const { return std::string(file) + (line > 0 ? ":" + std::to_string(line) : ""); }
+};
+
+[[noreturn]] void fail(const Place& at, const std::string& what) { throw InputError(at.text() + ": " + what); }
+
+// A word of the input as a message shows it: quoted, cut short, control characters as '?', so
+// that a hostile file still gets one readable line.
+std::string shownWord(std::string_view word) {
+  constexpr std::size_t kLongest = 40;
+  std::string shown;
+  for (char c : word.substr(0, kLongest)) shown += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  return "'" + shown + (word.size() > kLongest ? "...'" : "'");
+}
+
+// One line as OBJ and MTL mean it: a `\` at its end joins the next line, a word starting with
+// `#` starts a comment (so `f 1 2 3 # lid` is a face, and `usemtl a#1` names `a#1`).
+struct SourceLine {
+  int number = 0;                       // its first physical line, for messages
+  std::vector<std::string_view> words;  // before the comment; they point into the reader's buffer
+  std::vector<std::string_view> commentWords;
+};
+
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+// The words of `text` into `words`, whose storage is reused from line to line.
+void splitWords(std::string_view text, std::vector<std::string_view>& words) {
+  words.clear();
+  std::size_t at = 0;
+  while (at < text.size()) {
+    while (at < text.size() && isBlank(text[at])) ++at;
+    const std::size_t start = at;
+    while (at < text.size() && !isBlank(text[at])) ++at;
+    if (at > start) words.push_back(text.substr(start, at - start));
+  }
+}
+
+// Reads a file line by line, with its name for messages. A UTF-8 byte-order mark (which some
+// Windows editors write) is not part of the first line.
+class LineReader {
+ public:
+  LineReader(const std::string& path, std::ifstream& in) : path_(path), in_(in) {}
+
+  bool next(SourceLine& line) {
+    joined_.clear();
+    line.number = 0;
+    while (std::getline(in_, physical_)) {
+      ++physicalNumber_;
+      if (physicalNumber_ == 1 && physical_.compare(0, 3, "\xEF\xBB\xBF") == 0) physical_.erase(0, 3);
+      if (line.number == 0) line.number = physicalNumber_;
+      while (!physical_.empty() && isBlank(physical_.back())) physical_.pop_back();
+      const bool continues = !physical_.empty() && physical_.back() == '\\';
+      if (continues) physical_.back() = ' ';
+      joined_ += physical_;
+      if (!continues) break;
+    }
+    if (in_.bad()) fail({path_, physicalNumber_}, "cannot read the file");
+    if (line.number == 0) return false;
+    splitWords(joined_, line.words);
+    line.commentWords.clear();
+    for (std::size_t w = 0; w < line.words.size(); ++w)
+      if (line.words[w][0] == '#') {
+        const std::size_t commentStart = static_cast<std::size_t>(line.words[w].data() - joined_.data()) + 1;
+        splitWords(std::string_view(joined_).substr(commentStart), line.commentWords);
+        line.words.resize(w);
+        break;
+      }
+    return true;
+  }
+
+ private:
+  std::string path_;
+  std::ifstream& in_;
+  std::string joined_, physical_;  // kept from line to line, so that their storage is reused
+  int physicalNumber_ = 0;
+};
+
+// Opens `path`, or says why it cannot be read.
+std::string openForReading(const std::string& path, std::ifstream& in) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) return "it is a folder";
+  errno = 0;
+  in.open(path);
+  if (in) return "";
+  return errno != 0 ? std::strerror(errno) : "cannot open it";
+}
+
+// A number for a message: 3 digits, not 309.
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+// A number of the input, checked: decimal (hexadecimal floats are no OBJ or MTL syntax, and
+// other readers would take `0x1p3` for 0), finite, and within float range, where Embree works.
+// Denormals and numbers too small for a double are read as what they are, or 0.
+double readNumber(std::string_view word, const Place& at, const std::string& what, double largest) {
+  std::string_view digits = word;
+  if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-') digits.remove_prefix(1);  // from_chars takes no '+'
+  double value = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  const bool whole = end == digits.data() + digits.size() && end != digits.data();
+  const std::string_view magnitude = digits.substr(!digits.empty() && digits[0] == '-' ? 1 : 0);
+  if (magnitude.size() > 1 && magnitude[0] == '0' && (magnitude[1] == 'x' || magnitude[1] == 'X'))
+    fail(at, what + " " + shownWord(word) + " is a hexadecimal number: write it in decimal");
+  if (!whole) fail(at, what + " " + shownWord(word) + " is not a number");
+  if (!std::isfinite(value)) fail(at, what + " " + shownWord(word) + " is not a finite number");  // inf, nan
+  // Out of a double's range: strtod tells an overflow (infinity) from an underflow (0 or a denormal).
+  if (error == std::errc::result_out_of_range) value = std::strtod(std::string(digits).c_str(), nullptr);
+  if (std::abs(value) > FLT_MAX)
+    fail(at, what + " " + shownWord(word) + " is beyond the range of float (3.4e38), in which the ray tracer works");
+  if (std::abs(value) > largest)
+    fail(at, what + " " + shownWord(word) + " is beyond +-" + shortNumber(largest) +
+                 ", where the ray tracer's float arithmetic overflows");
+  return value;
+}
+
+// The most numbers a line holds: a vertex with a colour, x y z r g b a.
+constexpr std::size_t kMostNumbers = 7;
+using Numbers = std::array<double, kMostNumbers>;
+
+// Words `from` to `from + count - 1` of the line as numbers, each at most `largest` in size;
+// fails if one is missing or bad.
+Numbers readNumbers(const SourceLine& line, std::size_t from, std::size_t count, const Place& at,
+                    const std::string& what, double largest = FLT_MAX) {
+  if (line.words.size() < from + count) fail(at, what + " needs " + std::to_string(count) + " numbers");
+  Numbers values{};
+  for (std::size_t w = from; w < from + count; ++w) values[w - from] = readNumber(line.words[w], at, what, largest);
+  return values;
+}
+
+// The words from `from` on, joined by single spaces: a name (`o`, `g`, `newmtl`, `usemtl`),
+// which may have spaces in it.
+std::string restOfLine(const std::vector<std::string_view>& words, std::size_t from) {
+  std::string text;
+  for (std::size_t w = from; w < words.size(); ++w) {
+    if (!text.empty()) text += ' ';
+    text += words[w];
+  }
+  return text;
+}
+
+// `# camera eye X Y Z target X Y Z up X Y Z fov DEGREES`, in any order. Only a comment whose
+// first word is `camera` and whose second is one of these is a camera line: `# camera: a Nikon`
+// is a comment like any other.
+bool isCameraLine(const SourceLine& line) {
+  const auto& c = line.commentWords;
+  return c.size() >= 2 && c[0] == "camera" &&
+         (c[1] == "eye" || c[1] == "target" || c[1] == "up" || c[1] == "fov");
+}
+
+Camera readCamera(const SourceLine& line, const Place& at) {
+  SourceLine camera;
+  camera.words = line.commentWords;
+  Camera result;
+  bool upGiven = false;
+  for (std::size_t w = 1; w < camera.words.size();) {
+    const std::string_view part = camera.words[w];
+    const std::size_t count = part == "fov" ? 1 : 3;
+    if (part != "fov" && part != "eye" && part != "target" && part != "up")
+      fail(at, "unknown camera word " + shownWord(part) + " (eye, target, up, fov)");
+    const bool position = part == "eye" || part == "target";
+    const Numbers v = readNumbers(camera, w + 1, count, at, "camera " + std::string(part),
+                                  position ? kLargestCoordinate : FLT_MAX);
+    if (part == "fov") result.verticalFovDegrees = v[0];
+    if (part == "eye") result.eye = {v[0], v[1], v[2]};
+    if (part == "target") result.target = {v[0], v[1], v[2]};
+    if (part == "up") result.up = {v[0], v[1], v[2]}, upGiven = true;
+    w += 1 + count;
+  }
+  return checkedCamera(result, upGiven, at.text());
+}
+
+// `Kd` or `Ke`: one value (grey) or three (red, green, blue).
+std::array<double, 3> readColour(const SourceLine& line, const Place& at, const std::string& what) {
+  const std::size_t given = line.words.size() - 1;
+  if (given >= 1 && (line.words[1] == "spectral" || line.words[1] == "xyz"))
+    fail(at, what + " " + std::string(line.words[1]) + " is not read: give 1 (grey) or 3 (RGB) numbers");
+  if (given != 1 && given != 3) fail(at, what + " needs 1 (grey) or 3 (RGB) numbers");
+  const Numbers v = readNumbers(line, 1, given, at, what);
+  return given == 1 ? std::array<double, 3>{v[0], v[0], v[0]} : std::array<double, 3>{v[0], v[1], v[2]};
+}
+
+// What the OBJ reader gathers before materials are resolved: each face remembers which
+// `usemtl` line was in force (-1 for none), so that an undefined name is reported at its line.
+struct ObjReading {
+  Scene scene;
+  std::map<std::string, int> materialByName;
+  std::map<std::string, std::string> materialDefinedAt;  // FILE:LINE of its newmtl
+  std::vector<std::pair<std::string, int>> materialUses;    // each `usemtl` of the OBJ: name and line
+  std::vector<int> faceUse;                                 // per polygon: its index in materialUses
+  std::vector<std::string> libraries;                       // MTL paths read, to read each once
+};
+
+void readMaterialLibrary(const std::string& path, const Place& namedAt, ObjReading& reading) {
+  std::ifstream in;
+  const std::string whyNot = openForReading(path, in);
+  if (!whyNot.empty()) fail(namedAt, "cannot open material library " + path + ": " + whyNot);
+  LineReader reader(path, in);
+  SourceLine line;
+  int current = -1;  // index of the material being defined
+  int defined = 0;
+  auto& materials = reading.scene.materials;
+  while (reader.next(line)) {
+    if (line.words.empty()) continue;
+    const std::string_view keyword = line.words[0];
+    const Place at{path, line.number};
+    if (keyword == "newmtl") {
+      const std::string name = restOfLine(line.words, 1);
+      if (name.empty()) fail(at, "newmtl needs a material name");
+      const auto first = reading.materialDefinedAt.find(name);
+      if (first != reading.materialDefinedAt.end())
+        fail(at, "material " + shownWord(name) + " is defined twice (first at " + first->second + ")");
+      reading.materialDefinedAt.emplace(name, at.text());
+      reading.materialByName.emplace(name, static_cast<int>(materials.size()));
+      current = static_cast<int>(materials.size());
+      materials.push_back(Material{name, {}, {}});
+      ++defined;
+    } else if (keyword == "Kd" || keyword == "Ke") {
+      const bool reflectance = keyword == "Kd";
+      const std::string what = reflectance ? "reflectance Kd" : "emission Ke";
+      if (current < 0) fail(at, what + " comes before any newmtl");
+      const std::array<double, 3> colour = readColour(line, at, what);
+      for (double c : colour) {
+        if (reflectance && (c < 0 || c > 1)) fail(at, "reflectance Kd must lie in [0, 1]");
+        if (!reflectance && c < 0) fail(at, "emission Ke must not be negative");
+      }
+      Material& material = materials[static_cast<std::size_t>(current)];
+      (reflectance ? material.reflectance : material.emission) = colour;
+    }
+  }
+  if (defined == 0) fail(namedAt, "material library " + path + " defines no material (no newmtl line)");
+}
+
+// Face corner `V`, `V/T`, `V//N` or `V/T/N`: the vertex, 0-based, counted from the end when
+// negative. Texture and normal indices are not used.
+std::size_t cornerVertex(std::string_view corner, std::size_t verticesSoFar, const Place& at) {
+  const std::string_view index = corner.substr(0, corner.find('/'));
+  const std::string_view rest = corner.substr(index.size());
+  long long value = 0;
+  const auto [end, error] = std::from_chars(index.data(), index.data() + index.size(), value);
+  if (end != index.data() + index.size() || index.empty() ||
+      rest.find_first_not_of("0123456789-/") != std::string_view::npos)
+    fail(at, "face corner " + shownWord(corner) + " is not a vertex index (V, V/T, V//N or V/T/N)");
+  const long long count = static_cast<long long>(verticesSoFar);
+  const bool inRange = error == std::errc() && value != 0 && value >= -count && value <= count;
+  if (!inRange)
+    fail(at, "face index " + std::string(index.substr(0, 40)) + " out of range (" + std::to_string(verticesSoFar) +
+                 " vertices defined so far)");
+  return static_cast<std::size_t>(value < 0 ? count + value : value - 1);
+}
+
+std::string resolveLibraryPath(const std::string& objDirectory, std::string_view name) {
+  if (!name.empty() && name[0] == '/') return std::string(name);
+  return objDirectory + "/" + std::string(name);
 }
 
 std::string directoryOf(const std::string& path) {
@@ -27,109 +299,118 @@ std::string directoryOf(const std::string& path) {
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
 }
 
-// Reads `count` numbers after the keyword; fails with the line if one is missing or not finite.
-std::vector<double> readNumbers(std::istringstream& in, int count, const std::string& file, int line,
-                                const std::string& what) {
-  std::vector<double> values;
-  std::string token;
-  while (static_cast<int>(values.size()) < count && in >> token) {
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(token.c_str(), &end);
-    if (end == token.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-      fail(file, line, what + " '" + token + "' is not a finite number");
-    values.push_back(v);
-  }
-  if (static_cast<int>(values.size()) < count)
-    fail(file, line, what + " needs " + std::to_string(count) + " numbers");
-  return values;
-}
-
-// tinyobjloader is lenient: it reads `nan` as 0, ignores out-of-range indices with a warning and
-// reports no line numbers. This pass checks what it would accept silently, with lines.
-struct ObjCheck {
-  std::vector<std::string> mtlFiles;
-  std::optional<Camera> camera;
-};
-
-ObjCheck checkObjText(const std::string& file, std::istream& text) {
-  ObjCheck check;
-  std::string line;
-  long vertexCount = 0;
-  bool haveMaterial = false;
-  for (int lineNo = 1; std::getline(text, line); ++lineNo) {
-    std::istringstream in(line);
-    std::string keyword;
-    if (!(in >> keyword)) continue;
+void readObj(const std::string& objPath, std::ifstream& in, ObjReading& reading) {
+  Scene& scene = reading.scene;
+  std::vector<Vec3> vertices;
+  int currentUse = -1;
+  std::string objectName;   // of the last `o` or `g`; "" before any
+  int currentObject = -1;   // made when its first face comes, so that empty objects do not count
+  LineReader reader(objPath, in);
+  SourceLine line;
+  while (reader.next(line)) {
+    const Place at{objPath, line.number};
+    if (line.words.empty()) {
+      if (isCameraLine(line)) scene.camera = readCamera(line, at);
+      continue;
+    }
+    const std::string_view keyword = line.words[0];
     if (keyword == "v") {
-      readNumbers(in, 3, file, lineNo, "vertex coordinate");
-      ++vertexCount;
+      // x y z, then perhaps a weight w or an RGB(A) colour, which radiosity does not use but checks.
+      const std::size_t numbers = std::max<std::size_t>(3, line.words.size() - 1);
+      if (numbers == 5 || numbers > kMostNumbers)
+        fail(at, "a vertex has 3 coordinates, then perhaps a weight or a colour (4, 6 or 7 numbers)");
+      static const std::string kWhat = "vertex coordinate";  // built once: there are millions of vertices
+      const Numbers v = readNumbers(line, 1, 3, at, kWhat, kLargestCoordinate);
+      readNumbers(line, 4, numbers - 3, at, kWhat);  // checked, not used
+      vertices.push_back({v[0], v[1], v[2]});
     } else if (keyword == "f") {
-      if (!haveMaterial) fail(file, lineNo, "face has no material: put `usemtl NAME` before it");
-      std::string corner;
-      int corners = 0;
-      while (in >> corner) {
-        const long index = std::strtol(corner.c_str(), nullptr, 10);
-        const long resolved = index < 0 ? vertexCount + index + 1 : index;
-        if (index == 0 || resolved < 1 || resolved > vertexCount)
-          fail(file, lineNo, "face index " + std::to_string(index) + " out of range (" +
-                                 std::to_string(vertexCount) + " vertices defined so far)");
-        ++corners;
+      const std::size_t corners = line.words.size() - 1;
+      if (corners < 3) fail(at, "a face needs at least 3 vertices");
+      if (corners > kMostFaceCorners)
+        fail(at, "a face of " + std::to_string(corners) + " corners: at most " + std::to_string(kMostFaceCorners) +
+                     " are read (split it into smaller faces)");
+      if (currentObject < 0) {
+        currentObject = static_cast<int>(scene.objectNames.size());
+        scene.objectNames.push_back(objectName);
       }
-      if (corners < 3) fail(file, lineNo, "a face needs at least 3 vertices");
+      Polygon polygon;
+      polygon.object = currentObject;
+      polygon.corners.reserve(corners);
+      for (std::size_t w = 1; w <= corners; ++w)
+        polygon.corners.push_back(vertices[cornerVertex(line.words[w], vertices.size(), at)]);
+      if (hasNoArea(polygon.corners)) {
+        ++scene.droppedDegenerateFaces;
+        continue;
+      }
+      scene.polygons.push_back(std::move(polygon));
+      reading.faceUse.push_back(currentUse);
     } else if (keyword == "usemtl") {
-      haveMaterial = true;
+      const std::string name = restOfLine(line.words, 1);
+      if (name.empty()) fail(at, "usemtl needs a material name");
+      currentUse = static_cast<int>(reading.materialUses.size());
+      reading.materialUses.push_back({name, line.number});
     } else if (keyword == "mtllib") {
-      std::string name;
-      while (in >> name) check.mtlFiles.push_back(name);
-    } else if (keyword == "#") {
-      std::string word;
-      if (in >> word && word == "camera") {
-        // # camera eye X Y Z target X Y Z up X Y Z fov DEGREES
-        Camera camera;
-        bool upGiven = false;
-        std::string part;
-        while (in >> part) {
-          if (part == "fov") {
-            camera.verticalFovDegrees = readNumbers(in, 1, file, lineNo, "camera fov")[0];
-            continue;
-          }
-          const auto v = readNumbers(in, 3, file, lineNo, "camera " + part);
-          const Vec3 p{v[0], v[1], v[2]};
-          if (part == "eye") camera.eye = p;
-          else if (part == "target") camera.target = p;
-          else if (part == "up") {
-            camera.up = p;
-            upGiven = true;
-          } else fail(file, lineNo, "unknown camera word '" + part + "' (eye, target, up, fov)");
-        }
-        check.camera = checkedCamera(camera, upGiven, file + ":" + std::to_string(lineNo));
+      if (line.words.size() < 2) fail(at, "mtllib needs a file name");
+      for (std::size_t w = 1; w < line.words.size(); ++w) {
+        const std::string path = resolveLibraryPath(directoryOf(objPath), line.words[w]);
+        if (std::find(reading.libraries.begin(), reading.libraries.end(), path) != reading.libraries.end()) continue;
+        reading.libraries.push_back(path);
+        readMaterialLibrary(path, at, reading);
+        scene.files.push_back(path);
       }
-    }
-  }
-  return check;
-}
-
-void checkMtlText(const std::string& file, std::istream& text) {
-  std::string line;
-  for (int lineNo = 1; std::getline(text, line); ++lineNo) {
-    std::istringstream in(line);
-    std::string keyword;
-    if (!(in >> keyword)) continue;
-    if (keyword == "Kd") {
-      for (double rho : readNumbers(in, 3, file, lineNo, "reflectance Kd"))
-        if (rho < 0 || rho > 1) fail(file, lineNo, "reflectance Kd must lie in [0, 1]");
-    } else if (keyword == "Ke") {
-      for (double e : readNumbers(in, 3, file, lineNo, "emission Ke"))
-        if (e < 0) fail(file, lineNo, "emission Ke must not be negative");
+    } else if (keyword == "o" || keyword == "g") {
+      objectName = restOfLine(line.words, 1);
+      currentObject = -1;
     }
   }
 }
 
-std::ifstream openOrFail(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) fail(path, 0, "cannot open file");
-  return in;
+// Each face's material from the `usemtl` in force; faces with none get a grey one, so that a
+// mesh exported without materials can be dropped into a room.
+void resolveMaterials(ObjReading& reading) {
+  Scene& scene = reading.scene;
+  std::vector<int> materialOfUse;
+  for (const auto& [name, line] : reading.materialUses) {
+    const auto found = reading.materialByName.find(name);
+    if (found == reading.materialByName.end())
+      fail({reading.scene.source, line}, "usemtl " + shownWord(name) + ": " +
+                   (reading.libraries.empty() ? "no mtllib line names a material library"
+                                              : "no material library defines it"));
+    materialOfUse.push_back(found->second);
+  }
+  int defaultMaterial = -1;
+  for (std::size_t p = 0; p < scene.polygons.size(); ++p) {
+    const int use = reading.faceUse[p];
+    if (use < 0 && defaultMaterial < 0) {
+      defaultMaterial = static_cast<int>(scene.materials.size());
+      scene.materials.push_back(Material{"default grey (no usemtl)", {0.5, 0.5, 0.5}, {0, 0, 0}});
+    }
+    scene.polygons[p].material = use < 0 ? defaultMaterial : materialOfUse[static_cast<std::size_t>(use)];
+    if (use < 0) ++scene.facesWithDefaultMaterial;
+  }
+}
+
+// The checks of the whole scene's size that the float arithmetic of the ray tracer needs.
+void checkSceneSize(const Scene& scene) {
+  Vec3 lowest = scene.polygons[0].corners[0], highest = lowest;
+  for (const Polygon& polygon : scene.polygons)
+    for (const Vec3& c : polygon.corners) {
+      lowest = {std::min(lowest.x, c.x), std::min(lowest.y, c.y), std::min(lowest.z, c.z)};
+      highest = {std::max(highest.x, c.x), std::max(highest.y, c.y), std::max(highest.z, c.z)};
+    }
+  const Vec3 extent = highest - lowest;
+  const double size = std::max({extent.x, extent.y, extent.z});
+  double farthest = 0;
+  for (const Vec3& corner : {lowest, highest})
+    farthest = std::max({farthest, std::abs(corner.x), std::abs(corner.y), std::abs(corner.z)});
+  const std::string span = "the scene's faces span " + shortNumber(size);
+  if (size < kSmallestSceneSize)
+    fail({scene.source, 0}, span + ", under " + shortNumber(kSmallestSceneSize) +
+                                ", where the ray tracer's float arithmetic underflows: scale the scene up");
+  if (farthest > kFarthestRelativeToSize * size)
+    fail({scene.source, 0}, span + " at " + shortNumber(farthest) +
+                                " from the origin: the ray tracer's float (7 digits) cannot place them; move them "
+                                "within " + shortNumber(kFarthestRelativeToSize) + " times their span of the origin");
 }
 
 }  // namespace
@@ -154,75 +435,17 @@ std::string resolveScenePath(const std::string& nameOrPath) {
 }
 
 Scene loadScene(const std::string& objPath) {
-  ObjCheck check;
-  {
-    std::ifstream obj = openOrFail(objPath);
-    check = checkObjText(objPath, obj);
-  }
-  const std::string dir = directoryOf(objPath);
-  for (const auto& mtl : check.mtlFiles) {
-    const std::string mtlPath = dir + "/" + mtl;
-    std::ifstream in = openOrFail(mtlPath);
-    checkMtlText(mtlPath, in);
-  }
-
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = false;  // we mesh polygons ourselves; non-planar ones are split below
-  config.mtl_search_path = dir;
-  tinyobj::ObjReader reader;
-  const bool parsed = reader.ParseFromFile(objPath, config);
-  std::string complaint = reader.Error() + reader.Warning();
-  if (!parsed || !complaint.empty()) {
-    while (!complaint.empty() && complaint.back() == '\n') complaint.pop_back();
-    for (auto& c : complaint)
-      if (c == '\n') c = ' ';
-    fail(objPath, 0, complaint.empty() ? "cannot parse" : complaint);
-  }
-
-  Scene scene;
-  scene.source = objPath;
-  scene.files.push_back(objPath);
-  for (const auto& mtl : check.mtlFiles) scene.files.push_back(dir + "/" + mtl);
-  scene.camera = check.camera;
-  for (const auto& m : reader.GetMaterials()) {
-    Material material;
-    material.name = m.name;
-    for (int c = 0; c < 3; ++c) {
-      material.reflectance[c] = m.diffuse[c];
-      material.emission[c] = m.emission[c];
-    }
-    scene.materials.push_back(material);
-  }
-
-  const auto& vertices = reader.GetAttrib().vertices;
-  double extent = 0;
-  for (double v : vertices) extent = std::max(extent, std::abs(v));
-  const double degenerateArea = 1e-14 * extent * extent;
-
-  for (const auto& shape : reader.GetShapes()) {
-    const int object = static_cast<int>(scene.objectNames.size());
-    scene.objectNames.push_back(shape.name);
-    size_t next = 0;
-    for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
-      Polygon polygon;
-      polygon.object = object;
-      polygon.material = shape.mesh.material_ids[f];
-      if (polygon.material < 0 || polygon.material >= static_cast<int>(scene.materials.size()))
-        fail(objPath, 0, "face " + std::to_string(f) + " of object '" + shape.name +
-                             "' names a material that no MTL file defines");
-      for (unsigned k = 0; k < shape.mesh.num_face_vertices[f]; ++k) {
-        const int vi = shape.mesh.indices[next++].vertex_index;
-        polygon.corners.push_back({vertices[3 * vi], vertices[3 * vi + 1], vertices[3 * vi + 2]});
-      }
-      if (polygonArea(polygon.corners) <= degenerateArea) {
-        ++scene.droppedDegenerateFaces;
-        continue;
-      }
-      scene.polygons.push_back(std::move(polygon));
-    }
-  }
-  if (scene.polygons.empty()) fail(objPath, 0, "the scene has no faces with a non-zero area");
-  return scene;
+  std::ifstream in;
+  const std::string whyNot = openForReading(objPath, in);
+  if (!whyNot.empty()) fail({objPath, 0}, "cannot open file (" + whyNot + ")");
+  ObjReading reading;
+  reading.scene.source = objPath;
+  reading.scene.files.push_back(objPath);
+  readObj(objPath, in, reading);
+  resolveMaterials(reading);
+  if (reading.scene.polygons.empty()) fail({objPath, 0}, "the scene has no faces with a non-zero area");
+  checkSceneSize(reading.scene);
+  return std::move(reading.scene);
 }
 
 }  // namespace radiosity

@@ -52,6 +52,7 @@ struct Scene {
   std::optional<Camera> camera;  // from a `# camera ...` line in the OBJ, if any (checked)
   std::vector<std::string> files;  // the OBJ and the MTL files read: no output may replace one
   int droppedDegenerateFaces = 0;
+  int facesWithDefaultMaterial = 0;  // faces with no `usemtl` before them: grey, reflectance 0.5
 };
 
 // Every problem with an input file: one line, "file:line: what is wrong".
@@ -59,7 +60,8 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads an OBJ (and the MTL files it names), validates everything, throws InputError.
+// Reads an OBJ (and the MTL files it names), validates everything, throws InputError. Read
+// itself (no OBJ library): the one reader that checks a line is the one that takes its values.
 Scene loadScene(const std::string& objPath);
 
 // A built-in scene name (cornell_box, office, cube) resolves to its shipped file; any other
