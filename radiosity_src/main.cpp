@@ -249,6 +249,11 @@ int main(int argc, char** argv) {
     if (scene.droppedDegenerateFaces > 0)
       std::fprintf(stderr, "multipath: warning: %s: %d zero-area faces dropped\n", scene.source.c_str(),
                    scene.droppedDegenerateFaces);
+    if (scene.facesWithDefaultMaterial > 0)
+      std::fprintf(stderr,
+                   "multipath: warning: %s: faces without a material (no usemtl before them): %d, made grey "
+                   "(reflectance 0.5, no emission)\n",
+                   scene.source.c_str(), scene.facesWithDefaultMaterial);
 
     const Solution solution = solve(scene, options);
     const RunSummary& s = solution.summary;

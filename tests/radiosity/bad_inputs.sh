@@ -21,12 +21,14 @@ expect() {
 }
 
 printf 'newmtl white\nKd 0.5 0.5 0.5\nnewmtl lamp\nKd 0 0 0\nKe 1 1 1\n' > "$work/ok.mtl"
+# triangle LIBRARY MATERIAL: an OBJ of one triangle of that material from that library.
+triangle() { printf 'mtllib %s\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl %s\nf 1 2 3\n' "$1" "$2"; }
 square='mtllib ok.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n'
 printf "${square}usemtl white\nf 1 2 3 4\n" > "$work/dark.obj"
 printf "${square}usemtl lamp\nf 1 2 9\n" > "$work/index.obj"
 printf 'mtllib ok.mtl\nv 0 0 0\nv nan 1 0\n' > "$work/nan.obj"
 printf 'newmtl white\nKd 1.2 0.5 0.5\n' > "$work/bright.mtl"
-printf 'mtllib bright.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl white\nf 1 2 3\n' > "$work/bright.obj"
+triangle bright.mtl white > "$work/bright.obj"
 printf "${square}" > "$work/empty.obj"
 printf "${square}usemtl lamp\nf 1 2 3 4\n" > "$work/lamp.obj"
 
@@ -92,6 +94,46 @@ expect camera_option_up "--camera: the camera's up vector lies along its view di
   -- --scene "$work/lamp.obj" --camera 0,5,0,0,0,0,0,-2,0,40
 expect camera_option_fov "--camera: the camera's field of view" -- --scene "$work/lamp.obj" --camera 0,0,5,0,0,0,0
 expect line_sharing "--line-sharing" -- --line-sharing evenly
+
+# Scene files: numbers the ray tracer cannot hold, faces the old reader cut, material errors
+# at the OBJ line that names them.
+printf "${square}v 0 1e39 0\nusemtl lamp\nf 1 2 3 4\n" > "$work/beyond_float.obj"
+printf "${square}v 0 1e13 0\nusemtl lamp\nf 1 2 3 4\n" > "$work/beyond_embree.obj"
+printf "${square}v 0x1p3 0 0\nusemtl lamp\nf 1 2 3 4\n" > "$work/hex.obj"
+printf 'newmtl lamp\nKe 1e300 1 1\n' > "$work/blinding.mtl"
+triangle blinding.mtl lamp > "$work/blinding.obj"
+{ printf 'mtllib ok.mtl\n'; for i in $(seq 0 1024); do echo "v $i $((i * i)) 0"; done
+  printf 'usemtl lamp\nf'; for i in $(seq 1 1025); do printf ' %d' "$i"; done; echo; } > "$work/many_corners.obj"
+printf "${square}usemtl chrome\nf 1 2 3 4\n" > "$work/undefined.obj"
+triangle none.mtl lamp > "$work/missing_mtl.obj"
+: > "$work/empty.mtl"
+triangle empty.mtl lamp > "$work/empty_mtl.obj"
+expect beyond_float "beyond_float.obj:6: vertex coordinate '1e39' is beyond the range of float" -- --scene "$work/beyond_float.obj"
+expect beyond_embree "beyond_embree.obj:6: vertex coordinate '1e13' is beyond +-1e+12" -- --scene "$work/beyond_embree.obj"
+expect hex "hex.obj:6: vertex coordinate '0x1p3' is a hexadecimal number" -- --scene "$work/hex.obj"
+expect blinding "blinding.mtl:2: emission Ke '1e300' is beyond the range of float" -- --scene "$work/blinding.obj"
+expect many_corners "many_corners.obj:1028: a face of 1025 corners: at most 1024" -- --scene "$work/many_corners.obj"
+expect undefined_material "undefined.obj:6: usemtl 'chrome': no material library defines it" -- --scene "$work/undefined.obj"
+expect missing_mtl "missing_mtl.obj:1: cannot open material library $work/none.mtl" -- --scene "$work/missing_mtl.obj"
+expect empty_mtl "empty_mtl.obj:1: material library $work/empty.mtl defines no material" -- --scene "$work/empty_mtl.obj"
+
+# Valid scene files that were refused: a byte-order mark, a comment after a face, a comment
+# that starts with "camera", an absolute mtllib path, a one-value Kd, a denormal, a line
+# continuation. They run, with nothing on stderr but the summary line.
+printf 'newmtl lamp\nKd 0.5\nKe 1\n' > "$work/grey.mtl"
+printf '\xef\xbb\xbf# camera settings: none\nmtllib %s\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 1e-310 1 0\nusemtl lamp\nf 1 2 \\\n 3 4 # lid\n' \
+  "$work/grey.mtl" > "$work/odd_but_valid.obj"
+"$multipath" --scene "$work/odd_but_valid.obj" --lines 1000 --out-csv "$work/odd.csv" 2> "$work/odd.err" ||
+  { echo "FAIL odd_but_valid: exit status $?"; cat "$work/odd.err"; failures=$((failures + 1)); }
+if grep -qv '^multipath: [0-9]* patches' "$work/odd.err"; then echo "FAIL odd_but_valid: stderr:"; cat "$work/odd.err"; failures=$((failures + 1)); fi
+
+# Faces without a material (issue 16): grey, with one warning line that counts them.
+printf "${square}f 1 2 3 4\nf 4 3 2 1\nusemtl lamp\nf 1 2 3\n" > "$work/unpainted.obj"
+"$multipath" --scene "$work/unpainted.obj" --lines 1000 --out-csv "$work/unpainted.csv" 2> "$work/unpainted.err" ||
+  { echo "FAIL unpainted: exit status $?"; failures=$((failures + 1)); }
+warnings=$(grep -c 'warning: .*unpainted.obj: faces without a material (no usemtl before them): 2, made grey' "$work/unpainted.err")
+[ "$warnings" -eq 1 ] && [ "$(grep -c warning "$work/unpainted.err")" -eq 1 ] ||
+  { echo "FAIL unpainted: expected one warning line counting 2 faces:"; cat "$work/unpainted.err"; failures=$((failures + 1)); }
 
 # And a good run writes all three outputs.
 "$multipath" --scene "$work/lamp.obj" --lines 1000 --out-csv "$work/good.csv" --out-json "$work/good.json" \
