@@ -9,6 +9,8 @@ add_library(msspc_lib STATIC
   lib/ProgramContext.cpp
   lib/StateAnalysis.cpp
   lib/BlockAccess.cpp
+  lib/HiddenState.cpp
+  lib/HiddenStateFunctions.cpp
   lib/ProgramLowering.cpp
   lib/SourceEdits.cpp
   lib/TranslateAction.cpp

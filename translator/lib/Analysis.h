@@ -84,6 +84,11 @@ bool lowerProgram(ProgramContext& context);
 /// a parallel_for that are neither partitioned nor reduced, and recursion.
 bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockModel& block);
 
+/// Refuses the hidden state blocks reach: writes of globals, function-local statics, writes
+/// through pointers kept in globals, and the library functions with hidden state
+/// (HiddenStateFunctions.h). Runs once lowerProgram has analysed every block.
+bool rejectHiddenState(ProgramContext& context);
+
 /// `for (T i = A; i < B; ++i)` (or `i <= B`, `i++`, `i += 1`): a parallel_for's loop.
 struct CountedLoop {
   const clang::VarDecl* variable = nullptr;

@@ -36,7 +36,9 @@ class AnalysisConsumer : public clang::ASTConsumer {
     const clang::FileEntry* file = sources.getFileEntryForID(sources.getMainFileID());
     model.source_file = context.places.relativePath(file->getName());
     model.stem = std::string(llvm::sys::path::stem(file->getName()));
-    if (!attachDirectives(context, directives_) || !analyzeState(context) || !lowerProgram(context)) return;
+    if (!attachDirectives(context, directives_) || !analyzeState(context) || !lowerProgram(context) ||
+        !rejectHiddenState(context))
+      return;
     model.program_function = context.program->getNameAsString();
     model.state_parameter = context.state_parameter->getNameAsString();
     model.program_place = context.places.place(context.program_directive->hash);
