@@ -1,6 +1,7 @@
 // What every analysis stage needs: places relative to the source root, source text,
 // expressions rewritten over the master's Frame, and the purity rule for calls.
 #include "Analysis.h"
+#include "HiddenStateFunctions.h"
 
 #include "clang/AST/RecursiveASTVisitor.h"
 #include "clang/Lex/Lexer.h"
@@ -116,6 +117,7 @@ bool ProgramContext::inUserCode(clang::SourceLocation where) const {
 }
 
 bool ProgramContext::isPureFunction(const clang::FunctionDecl* function) const {
+  if (findHiddenStateFunction(function)) return false;  // rand, time, ...: system, yet not pure
   if (function->getBuiltinID() != 0) return true;
   if (!inUserCode(function->getLocation())) return true;
   if (pure.count(function->getCanonicalDecl())) return true;

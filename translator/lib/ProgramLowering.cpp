@@ -2,6 +2,7 @@
 // members of a trivially copyable Frame, its control flow explicit pc states, its blocks
 // Issue events. Every statement outside a block must be control flow over locals.
 #include "Analysis.h"
+#include "HiddenStateFunctions.h"
 
 #include "clang/AST/RecursiveASTVisitor.h"
 
@@ -217,13 +218,21 @@ class Lowering {
       bool VisitCallExpr(clang::CallExpr* call) {
         const clang::FunctionDecl* callee = call->getDirectCallee();
         if (callee && lowering_.context_.isPureFunction(callee)) return true;
+        ok = false;
+        if (const HiddenStateFunction* hidden = findHiddenStateFunction(callee)) {
+          lowering_.context_.reporter.error(
+              call->getBeginLoc(), "the program function's control flow calls '" +
+                                       nameWithoutInlineNamespaces(callee) + "', which " +
+                                       hiddenStateReason(hidden->kind) + "; the master may evaluate this "
+                                       "expression again after a misprediction: " + hiddenStateFix(hidden->kind));
+          return true;
+        }
         lowering_.context_.reporter.error(
             call->getBeginLoc(), "the program function's control flow calls '" +
                                      (callee ? callee->getNameAsString() : std::string("a function pointer")) +
                                      "', which msspc cannot prove pure; the master may evaluate this "
                                      "expression again after a misprediction: mark the function "
                                      "'#pragma mssp pure' if it writes nothing, or call it in a block");
-        ok = false;
         return true;
       }
       bool VisitBinaryOperator(clang::BinaryOperator* binary) {
