@@ -199,7 +199,8 @@ int main(int argc, char** argv) {
   app.add_option("--out-mesh", meshPaths,
                  "the solution as a mesh with vertex colours and radiosity, by extension: FILE.ply (binary PLY) or "
                  "FILE.glb (glTF 2.0); may be given more than once")
-      ->type_name("FILE")->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+      ->type_name("FILE")->expected(1)->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   double creaseAngle = kDefaultCreaseAngleDegrees;
   app.add_option("--crease-angle", creaseAngle,
                  "faces meeting at this angle (degrees) or less are shaded smoothly across their edge in the PNG "

@@ -73,6 +73,8 @@ refused_run same_mesh_twice "--out-mesh $out/r.ply: the same file as --out-mesh 
   "${scene[@]}" --out-mesh "$out/r.ply" --out-mesh "$out/r.ply"
 refused_run mesh_over_png "--out-mesh $out/r.glb: the same file as --out-png $out/r.glb" \
   "${scene[@]}" --out-png "$out/r.glb" --out-mesh "$out/r.glb"
+refused_run one_file_per_option "argument was not expected: $out/b.glb" \
+  "${scene[@]}" --out-mesh "$out/a.ply" "$out/b.glb"
 refused_run crease_angle "--crease-angle: '181' is not a number in [0, 180]" "${scene[@]}" --crease-angle 181
 
 # A write that fails late (the glTF, after the PLY of 3 kB was written: past `ulimit -f 4`, 4 kB):
