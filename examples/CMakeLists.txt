@@ -12,11 +12,12 @@ set(example_arguments_shares 64 6)
 set(example_arguments_rows 40 3)
 set(example_arguments_sized 20000 1024)
 set(example_arguments_fill 5000 4)
+set(example_arguments_stencil 48 12)
 
 # The n-body example spans files: its state is in a header, its main in main.cpp.
 set(example_sources_nbody nbody/main.cpp)
 
-foreach(example heat nbody mandelbrot shares rows sized fill)
+foreach(example heat nbody mandelbrot shares rows sized fill stencil)
   add_executable(${example}_sequential ${example}/${example}.cpp ${example_sources_${example}})
   target_compile_options(${example}_sequential PRIVATE -Wno-unknown-pragmas)
   if(example_sources_${example})
@@ -70,4 +71,16 @@ add_test(NAME translator_example_sized_same_bits_merged_on_slaves
                  --combined $<TARGET_FILE:sized> --slaves 1,3 --vary MSSP_INSTANCE_ITERATIONS=unset,1,100000
                  --vary MSSP_MERGES=slaves -- 20000 1024)
 set_tests_properties(translator_example_sized_same_bits_merged_on_slaves PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+
+# Reads a row away (u[k - n] through a helper, r[k - s.n] in the loop) are partitioned reads
+# whose halo the master computes at issue; the loop with chunk(500) runs whole chunks per
+# instance, each chunk's partial sum added in chunk order. However the loops are cut (runs of
+# chunks by cost, one chunk or 7 iterations an instance) and wherever the rows live, the output
+# has the same bits.
+add_test(NAME translator_example_stencil_same_bits_any_sizing
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_same_bits.py --mpiexec ${MPIEXEC_EXECUTABLE}
+                 --combined $<TARGET_FILE:stencil> --slaves 1,2,3 --vary MSSP_INSTANCE_ITERATIONS=unset,1,7
+                 --vary MSSP_RESIDENCE=owner,master -- 48 12)
+set_tests_properties(translator_example_stencil_same_bits_any_sizing PROPERTIES TIMEOUT 300
                      ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -1,4 +1,5 @@
-// How a parallel_for without chunk() is cut into instances (BlockInfo::chunk == kAutoChunk).
+// How a parallel_for without chunk() is cut into instances (BlockInfo::chunk == kAutoChunk),
+// and how many chunks of a parallel_for with chunk(N) one instance runs.
 //
 // An instance's length is chosen as the loop is fed into the reorder buffer: big enough that
 // the round trip to a slave is small against its work (kMinInstanceSeconds, by the block's
@@ -15,6 +16,13 @@
 // merges them as a binary counter does (reduction_tree.h), so what it sends is exactly the
 // subtree the master's tree would have built from 2^k one-leaf instances. The sum has the same
 // bits for any number of slaves and any instance lengths.
+//
+// chunk(N) fixes the unit of the loop: N iterations, whose partial sums the master adds in
+// chunk order. A user's chunk(16) on a 500-row grid made instances of 16 us each, far below a
+// round trip; so an instance runs as many whole chunks as the sizing above wants, and its slave
+// sends back each chunk's partial sums on their own (only for loops whose reduced fields have a
+// fixed size below kTreePartialBytes, which the master adds in chunk order): the same adds in
+// the same order as one chunk per instance.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +34,9 @@ namespace mssp {
 struct LoopCut {
   std::int64_t lo = 0, hi = 0;  // the loop's iterations
   std::int64_t leaf = 0;        // iterations per leaf; 0: instances of chunk() iterations, no leaves
+  // With chunk(N) and leaf == 0: N when an instance may be a run of several whole chunks (sized
+  // as above; each chunk's partial sums still come back on their own), 0 when it is one chunk.
+  std::int64_t chunk = 0;
 };
 
 class InstanceSizer {
@@ -43,7 +54,8 @@ class InstanceSizer {
   // The end of the instance that starts at `next` (lo <= next < hi); `seconds_per_iteration`
   // is the block's measured cost, or < 0 while unknown.
   std::int64_t instance_end(const LoopCut& loop, std::int64_t next, double seconds_per_iteration) const;
-  // The leaves an instance [lo, hi) of the loop covers (a power of two, or 1 without leaves).
+  // The leaves of the subtree an instance [lo, hi) of the loop stands for: a power of two (the
+  // loop's last instance may run fewer), or 1 without leaves.
   static std::int64_t leaves_of(std::int64_t leaf, std::int64_t lo, std::int64_t hi);
   // The slave that owns the instance starting at `first`: the loop's leaves (its iterations,
   // for a loop with chunk()) in `slaves` equal shares, in order.
@@ -51,6 +63,7 @@ class InstanceSizer {
 
  private:
   std::int64_t wanted_iterations(std::int64_t trip_count, double seconds_per_iteration) const;
+  std::int64_t chunk_run_end(const LoopCut& loop, std::int64_t next, std::int64_t wanted) const;
   int slaves_;
   std::int64_t forced_;
 };

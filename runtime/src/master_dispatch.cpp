@@ -69,7 +69,7 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
   }
   // First every input produced in flight must be predictable; only then are guesses made.
   std::vector<const Speculation*> to_predict;
-  for (const Access& a : block.accesses) {
+  for (const Access& a : *entry.accesses) {
     if (a.mode != Mode::Read) continue;
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
     const std::int64_t writer = older_writer(entry, a.field, range);
@@ -119,7 +119,6 @@ int MasterEngine::slaves_with_room() const {
 }
 
 int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
-  const BlockInfo& block = program_.blocks[entry.block];
   const std::size_t n = session_.slaves.size();
   // Rows of a scratch field exist only where they were made: the instance goes there or waits.
   const int keeper = readiness.keeper;
@@ -140,7 +139,7 @@ int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
     // The least loaded slave first (with more slaves than chunks a pass, each chunk its own
     // slave); among those, affinity: the one already holding most of what the instance reads.
     std::int64_t cost = 0;
-    for (const Access& a : block.accesses) {
+    for (const Access& a : *entry.accesses) {
       if (a.mode != Mode::Read) continue;
       const bool predicted = std::any_of(readiness.predictions.begin(), readiness.predictions.end(),
                                          [&a](const ConsumedPrediction& p) { return p.field == a.field; });
@@ -210,6 +209,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   put_bytes(message, entry.locals);
   message.put<std::uint8_t>(partials_on_slaves_ ? 1 : 0);
   message.put(entry.leaf);
+  message.put(entry.chunk);
   message.put<std::uint8_t>(config_.owner_residence ? 1 : 0);
   const std::size_t count_at = message.size();
   std::uint32_t count = 0;
@@ -226,7 +226,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
     sized.push_back(a.field);
     add_update(a.field, UpdateKind::Resize, versions_.size(a.field), 0);
   }
-  for (const Access& a : block.accesses) {
+  for (const Access& a : *entry.accesses) {
     if (a.mode != Mode::Read) continue;
     const FieldInfo& f = program_.fields[a.field];
     const auto predicted = std::find_if(readiness.predictions.begin(), readiness.predictions.end(),
@@ -259,7 +259,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
       versions_.mark_sent(slave, a.field, stale);
     }
   }
-  for (const Access& a : block.accesses)
+  for (const Access& a : *entry.accesses)
     if (writes(a))
       versions_.mark_rewriting(slave, a.field, access_range(a, entry.lo, entry.hi, versions_.size(a.field)), run);
 

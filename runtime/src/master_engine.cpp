@@ -19,8 +19,16 @@ constexpr double kFaultCheckSeconds = 0.1;
 
 // ---- Master: the events forward to the engine ---------------------------------------------
 
-void Master::issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals) {
-  engine_.issue(block, lo, hi, std::move(locals));
+void Master::issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals, std::initializer_list<Halo> halos) {
+  engine_.issue(block, lo, hi, std::move(locals), halos);
+}
+
+Halo Halo::covering(std::initializer_list<std::int64_t> offsets) {
+  Halo halo;
+  if (offsets.size() == 0) return halo;
+  halo.first_offset = std::min(offsets);
+  halo.last_offset = std::max(offsets);
+  return halo;
 }
 bool Master::branch(int site, std::initializer_list<int> fields_read, Condition condition) {
   return engine_.branch(site, fields_read, condition);
@@ -55,10 +63,21 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       block_seconds_(session.program.blocks.size(), -1.0),
       iteration_seconds_(session.program.blocks.size(), -1.0),
       block_is_homed_(session.program.blocks.size(), false),
+      runs_chunks_(session.program.blocks.size(), false),
       read_whole_(fields_read_whole(session.program)),
       sizer_(static_cast<int>(session.slaves.size()), session.config.instance_iterations) {
   for (std::size_t b = 0; b < program_.blocks.size(); ++b) {
     const BlockInfo& block = program_.blocks[b];
+    declared_accesses_.push_back(std::make_shared<const std::vector<Access>>(block.accesses));
+    // Runs of chunks return a partial per chunk: only for sums of a fixed, small size.
+    runs_chunks_[b] = block.kind == BlockKind::ParallelFor && block.chunk > 0 &&
+                      std::all_of(block.accesses.begin(), block.accesses.end(), [this](const Access& a) {
+                        const FieldInfo& f = program_.fields[a.field];
+                        if (a.mode != Mode::Reduce) return true;
+                        Buffer encoded;
+                        f.save(state_, encoded);
+                        return f.shape == FieldShape::Whole && encoded.size() < kTreePartialBytes;
+                      });
     for (const Access& a : block.accesses) {
       if (writes(a)) block_writes_field_[b][a.field] = true;
       if (block.kind == BlockKind::ParallelFor && a.extent == Extent::Partitioned &&
@@ -210,19 +229,23 @@ bool MasterEngine::readable_here(const std::vector<int>& fields) {
   return fields_committed(fields) && !bring_home(fields);
 }
 
-void MasterEngine::issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals) {
+void MasterEngine::issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals,
+                         std::initializer_list<Halo> halos) {
   if (step_not_ready_) return;  // this step call is being undone
   begin_event(true);
   const BlockInfo& info = block_at(program_, block);
   if (info.kind == BlockKind::ParallelFor && info.chunk < 0)
     throw std::logic_error("mssp: parallel_for '" + std::string(info.name) + "' has chunk " +
                            std::to_string(info.chunk) + "; it must be at least 1, or 0 for sized instances");
+  pending_.accesses = accesses_with_halos(block, halos);
   pending_.active = lo < hi;
   pending_.block = block;
   pending_.next = lo;
   pending_.hi = hi;
   pending_.chunk = info.kind == BlockKind::ParallelFor ? info.chunk : hi - lo;
-  pending_.loop = pending_.chunk == kAutoChunk ? InstanceSizer::cut(lo, hi) : LoopCut{lo, hi, 0};
+  pending_.loop = pending_.chunk == kAutoChunk ? InstanceSizer::cut(lo, hi)
+                  : runs_chunks_[block]     ? LoopCut{lo, hi, 0, pending_.chunk}
+                                            : LoopCut{lo, hi, 0, 0};
   pending_.occurrence = next_occurrence_++;
   pending_.locals = std::move(locals);
 }
@@ -271,18 +294,41 @@ bool MasterEngine::wait_for(std::initializer_list<int> field_list) {
   return false;
 }
 
+std::shared_ptr<const std::vector<Access>> MasterEngine::accesses_with_halos(int block,
+                                                                          std::initializer_list<Halo> halos) const {
+  const BlockInfo& info = program_.blocks[block];
+  const auto needed = std::count_if(info.accesses.begin(), info.accesses.end(),
+                                    [](const Access& a) { return a.offsets_at_issue; });
+  if (needed != static_cast<std::ptrdiff_t>(halos.size()))
+    throw std::logic_error("mssp: block '" + std::string(info.name) + "' was issued with " +
+                           std::to_string(halos.size()) + " halos; its loop-invariant offsets need " +
+                           std::to_string(needed));
+  if (needed == 0) return declared_accesses_[block];
+  auto resolved = std::make_shared<std::vector<Access>>(info.accesses);
+  const Halo* halo = halos.begin();
+  for (Access& a : *resolved) {
+    if (!a.offsets_at_issue) continue;
+    a.first_offset = halo->first_offset;
+    a.last_offset = halo->last_offset;
+    ++halo;
+  }
+  return resolved;
+}
+
 bool MasterEngine::feed_pending() {
   bool fed = false;
   while (pending_.active && !rob_.full()) {
     Entry entry;
     entry.block = pending_.block;
     entry.lo = pending_.next;
-    entry.hi = pending_.chunk == kAutoChunk
+    entry.hi = pending_.chunk == kAutoChunk || pending_.loop.chunk > 0
                    ? sizer_.instance_end(pending_.loop, pending_.next, iteration_seconds_[pending_.block])
                    : std::min(pending_.hi, pending_.next + pending_.chunk);
     entry.leaf = pending_.loop.leaf;
+    entry.chunk = pending_.loop.chunk;
     if (block_is_homed_[pending_.block]) entry.home = sizer_.home(pending_.loop, entry.lo);
     entry.locals = pending_.locals;
+    entry.accesses = pending_.accesses;
     entry.occurrence = pending_.occurrence;
     entry.issued_at = session_.now();
     pending_.next = entry.hi;

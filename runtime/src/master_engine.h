@@ -39,7 +39,7 @@ class MasterEngine {
   Stats run();
 
   // The events of Master.
-  void issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals);
+  void issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals, std::initializer_list<Halo> halos);
   bool branch(int site, std::initializer_list<int> fields_read, Condition condition);
   bool wait_for(std::initializer_list<int> fields);
 
@@ -51,6 +51,7 @@ class MasterEngine {
     std::int64_t chunk = 1;  // iterations per instance, or kAutoChunk: sizer_ chooses
     LoopCut loop;            // for kAutoChunk
     Buffer locals;
+    std::shared_ptr<const std::vector<Access>> accesses;  // with this issue's halos
   };
   struct OutstandingRun {
     std::int64_t run;
@@ -83,6 +84,7 @@ class MasterEngine {
   bool receive_messages();
   void handle_message(Message& message);
   bool feed_pending();
+  std::shared_ptr<const std::vector<Access>> accesses_with_halos(int block, std::initializer_list<Halo> halos) const;
   bool dispatch();
   Readiness readiness(const Entry& entry);
   // The sequence of the oldest in-flight instance older than `entry` that writes `range` of
@@ -94,7 +96,7 @@ class MasterEngine {
   std::int64_t oldest_older_access(const Entry& entry, int field, Matches matches) const {
     for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
       if (it->kind != EntryKind::Instance) continue;
-      for (const Access& a : program_.blocks[it->block].accesses)
+      for (const Access& a : *it->accesses)
         if (a.field == field && matches(a, *it)) return it->sequence;
     }
     return 0;
@@ -243,7 +245,11 @@ class MasterEngine {
   // its instances go to the slave owning their share of the loop (owner computes), so a
   // loop finds the rows the previous loop over the same range left on that slave.
   std::vector<bool> block_is_homed_;
+  std::vector<bool> runs_chunks_;  // [block]: a parallel_for with chunk() whose instances may be runs of chunks
   std::vector<bool> read_whole_;  // [field]: some block reads it whole (keeps_rows())
+  // [block]: its accesses as the program declares them, shared by the instances of blocks
+  // whose offsets are all constants.
+  std::vector<std::shared_ptr<const std::vector<Access>>> declared_accesses_;
   InstanceSizer sizer_;
   std::size_t next_slave_ = 0;  // round-robin start among equal candidates
   bool ended_ = false;

@@ -17,7 +17,7 @@ bool MasterEngine::runs_here(const Entry& entry) const {
   const BlockInfo& block = program_.blocks[entry.block];
   const double last = block_seconds_[entry.block];
   if (block.kind != BlockKind::Block || last < 0 || last >= kTinyBlockSeconds) return false;
-  for (const Access& a : block.accesses)
+  for (const Access& a : *entry.accesses)
     if (a.mode == Mode::Reduce || program_.fields[a.field].residence == Residence::Slaves || awaiting_sum(a.field) ||
         any_kept(a.field, access_range(a, entry.lo, entry.hi, versions_.size(a.field))))
       return false;
@@ -40,7 +40,7 @@ void MasterEngine::run_here(Entry& entry, std::int64_t version) {
   entry.slave_seconds = entry.done_at - entry.sent_at;
   entry.status = InstanceStatus::Done;
   // What a slave's result would have said: the written fields are committed, held by no slave.
-  for (const Access& a : block.accesses) {
+  for (const Access& a : *entry.accesses) {
     if (!writes(a)) continue;
     const FieldInfo& f = program_.fields[a.field];
     const std::int64_t size = f.size(state_);

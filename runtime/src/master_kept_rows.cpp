@@ -66,7 +66,7 @@ MasterEngine::Placement MasterEngine::kept_rows_placement(const Entry& entry, bo
   };
   std::vector<Kept> reads;
   std::map<int, std::int64_t> kept_by;  // slave -> rows of the instance's reads it keeps
-  for (const Access& a : program_.blocks[entry.block].accesses) {
+  for (const Access& a : *entry.accesses) {
     if (!keeps_rows(a.field)) continue;
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
     if (writes(a)) {

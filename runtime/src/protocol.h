@@ -4,6 +4,8 @@
 //   Run       master -> slave  int64 run, int32 block, int64 lo, int64 hi, bytes locals,
 //                              uint8 keep_partials, int64 leaf (iterations per reduction leaf
 //                              of a sized loop, instance_sizing.h; 0: one partial),
+//                              int64 chunk (iterations per chunk of a run of chunks: a Partial
+//                              per chunk and reduced field comes back; 0: one partial),
 //                              uint8 keep_rows (partitioned writes come back as Kept), uint32 n,
 //                              n x Update {int32 field, uint8 UpdateKind, int64 a, b, data}
 //   Result    slave -> master  int64 run, double seconds, uint32 n,

@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
 #include "mssp/buffer.h"
 #include "mssp/master.h"
+#include "mssp/program.h"
 
 namespace mssp {
 
@@ -32,11 +34,15 @@ struct Entry {
   int block = -1;
   std::int64_t lo = 0, hi = 0;
   std::int64_t leaf = 0;  // iterations per reduction leaf of a sized loop (instance_sizing.h), or 0
+  std::int64_t chunk = 0;  // iterations per chunk when it may run several chunks (LoopCut::chunk), or 0
   // The slave owning this part of its loop's range (block_is_homed_), or -1: the same part of
   // every such loop of the same length goes to the same slave, so the rows one writes are
   // where the next reads.
   int home = -1;
   Buffer locals;
+  // The block's accesses with the offsets of this issue (Access::offsets_at_issue resolved):
+  // what every range of this instance is computed from on the master.
+  std::shared_ptr<const std::vector<Access>> accesses;
   InstanceStatus status = InstanceStatus::Waiting;
   // The master's readiness epoch when this waiting instance was last found not ready: until
   // something commits or is squashed, it stays not ready and is not examined again.

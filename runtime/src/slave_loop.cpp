@@ -113,6 +113,8 @@ class Slave {
     keep_partials_ = message.get<std::uint8_t>() != 0;
     leaf_ = message.get<std::int64_t>();
     if (leaf_ < 0) throw ProtocolError("negative reduction leaf");
+    chunk_ = message.get<std::int64_t>();
+    if (chunk_ < 0 || (chunk_ > 0 && leaf_ > 0)) throw ProtocolError("bad chunk length in a run");
     keep_rows_ = message.get<std::uint8_t>() != 0;
     apply_updates(message);
     if (message.remaining() != 0) throw ProtocolError("run message has trailing bytes");
@@ -120,8 +122,11 @@ class Slave {
     const auto started = std::chrono::steady_clock::now();
     const bool reduces = std::any_of(block.accesses.begin(), block.accesses.end(),
                                      [](const Access& a) { return a.mode == Mode::Reduce; });
+    chunk_partials_.clear();
     if (reduces && leaf_ > 0 && hi - lo > leaf_) {
       run_leaves(block, locals, lo, hi);
+    } else if (reduces && chunk_ > 0 && hi - lo > chunk_) {
+      run_chunks(block, locals, lo, hi);
     } else {
       zero_reduced(block);  // the block adds into zero: its partial sum
       block.run(state_.get(), locals, lo, hi);
@@ -176,6 +181,17 @@ class Slave {
       std::int64_t leaves = 1;
     };
     std::vector<Subtree> subtrees;
+    auto merge_top_two = [&] {
+      Subtree right = std::move(subtrees.back());
+      subtrees.pop_back();
+      Subtree& left = subtrees.back();
+      for (std::size_t k = 0; k < reduced.size(); ++k) {
+        left.partials[k].rewind();
+        right.partials[k].rewind();
+        left.partials[k] = add_partials(*reduced[k], scratch_.get(), left.partials[k], right.partials[k]);
+      }
+      left.leaves += right.leaves;
+    };
     for (std::int64_t first = lo; first < hi; first += leaf_) {
       zero_reduced(block);
       locals.rewind();
@@ -184,24 +200,32 @@ class Slave {
       leaf.partials.resize(reduced.size());
       for (std::size_t k = 0; k < reduced.size(); ++k) reduced[k]->save(state_.get(), leaf.partials[k]);
       subtrees.push_back(std::move(leaf));
-      while (subtrees.size() >= 2 && subtrees[subtrees.size() - 2].leaves == subtrees.back().leaves) {
-        Subtree right = std::move(subtrees.back());
-        subtrees.pop_back();
-        Subtree& left = subtrees.back();
-        for (std::size_t k = 0; k < reduced.size(); ++k) {
-          left.partials[k].rewind();
-          right.partials[k].rewind();
-          left.partials[k] = add_partials(*reduced[k], scratch_.get(), left.partials[k], right.partials[k]);
-        }
-        left.leaves += right.leaves;
-      }
+      while (subtrees.size() >= 2 && subtrees[subtrees.size() - 2].leaves == subtrees.back().leaves) merge_top_two();
     }
-    if (subtrees.size() != 1)
-      throw ProtocolError("instance " + describe_instance(block, lo, hi) + " is not an aligned run of 2^k leaves of " +
-                          std::to_string(leaf_) + " iterations");
+    // The loop's last instance may leave a forest: folded from the right, as the master's
+    // tree folds what is left at the loop's end.
+    while (subtrees.size() >= 2) merge_top_two();
     for (std::size_t k = 0; k < reduced.size(); ++k) {
       subtrees.front().partials[k].rewind();
       reduced[k]->load(state_.get(), subtrees.front().partials[k]);
+    }
+  }
+
+  // A run of several chunk() chunks: each adds into zeroed partials of its own, which go back
+  // one by one, so the master adds them in chunk order exactly as if each chunk had been an
+  // instance of its own.
+  void run_chunks(const BlockInfo& block, Buffer& locals, std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t first = lo; first < hi; first += chunk_) {
+      zero_reduced(block);
+      locals.rewind();
+      block.run(state_.get(), locals, first, std::min(hi, first + chunk_));
+      std::vector<Buffer> partials;
+      for (const Access& a : block.accesses) {
+        if (a.mode != Mode::Reduce) continue;
+        partials.emplace_back();
+        field_at(program_, a.field).save(state_.get(), partials.back());
+      }
+      chunk_partials_.push_back(std::move(partials));
     }
   }
 
@@ -233,11 +257,26 @@ class Slave {
     Buffer message;
     message.put(run_);
     message.put(seconds);
-    message.put(static_cast<std::uint32_t>(
-        std::count_if(block.accesses.begin(), block.accesses.end(), [](const Access& a) { return a.mode != Mode::Read; })));
+    const auto writes = std::count_if(block.accesses.begin(), block.accesses.end(),
+                                      [](const Access& a) { return a.mode != Mode::Read; });
+    const auto reduces = std::count_if(block.accesses.begin(), block.accesses.end(),
+                                       [](const Access& a) { return a.mode == Mode::Reduce; });
+    const auto extra_partials = chunk_partials_.empty() ? 0 : reduces * (chunk_partials_.size() - 1);
+    message.put(static_cast<std::uint32_t>(writes + extra_partials));
+    std::size_t reduced = 0;  // index of the reduce access among the block's
     for (const Access& a : block.accesses) {
       if (a.mode == Mode::Read) continue;
       const FieldInfo& f = field_at(program_, a.field);
+      if (a.mode == Mode::Reduce && !chunk_partials_.empty()) {
+        for (std::vector<Buffer>& partials : chunk_partials_) {
+          put_record(message, FieldRecord<WriteKind>{a.field, WriteKind::Partial, 0, f.size(state_.get())});
+          put_bytes(message, partials[reduced]);
+        }
+        ++reduced;
+        bump_field_generation(a.field);
+        continue;
+      }
+      if (a.mode == Mode::Reduce) ++reduced;
       const std::int64_t size = f.size(state_.get());
       WriteKind kind;
       ElementRange range{0, size};
@@ -283,6 +322,8 @@ class Slave {
   std::int64_t run_ = 0;
   bool keep_partials_ = false;  // the master's choice for the current run
   std::int64_t leaf_ = 0;       // the current run's iterations per reduction leaf; 0: one partial
+  std::int64_t chunk_ = 0;      // iterations per chunk of a run of chunks; 0: one partial
+  std::vector<std::vector<Buffer>> chunk_partials_;  // [chunk][reduce access] of run_chunks
   bool keep_rows_ = false;      // the current run's partitioned writes stay here (MSSP_RESIDENCE=owner)
 };
 

@@ -181,7 +181,17 @@ class BlockAnalyzer {
   }
 
   void finish() {
-    for (auto& [field, access] : accesses_) block_.accesses.push_back(access);
+    for (auto& [field, access] : accesses_) {
+      // Offsets known only at issue: the constant ones join them in the halo the master computes.
+      if (!access.issue_offsets.empty() && constant_offsets_.count(field)) {
+        access.issue_offsets.insert(access.issue_offsets.begin(), std::to_string(access.offset_max));
+        if (access.offset_min != access.offset_max)
+          access.issue_offsets.insert(access.issue_offsets.begin(), std::to_string(access.offset_min));
+      }
+      if (access.read_whole) access.issue_offsets.clear();
+      block_.accesses.push_back(access);
+    }
+    block_.offset_fields.assign(offset_fields_.begin(), offset_fields_.end());
     block_.locals.assign(locals_.begin(), locals_.end());
     block_.uses_state = uses_state_;
   }
@@ -225,6 +235,13 @@ class BlockAnalyzer {
       stateUse(reference);
       return;
     }
+    if (auto* parameter = llvm::dyn_cast<clang::ParmVarDecl>(declaration)) {
+      auto alias = field_aliases_.find(parameter);
+      if (alias != field_aliases_.end()) {
+        fieldUse(alias->second, reference);
+        return;
+      }
+    }
     auto* variable = llvm::dyn_cast<clang::VarDecl>(declaration);
     if (!variable) return;
     if (variable == induction_) {
@@ -257,9 +274,15 @@ class BlockAnalyzer {
       wholeStateUse(reference, base);
       return;
     }
-    // s.f, then an optional subscript s.f[index], then members and subscripts of that.
-    const clang::Expr* path = uses_.climbTransparent(member);
-    std::optional<int64_t> offset;
+    fieldUse(field, member);
+  }
+
+  /// A use of field `field` through `named`, an expression that names all of it (`s.f`, or a
+  /// helper's parameter bound to it): an optional subscript `[index]`, then members and
+  /// subscripts of that.
+  void fieldUse(int field, const clang::Expr* named) {
+    const clang::Expr* path = uses_.climbTransparent(named);
+    std::optional<Offset> offset;
     bool indexed = false;
     if (const clang::Expr* index = subscriptIndex(path)) {
       indexed = true;
@@ -282,11 +305,49 @@ class BlockAnalyzer {
       }
       break;
     }
+    if (!indexed && !deeper && followField(field, path)) return;
     Use use = uses_.classify(path, context_);
     // Only an unconditional `s.f = ...` (or `s.f[i] = ...` in a parallel_for) replaces all
     // of what the block sends back; any other assignment leaves some of the old value.
     if (use == Use::Assign && (deeper || !unconditional(path))) use = Use::Write;
     record(field, use, indexed, offset, path->getExprLoc());
+  }
+
+  /// `laplacian(s.p, n, i)`: a field passed by reference to a helper msspc can see is followed
+  /// into it, so that the helper's `u[idx - n]` is the partitioned read it is, not a whole read.
+  bool followField(int field, const clang::Expr* argument) {
+    auto* call = llvm::dyn_cast_or_null<clang::CallExpr>(uses_.parentStatement(argument));
+    if (!call || llvm::isa<clang::CXXOperatorCallExpr>(call)) return false;
+    const clang::FunctionDecl* callee = call->getDirectCallee();
+    const clang::FunctionDecl* definition = callee ? callee->getDefinition() : nullptr;
+    if (!definition || !definition->hasBody() || !context_.inUserCode(definition->getLocation())) return false;
+    for (unsigned i = 0; i < call->getNumArgs() && i < definition->getNumParams(); ++i) {
+      if (call->getArg(i)->IgnoreParenImpCasts() != argument->IgnoreParenImpCasts()) continue;
+      const clang::ParmVarDecl* parameter = definition->getParamDecl(i);
+      if (!parameter->getType()->isLValueReferenceType() || following_.count(definition)) return false;
+      field_aliases_[parameter] = field;
+      enterCall(call, definition, [&] { walk(definition->getBody(), /*top_level=*/false); });
+      field_aliases_.erase(parameter);
+      return true;
+    }
+    return false;
+  }
+
+  /// Runs `visit` over a callee's body with its parameters bound to the call's arguments, so
+  /// that an index or offset in the callee can be traced back to the block's own variables.
+  /// A callee is walked once per call (its offsets depend on the arguments) and never while
+  /// it is already being walked: recursion is reported by enter().
+  template <class Visit>
+  void enterCall(const clang::CallExpr* call, const clang::FunctionDecl* definition, Visit visit) {
+    for (unsigned i = 0; i < call->getNumArgs() && i < definition->getNumParams(); ++i)
+      bindings_[definition->getParamDecl(i)] = call->getArg(i);
+    following_.insert(definition);
+    call_sites_.push_back(call);
+    visit();
+    call_sites_.pop_back();
+    following_.erase(definition);
+    for (unsigned i = 0; i < call->getNumArgs() && i < definition->getNumParams(); ++i)
+      bindings_.erase(definition->getParamDecl(i));
   }
 
   /// A block runs as a function on a slave: it cannot return from the program function,
@@ -359,25 +420,142 @@ class BlockAnalyzer {
     return llvm::cast<clang::CXXOperatorCallExpr>(subscript)->getArg(1);
   }
 
-  /// i + c, c + i, i - c for the parallel_for's induction variable i and a constant c.
-  std::optional<int64_t> inductionOffset(const clang::Expr* index) const {
+  /// An offset c of an index `f[i + c]`: a constant plus, when c is loop-invariant but not
+  /// constant, terms in the spelling of the master's step function (`+ (mssp_frame.n)`).
+  struct Offset {
+    int64_t constant = 0;
+    std::string invariant;  // empty when c is the constant alone
+    std::set<int> fields;   // state fields the invariant terms read
+
+    Offset() = default;
+    explicit Offset(int64_t constant, std::string invariant = {}, std::set<int> fields = {})
+        : constant(constant), invariant(std::move(invariant)), fields(std::move(fields)) {}
+    std::string text() const {
+      if (invariant.empty()) return std::to_string(constant);
+      return constant == 0 ? standalone(invariant) : std::to_string(constant) + " " + invariant;
+    }
+    Offset plus(const Offset& other, bool subtract) const {
+      Offset sum = *this;
+      sum.constant = subtract ? constant - other.constant : constant + other.constant;
+      if (!other.invariant.empty()) {
+        const std::string terms = subtract ? "- (" + standalone(other.invariant) + ")" : other.invariant;
+        sum.invariant = sum.invariant.empty() ? terms : sum.invariant + " " + terms;
+      }
+      sum.fields.insert(other.fields.begin(), other.fields.end());
+      return sum;
+    }
+    // Terms as an expression of their own: "+ (a) - (b)" is "(a) - (b)".
+    static std::string standalone(const std::string& terms) {
+      return terms.rfind("+ ", 0) == 0 ? terms.substr(2) : terms;
+    }
+  };
+
+  /// The induction variable plus an offset: `i`, `i + c`, `c + i`, `i - c`, and sums of those
+  /// (`i - 1 + n`), where c is a constant or a loop-invariant value (invariantOffset).
+  std::optional<Offset> inductionOffset(const clang::Expr* index) const {
     if (!induction_) return std::nullopt;
     index = index->IgnoreParenImpCasts();
-    auto names = [this](const clang::Expr* e) {
-      auto* reference = llvm::dyn_cast<clang::DeclRefExpr>(e->IgnoreParenImpCasts());
-      return reference && reference->getDecl() == induction_;
-    };
-    if (names(index)) return 0;
+    if (isInduction(index)) return Offset{};
     auto* binary = llvm::dyn_cast<clang::BinaryOperator>(index);
     if (!binary || (binary->getOpcode() != clang::BO_Add && binary->getOpcode() != clang::BO_Sub))
       return std::nullopt;
-    auto constant = [this](const clang::Expr* e) { return e->getIntegerConstantExpr(context_.ast); };
-    if (names(binary->getLHS()))
-      if (auto c = constant(binary->getRHS()))
-        return binary->getOpcode() == clang::BO_Add ? c->getExtValue() : -c->getExtValue();
-    if (binary->getOpcode() == clang::BO_Add && names(binary->getRHS()))
-      if (auto c = constant(binary->getLHS())) return c->getExtValue();
+    const bool subtract = binary->getOpcode() == clang::BO_Sub;
+    if (auto left = inductionOffset(binary->getLHS()))
+      if (auto right = invariantOffset(binary->getRHS())) return left->plus(*right, subtract);
+    if (!subtract)
+      if (auto right = inductionOffset(binary->getRHS()))
+        if (auto left = invariantOffset(binary->getLHS())) return right->plus(*left, false);
     return std::nullopt;
+  }
+
+  /// The induction variable itself: `i`, a const local copy of it, or a helper's parameter
+  /// the call bound to it and the helper never changes.
+  bool isInduction(const clang::Expr* expression) const {
+    auto* reference = llvm::dyn_cast<clang::DeclRefExpr>(expression->IgnoreParenImpCasts());
+    auto* variable = reference ? llvm::dyn_cast<clang::VarDecl>(reference->getDecl()) : nullptr;
+    if (!variable) return false;
+    if (variable == induction_) return true;
+    if (const clang::Expr* value = fixedValue(variable)) return isInduction(value);
+    return false;
+  }
+
+  /// What a variable of the block or of a helper it calls stands for throughout: the argument
+  /// a parameter is bound to (when the helper never assigns it), or a const local's initializer.
+  const clang::Expr* fixedValue(const clang::VarDecl* variable) const {
+    if (auto* parameter = llvm::dyn_cast<clang::ParmVarDecl>(variable)) {
+      auto bound = bindings_.find(parameter);
+      if (bound == bindings_.end()) return nullptr;
+      if (parameter->getType()->isReferenceType() && !parameter->getType()->getPointeeType().isConstQualified())
+        return nullptr;
+      auto* function = llvm::dyn_cast<clang::FunctionDecl>(parameter->getDeclContext());
+      return function && !assignedIn(parameter, function->getBody()) ? bound->second : nullptr;
+    }
+    if (variable->hasLocalStorage() && variable->getType().isConstQualified() && variable->getInit() &&
+        !context_.frame_slots.count(variable))
+      return variable->getInit();
+    return nullptr;
+  }
+
+  bool assignedIn(const clang::VarDecl* variable, const clang::Stmt* body) const {
+    struct Finder : clang::RecursiveASTVisitor<Finder> {
+      Finder(const clang::VarDecl* variable, const BlockAnalyzer& analyzer) : variable(variable), analyzer(analyzer) {}
+      bool VisitDeclRefExpr(clang::DeclRefExpr* reference) {
+        if (reference->getDecl() == variable && analyzer.uses_.classify(reference, analyzer.context_) != Use::Read)
+          assigned = true;
+        return !assigned;
+      }
+      const clang::VarDecl* variable;
+      const BlockAnalyzer& analyzer;
+      bool assigned = false;
+    } finder(variable, *this);
+    finder.TraverseStmt(const_cast<clang::Stmt*>(body));
+    return finder.assigned;
+  }
+
+  /// A value no iteration of the loop changes, which the master can compute when it issues
+  /// the loop: integer constants, the program function's locals, arithmetic scalar fields
+  /// (the loop cannot write them: it may only add to its reduce() fields, which it cannot
+  /// read), and +, -, * of those, through const locals and helpers' parameters.
+  std::optional<Offset> invariantOffset(const clang::Expr* expression) const {
+    expression = expression->IgnoreParenImpCasts();
+    if (!expression->getType()->isIntegerType()) return std::nullopt;
+    if (auto constant = expression->getIntegerConstantExpr(context_.ast)) return Offset{constant->getExtValue()};
+    if (auto* reference = llvm::dyn_cast<clang::DeclRefExpr>(expression)) {
+      auto* variable = llvm::dyn_cast<clang::VarDecl>(reference->getDecl());
+      if (!variable || variable == induction_) return std::nullopt;
+      auto slot = context_.frame_slots.find(variable);
+      if (slot != context_.frame_slots.end())
+        return Offset{0, "+ (mssp_frame." + context_.model.frame[slot->second].frame_name + ")"};
+      if (const clang::Expr* value = fixedValue(variable)) return invariantOffset(value);
+      return std::nullopt;
+    }
+    if (auto* member = llvm::dyn_cast<clang::MemberExpr>(expression)) {
+      auto* base = llvm::dyn_cast<clang::DeclRefExpr>(member->getBase()->IgnoreParenImpCasts());
+      const int field = base && aliases_.count(base->getDecl())
+                            ? context_.fieldIndex(llvm::dyn_cast<clang::FieldDecl>(member->getMemberDecl()))
+                            : -1;
+      if (field < 0 || !context_.model.state.fields[field].arithmetic_scalar || reduced_.count(field))
+        return std::nullopt;
+      Offset offset{0, "+ (" + context_.state_parameter->getNameAsString() + "." + context_.model.state.fields[field].name + ")"};
+      offset.fields.insert(field);
+      return offset;
+    }
+    if (auto* unary = llvm::dyn_cast<clang::UnaryOperator>(expression)) {
+      if (unary->getOpcode() != clang::UO_Minus) return std::nullopt;
+      if (auto operand = invariantOffset(unary->getSubExpr())) return Offset{}.plus(*operand, true);
+      return std::nullopt;
+    }
+    auto* binary = llvm::dyn_cast<clang::BinaryOperator>(expression);
+    if (!binary) return std::nullopt;
+    const auto opcode = binary->getOpcode();
+    if (opcode != clang::BO_Add && opcode != clang::BO_Sub && opcode != clang::BO_Mul) return std::nullopt;
+    auto left = invariantOffset(binary->getLHS());
+    auto right = left ? invariantOffset(binary->getRHS()) : std::nullopt;
+    if (!right) return std::nullopt;
+    if (opcode != clang::BO_Mul) return left->plus(*right, opcode == clang::BO_Sub);
+    Offset product{0, "+ ((" + left->text() + ") * (" + right->text() + "))", left->fields};
+    product.fields.insert(right->fields.begin(), right->fields.end());
+    return product;
   }
 
   void wholeStateUse(const clang::DeclRefExpr* reference, const clang::Expr* base) {
@@ -407,11 +585,10 @@ class BlockAnalyzer {
 
   void followState(const clang::FunctionDecl* definition, unsigned parameter_index, const clang::CallExpr* call) {
     const clang::ParmVarDecl* parameter = definition->getParamDecl(parameter_index);
-    if (!followed_.insert(parameter).second) return;
-    aliases_.insert(parameter);
-    call_sites_.push_back(call);
-    walk(definition->getBody(), /*top_level=*/false);
-    call_sites_.pop_back();
+    if (following_.count(definition)) return;
+    const bool was_alias = !aliases_.insert(parameter).second;
+    enterCall(call, definition, [&] { walk(definition->getBody(), /*top_level=*/false); });
+    if (!was_alias) aliases_.erase(parameter);
   }
 
   void everyField(Use use, clang::SourceLocation where) {
@@ -419,12 +596,13 @@ class BlockAnalyzer {
       record(static_cast<int>(field), use, false, std::nullopt, where);
   }
 
-  void record(int field, Use use, bool indexed, std::optional<int64_t> offset, clang::SourceLocation where) {
+  void record(int field, Use use, bool indexed, const std::optional<Offset>& offset, clang::SourceLocation where) {
     FieldAccess& access = accesses_[field];
     access.field = field;
     const StateField& model = context_.model.state.fields[field];
     bool vector_field = model.shape != FieldShape::Whole;
     bool partitioned = indexed && offset.has_value() && vector_field;
+    bool own_element = partitioned && offset->constant == 0 && offset->invariant.empty();  // f[i]
     if (reduced_.count(field)) {
       if (use == Use::Add || use == Use::PassedMutable) {
         access.write = WriteAccess::Reduce;
@@ -438,12 +616,21 @@ class BlockAnalyzer {
     }
     // A write reads what it writes too, unless it replaces all of it: a slave sends back
     // what the block wrote, so it must hold the current value of what the block may leave.
-    bool replaces_all = use == Use::Assign && (!indexed || (partitioned && *offset == 0));
+    bool replaces_all = use == Use::Assign && (!indexed || own_element);
     if (!replaces_all && partitioned) {
-      if (!access.read_partitioned) access.offset_min = access.offset_max = *offset;
+      if (offset->invariant.empty()) {
+        if (!constant_offsets_.insert(field).second) {
+          access.offset_min = std::min(access.offset_min, offset->constant);
+          access.offset_max = std::max(access.offset_max, offset->constant);
+        } else {
+          access.offset_min = access.offset_max = offset->constant;
+        }
+      } else if (std::find(access.issue_offsets.begin(), access.issue_offsets.end(), offset->text()) ==
+                 access.issue_offsets.end()) {
+        access.issue_offsets.push_back(offset->text());
+        offset_fields_.insert(offset->fields.begin(), offset->fields.end());
+      }
       access.read_partitioned = true;
-      access.offset_min = std::min(access.offset_min, *offset);
-      access.offset_max = std::max(access.offset_max, *offset);
     } else if (!replaces_all) {
       access.read_whole = true;
     }
@@ -458,7 +645,7 @@ class BlockAnalyzer {
       access.write = WriteAccess::Whole;
       return;
     }
-    if (partitioned && *offset == 0) {
+    if (own_element) {
       if (access.write == WriteAccess::None) access.write = WriteAccess::Partitioned;
       return;
     }
@@ -520,9 +707,13 @@ class BlockAnalyzer {
   const clang::VarDecl* induction_;
   UseClassifier uses_;
   std::set<int> reduced_;
+  std::set<int> constant_offsets_;  // fields read at a constant offset: offset_min/max are set
+  std::set<int> offset_fields_;     // state fields read by loop-invariant offsets
   std::set<int> scratch_reported_;  // scratch fields written whole: one error each
   std::set<const clang::ValueDecl*> aliases_;
-  std::set<const clang::ParmVarDecl*> followed_;
+  std::map<const clang::ParmVarDecl*, int> field_aliases_;  // a helper's parameter -> the field it is bound to
+  std::map<const clang::ParmVarDecl*, const clang::Expr*> bindings_;  // while walking a helper: its arguments
+  std::set<const clang::FunctionDecl*> following_;  // the helpers being walked
   std::vector<const clang::CallExpr*> call_sites_;
   std::map<int, FieldAccess> accesses_;
   std::set<int> locals_;

@@ -86,8 +86,13 @@ std::string fieldNames(const ProgramModel& model, const std::vector<int>& fields
 std::string access(const ProgramModel& model, const FieldAccess& a) {
   std::string read = a.read_whole ? "\"whole\"" : a.read_partitioned ? "\"partitioned\"" : "\"none\"";
   std::string out = "{\"field\": " + JsonWriter::quote(model.state.fields[a.field].name) + ", \"read\": " + read;
-  if (!a.read_whole && a.read_partitioned)
+  if (!a.read_whole && !a.issue_offsets.empty()) {
+    std::string offsets;
+    for (const std::string& offset : a.issue_offsets) offsets += (offsets.empty() ? "" : ", ") + JsonWriter::quote(offset);
+    out += ", \"offsets_at_issue\": [" + offsets + "]";
+  } else if (!a.read_whole && a.read_partitioned) {
     out += ", \"offsets\": [" + std::to_string(a.offset_min) + ", " + std::to_string(a.offset_max) + "]";
+  }
   return out + ", \"write\": \"" + writeName(a.write) + "\"}";
 }
 

@@ -272,6 +272,8 @@ class ProgramEmitter {
         continue;
       }
       if (access.read_whole) entries.push_back("{" + id + ", mssp::Mode::Read}");
+      else if (!access.issue_offsets.empty())
+        entries.push_back("{" + id + ", mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0, /*offsets_at_issue=*/true}");
       else if (access.read_partitioned)
         entries.push_back("{" + id + ", mssp::Mode::Read, mssp::Extent::Partitioned, " +
                           std::to_string(access.offset_min) + ", " + std::to_string(access.offset_max) + "}");
@@ -364,6 +366,20 @@ class ProgramEmitter {
     return "mssp::pack(" + join(values, ", ") + ")";
   }
 
+  /// The halos of the reads whose offsets are loop-invariant values, in the order of the
+  /// block's access list: the master computes them from the frame and the state at issue.
+  std::string halos(const BlockModel& block) const {
+    std::vector<std::string> halos;
+    for (const FieldAccess& access : block.accesses) {
+      if (access.issue_offsets.empty()) continue;
+      std::vector<std::string> offsets;
+      for (const std::string& offset : access.issue_offsets)
+        offsets.push_back("static_cast<std::int64_t>(" + offset + ")");
+      halos.push_back("mssp::Halo::covering({" + join(offsets, ", ") + "})");
+    }
+    return halos.empty() ? std::string() : ", {" + join(halos, ", ") + "}";
+  }
+
   std::string operation(const MasterOp& op) const {
     switch (op.kind) {
       case MasterOp::Assign: return "      " + op.text + "\n";
@@ -373,7 +389,7 @@ class ProgramEmitter {
         const BlockModel& block = model_.blocks[op.block];
         if (block.kind == BlockKind::ParallelFor)
           return "      mssp_master.issue(mssp_block::" + block.name + ", static_cast<std::int64_t>(" + op.lo +
-                 "), static_cast<std::int64_t>(" + op.hi + "), " + packLocals(block) + ");\n";
+                 "), static_cast<std::int64_t>(" + op.hi + "), " + packLocals(block) + halos(block) + ");\n";
         return "      mssp_master.issue(mssp_block::" + block.name + ", " + packLocals(block) + ");\n";
       }
       case MasterOp::Jump:

@@ -449,6 +449,13 @@ class Lowering {
       if (!checkMasterExpression(loop.first) || !checkMasterExpression(loop.bound)) return;
       readState(loop.first);
       readState(loop.bound);
+      if (!block.offset_fields.empty()) {  // f[i - s.n]: the master computes the halo
+        MasterOp wait;
+        wait.kind = MasterOp::WaitFor;
+        wait.fields = block.offset_fields;
+        wait.place = block.place;
+        add(wait);
+      }
       issue.lo = context_.frameText(loop.first);
       issue.hi = context_.frameText(loop.bound);
       if (loop.inclusive) issue.hi = "(" + issue.hi + ") + 1";

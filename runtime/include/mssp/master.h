@@ -35,6 +35,16 @@ namespace mssp {
 // A branch condition: reads the state and the frame (the program's locals) and nothing else.
 using Condition = bool (*)(const void* state, const void* frame);
 
+// The first and last offset c of a partitioned read f[i + c] whose offsets are loop-invariant
+// values (Access::offsets_at_issue), as one issue of the block sees them.
+struct Halo {
+  std::int64_t first_offset = 0;
+  std::int64_t last_offset = 0;
+  // The halo covering every one of `offsets`: the step function lists the offsets the
+  // block's code uses (`f[i - n]`, `f[i + 1]`, ...) and their signs decide the ends.
+  static Halo covering(std::initializer_list<std::int64_t> offsets);
+};
+
 class MasterEngine;  // the implementation (reorder buffer, predictors, slaves)
 
 class Master {
@@ -43,7 +53,8 @@ class Master {
 
   // A block instance over iterations [lo, hi): a parallel_for's whole range (the runtime cuts
   // it into chunks of BlockInfo::chunk), one sequential_for iteration [k, k + 1), or [0, 1).
-  void issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals);
+  // `halos`: one for each access with offsets_at_issue, in the order of BlockInfo::accesses.
+  void issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals, std::initializer_list<Halo> halos = {});
   void issue(int block, Buffer locals) { issue(block, 0, 1, std::move(locals)); }
 
   // A branch of the program's control flow at `site` (an index into Program::branch_sites),

@@ -57,7 +57,7 @@ struct FieldInfo {
 enum class Mode : std::uint8_t { Read, Write, Reduce };
 // Whole: the entire field. Partitioned (vector fields only): the instance with iteration range
 // [lo, hi) touches f[i + c] for first_offset <= c <= last_offset, i.e. the elements
-// [lo + first_offset, hi + last_offset), clamped to the vector's bounds.
+// [lo + first_offset, hi + last_offset), clamped to the vector's bounds: a halo around its rows.
 enum class Extent : std::uint8_t { Whole, Partitioned };
 
 // One inferred access; a read-modify-write of f[i] is two accesses (Read and Write).
@@ -69,6 +69,10 @@ struct Access {
   Extent extent = Extent::Whole;
   std::int64_t first_offset = 0;
   std::int64_t last_offset = 0;
+  // The offsets are loop-invariant values rather than constants (f[i - n], f[i + n]): the step
+  // function computes them at each issue and passes them to Master::issue, one Halo for each
+  // such access in the order of BlockInfo::accesses.
+  bool offsets_at_issue = false;
 };
 
 enum class Predictor : std::uint8_t { Last, Stride, Fcm, Dfcm };

@@ -1,6 +1,7 @@
 // How loops without chunk() are cut: a few instances per slave while the cost is unknown,
 // a millisecond of work or more once measured, and, where the loop reduces, aligned runs of
-// 2^k leaves whose length depends on the trip count alone.
+// 2^k leaves whose length depends on the trip count alone; loops with chunk() in runs of
+// whole chunks.
 #include "instance_sizing.h"
 
 #include <gtest/gtest.h>
@@ -17,9 +18,10 @@ std::vector<std::int64_t> cuts(const InstanceSizer& sizer, const LoopCut& loop, 
   return ends;
 }
 
-TEST(InstanceSizer, UnmeasuredLoopsGetFourInstancesPerSlave) {
+TEST(InstanceSizer, UnmeasuredLoopsGetAFewInstancesPerSlave) {
   const InstanceSizer sizer(2, 0);
-  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(0, 800), -1), (std::vector<std::int64_t>{64, 128, 192, 256, 320, 384, 448, 512, 576, 640, 704, 768, 800}));
+  // 4 per slave would be 100 iterations: the nearest power of two of leaves is 128.
+  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(0, 800), -1), (std::vector<std::int64_t>{128, 256, 384, 512, 640, 768, 800}));
   // 4096 leaves of one iteration... no: 1024 leaves of 4; 4 per slave is 256 leaves.
   EXPECT_EQ(cuts(sizer, InstanceSizer::cut(0, 4096), -1), (std::vector<std::int64_t>{512, 1024, 1536, 2048, 2560, 3072, 3584, 4096}));
 }
@@ -44,7 +46,30 @@ TEST(InstanceSizer, CheapIterationsMakeLongerInstancesButOnePerSlaveAtLeast) {
 
 TEST(InstanceSizer, ForcedLengthIsRoundedDownToAlignedLeaves) {
   const InstanceSizer sizer(3, 7);
-  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(5, 20), 1.0), (std::vector<std::int64_t>{9, 13, 17, 19, 20}));
+  // The last instance runs the tail's three leaves, not an aligned two and then one.
+  EXPECT_EQ(cuts(sizer, InstanceSizer::cut(5, 20), 1.0), (std::vector<std::int64_t>{9, 13, 17, 20}));
+}
+
+TEST(InstanceSizer, TheTailOfALoopIsOneInstance) {
+  const InstanceSizer sizer(2, 0);
+  // 202 500 iterations: 1023 leaves of 198. Once measured as cheap, one instance per slave:
+  // before, the second half was cut into 512 + 256 + ... + 1 leaves, ten instances.
+  const LoopCut loop = InstanceSizer::cut(0, 202500);
+  EXPECT_EQ(cuts(sizer, loop, 1e-9), (std::vector<std::int64_t>{101376, 202500}));
+  EXPECT_EQ(InstanceSizer::leaves_of(loop.leaf, 101376, 202500), 512);
+}
+
+TEST(InstanceSizer, LoopsWithChunkRunWholeChunks) {
+  const InstanceSizer sizer(2, 0);
+  const LoopCut loop{0, 1000, 0, 16};  // chunk(16)
+  // Unmeasured: 1000 / 8 = 125 iterations wanted, rounded down to 7 chunks.
+  // Unmeasured: about 125 iterations wanted; each slave's half of the loop is cut into four
+  // runs of eight chunks (the run that crosses 500 ends with the chunk that starts before it).
+  EXPECT_EQ(cuts(sizer, loop, -1), (std::vector<std::int64_t>{128, 256, 384, 512, 640, 768, 896, 1000}));
+  // CG's chunk(4096) over 450 x 450 points, cheap: one run per slave's share.
+  EXPECT_EQ(cuts(sizer, LoopCut{0, 202500, 0, 4096}, 1e-9), (std::vector<std::int64_t>{102400, 202500}));
+  // A chunk longer than what the sizing wants stays one chunk.
+  EXPECT_EQ(cuts(InstanceSizer(2, 5), loop, -1).front(), 16);
 }
 
 TEST(InstanceSizer, LeavesDependOnTheTripCountOnly) {

@@ -54,6 +54,9 @@ struct FieldAccess {
   bool read_partitioned = false;  // f[i + c] with c in [offset_min, offset_max]
   int64_t offset_min = 0;
   int64_t offset_max = 0;
+  // Set when some c is loop-invariant but not a constant (f[i - n]): every offset c, constant
+  // or not, as the master's step function computes it at issue; offset_min/max do not apply.
+  std::vector<std::string> issue_offsets;
   WriteAccess write = WriteAccess::None;
   bool reads() const { return read_whole || read_partitioned; }
 };
@@ -80,6 +83,7 @@ struct BlockModel {
   std::vector<FieldAccess> accesses;  // sorted by field
   std::vector<Speculation> speculate;
   std::vector<int> locals;  // indices into ProgramModel::frame, the locals the block reads
+  std::vector<int> offset_fields;  // state fields the issue_offsets read: the master waits for them
   std::string induction_variable;  // parallel_for only
   std::string induction_type;
   std::string body;  // the original text of the block body (the loop body for loops)
