@@ -25,6 +25,7 @@ add_library(mssp
   src/reduction_tree.cpp
   src/scalar_value.cpp
   src/slave_loop.cpp
+  src/output_file.cpp
   src/stats_file.cpp
   src/trace_recorder.cpp
   src/value_predictor.cpp)

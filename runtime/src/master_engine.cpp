@@ -10,7 +10,6 @@
 #include "instance_access.h"
 #include "protocol.h"
 #include "simulated_mpi.h"
-#include "stats_file.h"
 
 namespace mssp {
 namespace {
@@ -156,14 +155,7 @@ Stats MasterEngine::run() {
   t.bytes_sent += stats_.bytes_sent;
   t.bytes_received += stats_.bytes_received;
   t.master_idle_seconds += stats_.master_idle_seconds;
-  t.wall_seconds += stats_.wall_seconds;
-  if (!config_.stats_path.empty()) {
-    try {
-      write_stats(config_.stats_path, t, static_cast<int>(session_.slaves.size()), config_.speculation);
-    } catch (const std::exception& e) {
-      session_.fail(e.what());
-    }
-  }
+  t.wall_seconds += stats_.wall_seconds;  // MSSP_STATS: written when the master ends (shutdown)
   return stats_;
 }
 

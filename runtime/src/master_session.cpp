@@ -8,6 +8,8 @@
 #include <cstdlib>
 
 #include "idle_waiter.h"
+#include "output_file.h"
+#include "stats_file.h"
 
 namespace mssp {
 namespace {
@@ -22,19 +24,37 @@ MasterSession* MasterSession::current() { return session.get(); }
 
 void MasterSession::start(const Program& program, const ProcessWorld& world) {
   session = std::make_unique<MasterSession>(program, Config::from_environment(), world);
+  session->check_output_paths();
   session->handshake();
+  // The program's main has returned and its outputs are written: a statistics or trace file
+  // that cannot be written now only changes the exit status, after stdout is flushed.
   std::atexit([] {
-    if (session) session->shutdown();
+    if (!session || session->shutdown()) return;
+    std::fflush(nullptr);
+    std::_Exit(kOutputFailureStatus);
   });
 }
 
 double MasterSession::now() const { return MPI_Wtime() - clock_origin_; }
 
-void MasterSession::fail(const std::string& message) {
+void MasterSession::fail(const std::string& message, int status) {
   std::fprintf(stderr, "mssp: %s\n", message.c_str());
   std::fflush(stderr);
-  MPI_Abort(MPI_COMM_WORLD, 3);
-  std::_Exit(3);
+  MPI_Abort(MPI_COMM_WORLD, status);
+  std::_Exit(status);
+}
+
+void MasterSession::check_output_paths() {
+  const std::pair<const char*, const std::string&> outputs[] = {{"MSSP_STATS", config.stats_path},
+                                                                {"MSSP_TRACE", config.trace_path}};
+  for (const auto& [variable, path] : outputs) {
+    if (path.empty()) continue;
+    const std::string why = why_not_replaceable(path);
+    if (!why.empty()) fail(std::string(variable) + "='" + path + "': cannot write it: " + why, kRefusedStatus);
+  }
+  if (!config.stats_path.empty() && !config.trace_path.empty() &&
+      resolved_path(config.stats_path) == resolved_path(config.trace_path))
+    fail("MSSP_STATS and MSSP_TRACE name the same file '" + config.trace_path + "'", kRefusedStatus);
 }
 
 int MasterSession::slave_index(int rank) const {
@@ -83,19 +103,26 @@ void MasterSession::handshake() {
   for (const SlaveProcess& s : slaves) trace.note_slave(s.rank);
 }
 
-void MasterSession::shutdown() {
-  if (shut_down_) return;
+bool MasterSession::shutdown() {
+  if (shut_down_) return true;
   shut_down_ = true;
   for (const SlaveProcess& s : slaves) channel.send(s.rank, kShutdown, Buffer());
   channel.flush();
-  if (!config.trace_path.empty()) {
+  bool written = true;
+  auto write = [&written](const std::string& path, const char* what, auto text) {
+    if (path.empty()) return;
     try {
-      trace.write(config.trace_path);
+      replace_file(path, text(), what);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "%s\n", e.what());
+      std::fprintf(stderr, "mssp: %s\n", e.what());
+      written = false;
     }
-  }
+  };
+  write(config.stats_path, "the statistics (MSSP_STATS)",
+        [this] { return stats_json(totals, static_cast<int>(slaves.size()), config.speculation); });
+  write(config.trace_path, "the trace (MSSP_TRACE)", [this] { return trace.json(); });
   finalize_process_world();
+  return written;
 }
 
 }  // namespace mssp

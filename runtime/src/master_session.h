@@ -28,12 +28,21 @@ class MasterSession {
 
   // Waits for every slave's hello and checks that it runs the same program tables.
   void handshake();
-  // Sends shutdown, writes the trace, finalizes MPI. Safe to call more than once.
-  void shutdown();
+  // Refuses (fail, status 2) an MSSP_STATS or MSSP_TRACE path that could not be written at
+  // the end, before any work: see why_not_replaceable in output_file.h.
+  void check_output_paths();
+  // Sends shutdown, writes the statistics and the trace, finalizes MPI. False when one of the
+  // two could not be written (one line each on stderr; the other is written all the same).
+  // Safe to call more than once.
+  bool shutdown();
   bool is_shut_down() const { return shut_down_; }
 
   // Prints "mssp: <message>" and ends the whole job with a non-zero status.
-  [[noreturn]] void fail(const std::string& message);
+  [[noreturn]] void fail(const std::string& message, int status = kFailureStatus);
+
+  static constexpr int kFailureStatus = 3;         // a slave lost, a bad message, a failed block
+  static constexpr int kRefusedStatus = 2;         // a setting refused before any work
+  static constexpr int kOutputFailureStatus = 4;   // MSSP_STATS or MSSP_TRACE not written at the end
 
   double now() const;
   int slave_index(int rank) const;  // throws ProtocolError for a rank that is not a slave

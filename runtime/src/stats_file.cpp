@@ -1,12 +1,10 @@
 #include "stats_file.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 
 namespace mssp {
 
-void write_stats(const std::string& path, const Stats& s, int slaves, bool speculation) {
+std::string stats_json(const Stats& s, int slaves, bool speculation) {
   const nlohmann::json json = {{"instances_issued", s.instances_issued},
                                {"instances_committed", s.instances_committed},
                                {"instances_squashed", s.instances_squashed},
@@ -20,9 +18,7 @@ void write_stats(const std::string& path, const Stats& s, int slaves, bool specu
                                {"wall_seconds", s.wall_seconds},
                                {"slaves", slaves},
                                {"speculation", speculation}};
-  std::ofstream out(path);
-  out << json.dump(2) << "\n";
-  if (!out) throw std::runtime_error("mssp: cannot write the statistics to '" + path + "'");
+  return json.dump(2) + "\n";
 }
 
 }  // namespace mssp

@@ -7,7 +7,7 @@
 
 namespace mssp {
 
-// Throws std::runtime_error if the file cannot be written.
-void write_stats(const std::string& path, const Stats& stats, int slaves, bool speculation);
+// The file's text (the master writes it when it ends: output_file.h).
+std::string stats_json(const Stats& stats, int slaves, bool speculation);
 
 }  // namespace mssp

@@ -1,12 +1,10 @@
 #include "trace_recorder.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 
 namespace mssp {
 
-void TraceRecorder::write(const std::string& path) const {
+std::string TraceRecorder::json() const {
   nlohmann::json events = nlohmann::json::array();
   events.push_back({{"name", "process_name"}, {"ph", "M"}, {"pid", 0}, {"args", {{"name", "mssp slaves"}}}});
   events.push_back({{"name", "thread_name"}, {"ph", "M"}, {"pid", 0}, {"tid", 0}, {"args", {{"name", "master"}}}});
@@ -36,9 +34,7 @@ void TraceRecorder::write(const std::string& path) const {
                         {"bytes_sent", s.bytes_sent},
                         {"bytes_received", s.bytes_received}}}});
   }
-  std::ofstream out(path);
-  out << nlohmann::json{{"traceEvents", events}, {"displayTimeUnit", "ms"}}.dump(1) << "\n";
-  if (!out) throw std::runtime_error("mssp: cannot write the trace to '" + path + "'");
+  return nlohmann::json{{"traceEvents", events}, {"displayTimeUnit", "ms"}}.dump(1) + "\n";
 }
 
 }  // namespace mssp

@@ -27,8 +27,8 @@ class TraceRecorder {
   void add(TraceSlice slice) { slices_.push_back(std::move(slice)); }
   void note_slave(int rank) { slave_ranks_.push_back(rank); }
   void mark(std::string what, double seconds) { marks_.push_back({std::move(what), seconds}); }
-  // Throws std::runtime_error if the file cannot be written.
-  void write(const std::string& path) const;
+  // The trace file's text (the master writes it when it ends: output_file.h).
+  std::string json() const;
 
  private:
   struct Mark {

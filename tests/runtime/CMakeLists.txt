@@ -65,6 +65,10 @@ add_mpi_test(runtime_mpi_stopped_slave 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lost_s
 add_mpi_test(runtime_mpi_version_cache_saves_bytes 60
   ${CMAKE_CURRENT_SOURCE_DIR}/mpi/version_cache_saves_bytes.sh "${MPIRUN}" ${BIN})
 add_mpi_test(runtime_mpi_trace_and_stats 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/trace_and_stats.sh "${MPIRUN}" ${BIN})
+# MSSP_STATS and MSSP_TRACE paths that cannot be written: refused before any work; a write that
+# fails at the end changes the exit status only.
+add_mpi_test(runtime_mpi_stats_and_trace_paths 120
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpi/stats_and_trace_paths.sh "${MPIRUN}" ${BIN})
 # Bad launches: one clear line, non-zero exit.
 add_mpi_test(runtime_mpi_no_slaves 30 ${MPIRUN_LIST} -np 1 ${BIN}/walk_master)
 set_tests_properties(runtime_mpi_no_slaves PROPERTIES PASS_REGULAR_EXPRESSION "mssp: .walk. has no slaves")
