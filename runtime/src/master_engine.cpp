@@ -111,6 +111,8 @@ Stats MasterEngine::run() {
     const double now = session_.now();  // a busy master checks its slaves too
     if (now - last_fault_check_ > kFaultCheckSeconds) {
       last_fault_check_ = now;
+      session_.restart_silence_after_pause(now);  // a stopped master heard nothing: that is no silence
+      changed |= receive_messages();              // what is waiting speaks for its slave
       check_slaves();
     }
     changed |= receive_messages();

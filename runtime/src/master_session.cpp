@@ -3,6 +3,7 @@
 #include <mpi.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +37,14 @@ void MasterSession::start(const Program& program, const ProcessWorld& world) {
 }
 
 double MasterSession::now() const { return MPI_Wtime() - clock_origin_; }
+
+bool MasterSession::restart_silence_after_pause(double now) {
+  const bool paused = now - last_silence_check_ > kPausedSeconds;
+  last_silence_check_ = now;
+  if (paused)
+    for (SlaveProcess& slave : slaves) slave.last_heard = std::max(slave.last_heard, now);
+  return paused;
+}
 
 void MasterSession::fail(const std::string& message, int status) {
   std::fprintf(stderr, "mssp: %s\n", message.c_str());

@@ -45,6 +45,12 @@ class MasterSession {
   static constexpr int kOutputFailureStatus = 4;   // MSSP_STATS or MSSP_TRACE not written at the end
 
   double now() const;
+  // Called before the slaves' silence is judged, every kFaultCheckSeconds or so. When the
+  // master's clock jumped by more than kPausedSeconds since the last call, the master itself
+  // was not running (the job stopped and continued, Ctrl-Z, a paused VM): every slave's silence
+  // counts again from `now`, and true is returned.
+  bool restart_silence_after_pause(double now);
+  static constexpr double kPausedSeconds = 0.5;
   int slave_index(int rank) const;  // throws ProtocolError for a rank that is not a slave
   bool slave_alive(const SlaveProcess& slave) const;  // false once its process is gone
 
@@ -61,6 +67,7 @@ class MasterSession {
 
  private:
   double clock_origin_;
+  double last_silence_check_ = 0;
   bool shut_down_ = false;
 };
 

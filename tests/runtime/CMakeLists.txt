@@ -69,6 +69,10 @@ add_mpi_test(runtime_mpi_trace_and_stats 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/trac
 # fails at the end changes the exit status only.
 add_mpi_test(runtime_mpi_stats_and_trace_paths 120
   ${CMAKE_CURRENT_SOURCE_DIR}/mpi/stats_and_trace_paths.sh "${MPIRUN}" ${BIN})
+# The whole job stopped for 3 s and continued, with MSSP_SLAVE_TIMEOUT=1: the same output.
+add_mpi_test(runtime_mpi_paused_job 120
+  env WALK_SLEEP_US=50000 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/paused_job.sh "${MPIRUN}" ${BIN}/walk_master
+  ${BIN}/walk_slave --limit 20)
 # Bad launches: one clear line, non-zero exit.
 add_mpi_test(runtime_mpi_no_slaves 30 ${MPIRUN_LIST} -np 1 ${BIN}/walk_master)
 set_tests_properties(runtime_mpi_no_slaves PROPERTIES PASS_REGULAR_EXPRESSION "mssp: .walk. has no slaves")

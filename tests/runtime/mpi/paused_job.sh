@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The whole job stopped (SIGSTOP of mpirun and every rank, as Ctrl-Z or a batch system's
+# suspend does) for 3 s, far longer than MSSP_SLAVE_TIMEOUT=1, then continued: no slave is
+# blamed and the output is that of an undisturbed run.
+# Usage: paused_job.sh MPIRUN MASTER SLAVE [ARGS...]   (output lines compared: all but the
+# walk program's squash counts, which depend on timing)
+set -uo pipefail
+mpirun=$1
+master=$2
+slave=$3
+shift 3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+run() { $mpirun -np 1 "$master" "$@" : -np 2 "$slave"; }
+kept() { grep -v '^committed .* squashed ' "$1"; }
+
+started=$(date +%s.%N)
+run "$@" >"$work/expected" 2>"$work/err" || fail "the undisturbed run failed: $(cat "$work/err")"
+undisturbed=$(echo "$(date +%s.%N) - $started" | bc)
+echo "undisturbed run: $undisturbed s"
+
+MSSP_SLAVE_TIMEOUT=1 run "$@" >"$work/out" 2>"$work/err" &
+job=$!
+# Stop it in its middle: half the undisturbed time in, but at least 0.5 s (the ranks have started).
+sleep "$(echo "x = $undisturbed / 2; if (x < 0.5) x = 0.5; x" | bc -l)"
+descendants() {
+  local pid
+  for pid in $(ps -o pid= --ppid "$1"); do
+    echo "$pid"
+    descendants "$pid"
+  done
+}
+job_pids="$job $(descendants "$job")"
+kill -STOP $job_pids || fail "the job ended before it could be stopped"
+echo "stopped $(echo $job_pids | wc -w) processes for 3 s"
+sleep 3
+kill -CONT $job_pids
+wait "$job"
+status=$?
+cat "$work/err"
+[ "$status" -eq 0 ] || fail "the paused job exited $status"
+kept "$work/out" | cmp -s - <(kept "$work/expected") || fail "other output: $(diff "$work/expected" "$work/out")"
+echo "ok"
