@@ -6,6 +6,7 @@
 #include "instance_access.h"
 #include "master_engine.h"
 #include "protocol.h"
+#include "wire_messages.h"
 #include "scalar_value.h"
 
 namespace mssp {
@@ -42,7 +43,10 @@ void MasterEngine::handle_message(Message& message) {
   }
   if (message.tag != kResult && message.tag != kFailure)
     throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
-  const auto run = message.body.get<std::int64_t>();
+  const bool failed = message.tag == kFailure;
+  const FailureMessage failure = failed ? get_message<FailureMessage>(message.body) : FailureMessage{};
+  const ResultMessage result = failed ? ResultMessage{failure.run, 0} : get_message<ResultMessage>(message.body);
+  const std::int64_t run = result.run;
   auto& runs = outstanding_[slave];
   const auto it = std::find_if(runs.begin(), runs.end(), [run](const OutstandingRun& r) { return r.run == run; });
   if (it == runs.end()) throw ProtocolError("result for run " + std::to_string(run) + ", which it was not running");
@@ -50,14 +54,14 @@ void MasterEngine::handle_message(Message& message) {
   const bool was_first = it == runs.begin();
   runs.erase(it);
   if (was_first && !runs.empty()) runs.front().started_at = session_.now();  // a slave runs them in order
-  if (message.tag == kFailure)
+  if (failed)
     session_.fail("slave rank " + std::to_string(message.source) + " failed in " +
                   describe_instance(program_.blocks[finished.block], finished.lo, finished.hi) + ": " +
-                  get_string(message.body));
+                  failure.what);
   for (Entry& entry : rob_) {
     if (entry.kind != EntryKind::Instance || entry.run != run || entry.status != InstanceStatus::Running) continue;
-    entry.slave_seconds = message.body.get<double>();
-    entry.result = std::move(message.body);  // read on from its cursor at commit
+    entry.slave_seconds = result.seconds;
+    entry.result = std::move(message.body);  // its writes, read on from its cursor at commit
     entry.status = InstanceStatus::Done;
     entry.done_at = session_.now();
     stats_.bytes_received += static_cast<std::int64_t>(entry.result.size());

@@ -8,6 +8,7 @@
 #include "mssp/cached.h"
 #include "master_engine.h"
 #include "protocol.h"
+#include "wire_messages.h"
 #include "scalar_value.h"
 
 namespace mssp {
@@ -202,15 +203,17 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   const std::int64_t run = next_run_++;
   GatheredBody body;
   Buffer& message = body.own();
-  message.put(run);
-  message.put<std::int32_t>(entry.block);
-  message.put(entry.lo);
-  message.put(entry.hi);
-  put_bytes(message, entry.locals);
-  message.put<std::uint8_t>(partials_on_slaves_ ? 1 : 0);
-  message.put(entry.leaf);
-  message.put(entry.chunk);
-  message.put<std::uint8_t>(config_.owner_residence ? 1 : 0);
+  RunMessage header;
+  header.run = run;
+  header.block = entry.block;
+  header.lo = entry.lo;
+  header.hi = entry.hi;
+  header.locals = entry.locals;
+  header.keep_partials = partials_on_slaves_ ? 1 : 0;
+  header.leaf = entry.leaf;
+  header.chunk = entry.chunk;
+  header.keep_rows = config_.owner_residence ? 1 : 0;
+  put_message(message, header);
   const std::size_t count_at = message.size();
   std::uint32_t count = 0;
   message.put(count);  // filled in below

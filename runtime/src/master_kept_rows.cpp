@@ -21,6 +21,7 @@
 #include "instance_access.h"
 #include "master_engine.h"
 #include "protocol.h"
+#include "wire_messages.h"
 
 namespace mssp {
 
@@ -126,9 +127,7 @@ void MasterEngine::fetch_kept_rows(int field, ElementRange range) {
   for (const auto& [slave, rows] : wanted) {
     Buffer request;
     request.put<std::uint32_t>(1);
-    request.put<std::int32_t>(field);
-    request.put(rows.first);
-    request.put(rows.second);
+    put_message(request, RowRange{field, rows.first, rows.second});
     session_.channel.send(session_.slaves[slave].rank, kFetch, std::move(request));
     rows_fetching_[field].assign(rows, 1);
     ++fetches_in_flight_;
@@ -138,9 +137,7 @@ void MasterEngine::fetch_kept_rows(int field, ElementRange range) {
 void MasterEngine::receive_fetched(int slave, Buffer& body) {
   const auto count = body.get<std::uint32_t>();
   for (std::uint32_t i = 0; i < count; ++i) {
-    const auto field = body.get<std::int32_t>();
-    const auto lo = body.get<std::int64_t>();
-    const auto hi = body.get<std::int64_t>();
+    const auto [field, lo, hi] = get_message<RowRange>(body);
     const FieldInfo& f = field_at(program_, field);
     if (!keeps_rows(field)) throw ProtocolError(std::string("fetched rows of field '") + f.name + "', which no slave keeps");
     bool asked = true;

@@ -10,6 +10,7 @@
 #include "field_generation.h"
 #include "master_engine.h"
 #include "protocol.h"
+#include "wire_messages.h"
 
 namespace mssp {
 
@@ -40,19 +41,11 @@ void MasterEngine::order_merges(int field, const std::vector<PartialMerge>& merg
     }
     const bool here = m.into.slave == m.from.slave;
     Buffer merge;
-    merge.put<std::int32_t>(field);
-    merge.put(m.into.run);
-    merge.put<std::int32_t>(m.step);
-    merge.put(m.from.run);
-    merge.put<std::uint8_t>(here ? 1 : 0);
+    put_message(merge, MergeOrder{field, m.into.run, m.step, m.from.run, static_cast<std::uint8_t>(here ? 1 : 0)});
     session_.channel.send(session_.slaves[m.into.slave].rank, kMerge, std::move(merge));
     if (here) continue;
     Buffer send;
-    send.put<std::int32_t>(field);
-    send.put(m.from.run);
-    send.put<std::int32_t>(session_.slaves[m.into.slave].rank);
-    send.put(m.into.run);
-    send.put<std::int32_t>(m.step);
+    put_message(send, SendOrder{field, m.from.run, session_.slaves[m.into.slave].rank, m.into.run, m.step});
     session_.channel.send(session_.slaves[m.from.slave].rank, kSend, std::move(send));
   }
 }
@@ -82,8 +75,7 @@ void MasterEngine::finish_reductions_after(std::int64_t occurrence) {
         continue;
       }
       Buffer give_back;
-      give_back.put<std::int32_t>(field);
-      give_back.put(part.run);
+      put_message(give_back, GiveBackOrder{field, part.run});
       session_.channel.send(session_.slaves[part.slave].rank, kGiveBack, std::move(give_back));
       ++reduction.parts_missing;
     }
@@ -114,9 +106,8 @@ void MasterEngine::fold_and_commit(int field) {
 }
 
 void MasterEngine::receive_sum(Buffer& body) {
-  const int field = body.get<std::int32_t>();
+  const auto [field, run] = get_message<GivenHeader>(body);
   const FieldInfo& f = field_at(program_, field);
-  const auto run = body.get<std::int64_t>();
   FieldReduction& reduction = reductions_[field];
   const auto part = std::find_if(reduction.parts.begin(), reduction.parts.end(),
                                  [run](const KeptPartial& p) { return p.slave >= 0 && p.run == run; });
@@ -141,7 +132,7 @@ void MasterEngine::drop_kept_partials(const Entry& entry) {
       std::none_of(accesses.begin(), accesses.end(), [](const Access& a) { return a.mode == Mode::Reduce; }))
     return;
   Buffer drop;
-  drop.put(entry.run);
+  put_message(drop, DropOrder{entry.run});
   session_.channel.send(session_.slaves[entry.slave].rank, kDrop, std::move(drop));
 }
 

@@ -1,29 +1,22 @@
-// The messages between master and slaves. Every body is a Buffer; every read is checked.
+// The messages between master and slaves: their tags, the kinds of the field records they
+// carry and the checked reads every body goes through. The fixed part of each message is
+// defined once, in wire_messages.h, by the struct named here:
 //
-//   Hello     slave -> master  int32 pid, uint64 program fingerprint, string host
-//   Run       master -> slave  int64 run, int32 block, int64 lo, int64 hi, bytes locals,
-//                              uint8 keep_partials, int64 leaf (iterations per reduction leaf
-//                              of a sized loop, instance_sizing.h; 0: one partial),
-//                              int64 chunk (iterations per chunk of a run of chunks: a Partial
-//                              per chunk and reduced field comes back; 0: one partial),
-//                              uint8 keep_rows (partitioned writes come back as Kept), uint32 n,
-//                              n x Update {int32 field, uint8 UpdateKind, int64 a, b, data}
-//   Result    slave -> master  int64 run, double seconds, uint32 n,
-//                              n x Write {int32 field, uint8 WriteKind, int64 lo, hi, bytes data}
-//   Failure   slave -> master  int64 run, string what (the block threw)
+//   Hello     slave -> master  HelloMessage
+//   Run       master -> slave  RunMessage, uint32 n, n x Update {FieldRecord<UpdateKind>, data}
+//   Result    slave -> master  ResultMessage, uint32 n, n x Write {FieldRecord<WriteKind>, data}
+//   Failure   slave -> master  FailureMessage (the block threw)
 //   Heartbeat slave -> master  (empty) while a long block runs
 //   Shutdown  master -> slave  (empty)
-//   Fetch     master -> slave  uint32 n, n x {int32 field, int64 lo, int64 hi}: kept rows wanted back
-//   Fetched   slave -> master  uint32 n, n x {int32 field, int64 lo, int64 hi, bytes data}
+//   Fetch     master -> slave  uint32 n, n x RowRange: kept rows wanted back
+//   Fetched   slave -> master  uint32 n, n x {RowRange, data}
 // Kept partial sums (KeptPartials, ReductionTree), a run's partial named by (field, run):
-//   Merge     master -> slave  int32 field, int64 into, int32 step, int64 from, uint8 from_here:
-//                              merge `step` into (field, into) is (field, from) from this slave,
-//                              or a Partial from another slave
-//   Send      master -> slave  int32 field, int64 run, int32 to_rank, int64 into, int32 step
-//   GiveBack  master -> slave  int32 field, int64 run: the whole sum, once complete
-//   Drop      master -> slave  int64 run: it was squashed
-//   Partial   slave -> slave   int32 field, int64 into, int32 step, bytes data
-//   Given     slave -> master  int32 field, int64 run, bytes data
+//   Merge     master -> slave  MergeOrder
+//   Send      master -> slave  SendOrder
+//   GiveBack  master -> slave  GiveBackOrder
+//   Drop      master -> slave  DropOrder
+//   Partial   slave -> slave   PartialHeader, bytes data
+//   Given     slave -> master  GivenHeader, bytes data
 #pragma once
 
 #include <cstdint>

@@ -18,6 +18,7 @@
 #include "kept_partials.h"
 #include "mpi_channel.h"
 #include "protocol.h"
+#include "wire_messages.h"
 #include "simulated_mpi.h"
 
 namespace mssp {
@@ -76,46 +77,41 @@ class Slave {
   // An order about kept partials from the master, or a Partial from another slave: what
   // becomes ready to leave.
   std::vector<KeptPartials::Outgoing> partial_message(int tag, Buffer& body) {
-    const auto field = body.get<std::int32_t>();
-    field_at(program_, field);  // checks the id
     std::vector<KeptPartials::Outgoing> out;
     if (tag == kMerge) {
-      const auto into = body.get<std::int64_t>();
-      const auto step = body.get<std::int32_t>();
-      const auto from = body.get<std::int64_t>();
-      const auto from_here = body.get<std::uint8_t>();
-      out = partials_.merge(field, into, step, from, from_here != 0);
+      const auto m = get_message<MergeOrder>(body);
+      field_at(program_, m.field);  // checks the id
+      out = partials_.merge(m.field, m.into, m.step, m.from, m.from_here != 0);
     } else if (tag == kSend) {
-      const auto run = body.get<std::int64_t>();
-      const auto to_rank = body.get<std::int32_t>();
-      const auto into = body.get<std::int64_t>();
-      const auto step = body.get<std::int32_t>();
-      out = partials_.send(field, run, to_rank, into, step);
+      const auto m = get_message<SendOrder>(body);
+      field_at(program_, m.field);
+      out = partials_.send(m.field, m.run, m.to_rank, m.into, m.step);
     } else if (tag == kGiveBack) {
-      out = partials_.give_back(field, body.get<std::int64_t>());
+      const auto m = get_message<GiveBackOrder>(body);
+      field_at(program_, m.field);
+      out = partials_.give_back(m.field, m.run);
     } else {  // kPartial
-      const auto into = body.get<std::int64_t>();
-      const auto step = body.get<std::int32_t>();
-      out = partials_.contribution(field, into, step, get_bytes(body));
+      const auto m = get_message<PartialHeader>(body);
+      field_at(program_, m.field);
+      out = partials_.contribution(m.field, m.into, m.step, get_bytes(body));
     }
     if (body.remaining() != 0) throw ProtocolError("partial-sum message has trailing bytes");
     return out;
   }
-  void drop_partials(Buffer& body) { partials_.drop(body.get<std::int64_t>()); }
+  void drop_partials(Buffer& body) { partials_.drop(get_message<DropOrder>(body).run); }
 
   Buffer run(Buffer& message, Heartbeat& heartbeat) {
-    run_ = message.get<std::int64_t>();
-    const auto block_id = message.get<std::int32_t>();
-    const BlockInfo& block = block_at(program_, block_id);
-    const auto lo = message.get<std::int64_t>();
-    const auto hi = message.get<std::int64_t>();
-    Buffer locals = get_bytes(message);
-    keep_partials_ = message.get<std::uint8_t>() != 0;
-    leaf_ = message.get<std::int64_t>();
+    RunMessage header = get_message<RunMessage>(message);
+    run_ = header.run;
+    const BlockInfo& block = block_at(program_, header.block);
+    const std::int64_t lo = header.lo, hi = header.hi;
+    Buffer& locals = header.locals;
+    keep_partials_ = header.keep_partials != 0;
+    leaf_ = header.leaf;
     if (leaf_ < 0) throw ProtocolError("negative reduction leaf");
-    chunk_ = message.get<std::int64_t>();
+    chunk_ = header.chunk;
     if (chunk_ < 0 || (chunk_ > 0 && leaf_ > 0)) throw ProtocolError("bad chunk length in a run");
-    keep_rows_ = message.get<std::uint8_t>() != 0;
+    keep_rows_ = header.keep_rows != 0;
     apply_updates(message);
     if (message.remaining() != 0) throw ProtocolError("run message has trailing bytes");
     heartbeat.set_busy(true);
@@ -144,16 +140,12 @@ class Slave {
     Buffer reply;
     reply.put(count);
     for (std::uint32_t i = 0; i < count; ++i) {
-      const auto field = request.get<std::int32_t>();
-      const auto lo = request.get<std::int64_t>();
-      const auto hi = request.get<std::int64_t>();
-      const FieldInfo& f = field_at(program_, field);
-      if (lo < 0 || lo > hi || hi > f.size(state_.get()))
+      const auto rows = get_message<RowRange>(request);
+      const FieldInfo& f = field_at(program_, rows.field);
+      if (rows.lo < 0 || rows.lo > rows.hi || rows.hi > f.size(state_.get()))
         throw ProtocolError(std::string("fetch of rows outside field '") + f.name + "'");
-      reply.put(field);
-      reply.put(lo);
-      reply.put(hi);
-      put_bytes_in_place(reply, [&](Buffer& data) { f.save_range(state_.get(), lo, hi, data); });
+      put_message(reply, rows);
+      put_bytes_in_place(reply, [&](Buffer& data) { f.save_range(state_.get(), rows.lo, rows.hi, data); });
     }
     if (request.remaining() != 0) throw ProtocolError("fetch message has trailing bytes");
     return reply;
@@ -255,8 +247,7 @@ class Slave {
 
   Buffer result(const BlockInfo& block, std::int64_t lo, std::int64_t hi, double seconds) {
     Buffer message;
-    message.put(run_);
-    message.put(seconds);
+    put_message(message, ResultMessage{run_, seconds});
     const auto writes = std::count_if(block.accesses.begin(), block.accesses.end(),
                                       [](const Access& a) { return a.mode != Mode::Read; });
     const auto reduces = std::count_if(block.accesses.begin(), block.accesses.end(),
@@ -332,9 +323,7 @@ class Slave {
 int serve_as_slave(const Program& program, const ProcessWorld& world) {
   MpiChannel channel;
   Buffer hello;
-  hello.put<std::int32_t>(static_cast<std::int32_t>(getpid()));
-  hello.put(fingerprint(program));
-  put_string(hello, world.host);
+  put_message(hello, HelloMessage{static_cast<std::int32_t>(getpid()), fingerprint(program), world.host});
   channel.send(kMaster, kHello, std::move(hello));
 
   Slave slave(program);
@@ -346,9 +335,11 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
   auto send_partials = [&](std::vector<KeptPartials::Outgoing> out) {
     for (KeptPartials::Outgoing& o : out) {
       GatheredBody body;
-      body.own().put<std::int32_t>(o.field);
-      body.own().put(o.into);
-      if (o.to_rank >= 0) body.own().put<std::int32_t>(o.step);
+      if (o.to_rank >= 0) {
+        put_message(body.own(), PartialHeader{o.field, o.into, o.step});
+      } else {
+        put_message(body.own(), GivenHeader{o.field, o.into});
+      }
       body.put_shared_bytes(std::make_shared<const Buffer>(std::move(o.bytes)));
       if (o.to_rank >= 0) {
         peers.send(o.to_rank, kPartial, std::move(body));
@@ -415,8 +406,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
     } catch (const std::exception& e) {
       heartbeat.set_busy(false);
       Buffer failure;
-      failure.put(slave.current_run());
-      put_string(failure, e.what());
+      put_message(failure, FailureMessage{slave.current_run(), e.what()});
       channel.send(kMaster, kFailure, std::move(failure));
       std::fprintf(stderr, "mssp: slave rank %d: %s\n", world.rank, e.what());
       status = 1;
