@@ -84,3 +84,13 @@ add_test(NAME translator_example_stencil_same_bits_any_sizing
                  --vary MSSP_RESIDENCE=owner,master -- 48 12)
 set_tests_properties(translator_example_stencil_same_bits_any_sizing PROPERTIES TIMEOUT 300
                      ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+
+# The whole job (mpirun and every rank) stopped for 3 s, longer than MSSP_SLAVE_TIMEOUT=1, then
+# continued, as Ctrl-Z or a batch system's suspend does: no slave is blamed and the output is
+# that of an undisturbed run (runtime/README.md, "Faults").
+add_test(NAME translator_example_nbody_paused
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/runtime/mpi/paused_job.sh
+                 "${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe"
+                 $<TARGET_FILE:nbody_master> $<TARGET_FILE:nbody_slave> 96 40)
+set_tests_properties(translator_example_nbody_paused PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -2,8 +2,8 @@
 # The whole job stopped (SIGSTOP of mpirun and every rank, as Ctrl-Z or a batch system's
 # suspend does) for 3 s, far longer than MSSP_SLAVE_TIMEOUT=1, then continued: no slave is
 # blamed and the output is that of an undisturbed run.
-# Usage: paused_job.sh MPIRUN MASTER SLAVE [ARGS...]   (output lines compared: all but the
-# walk program's squash counts, which depend on timing)
+# Usage: paused_job.sh MPIRUN MASTER SLAVE [ARGS...]: a translated example, or the walk program
+# (whose squash counts, which depend on timing, are not compared).
 set -uo pipefail
 mpirun=$1
 master=$2
