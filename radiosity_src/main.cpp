@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
   double lines = double(options.lines), firstShotLines = -1, linesPerBundle = double(options.linesPerBundle),
          maxIterations = double(options.maxIterations);
   const NumberRange lineCount{1, kMostLines, false, true};
-  app.add_option("--scene", sceneArg, "OBJ file, or a built-in scene: cornell_box, office, cube")
+  app.add_option("--scene", sceneArg, "OBJ file, or a built-in scene: cornell_box, office, cube, gallery")
       ->capture_default_str();
   app.add_option("--lines", lines, "global lines cast and stored for the multipath iterations")
       ->capture_default_str()->type_name("N")->check(numberIn(lineCount));

@@ -429,7 +429,7 @@ Camera checkedCamera(Camera camera, bool upGiven, const std::string& where) {
 }
 
 std::string resolveScenePath(const std::string& nameOrPath) {
-  for (const char* builtin : {"cornell_box", "office", "cube"})
+  for (const char* builtin : {"cornell_box", "office", "cube", "gallery"})
     if (nameOrPath == builtin) return std::string(RADIOSITY_SCENES_DIR) + "/" + builtin + ".obj";
   return nameOrPath;
 }

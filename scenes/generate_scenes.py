@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Writes the built-in scenes (cube, cornell_box, office) as OBJ + MTL in this folder.
+"""Writes the built-in scenes (cube, cornell_box, office, gallery) as OBJ + MTL in this folder.
 
 Faces are one-sided: each quad's corners are ordered so that its front (counter-clockwise
 side) faces the way the scene needs it (into the room, out of a solid). Run it again after
 changing a scene; the output is deterministic.
 """
+import math
 import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -73,6 +74,44 @@ class Obj:
         for name, (corners, facing) in walls.items():
             self.group(name, material_of(name))
             self.face(corners, facing)
+
+    def mesh(self, path, scale, rotate_y_degrees, base):
+        """The faces of the OBJ `path` as they are (their own orientation), scaled, turned about
+        +y and moved so that the lowest point of the mesh is at `base` (x and z: the centre of its
+        footprint). Only vertex positions and faces are kept (texture coordinates are dropped)."""
+        vertices, faces = [], []
+        with open(path) as source:
+            for line in source:
+                words = line.split()
+                if words and words[0] == "v":
+                    vertices.append([float(c) for c in words[1:4]])
+                elif words and words[0] == "f":
+                    faces.append([int(c.split("/")[0]) for c in words[1:]])
+        a = math.radians(rotate_y_degrees)
+        turned = [(scale * (x * math.cos(a) + z * math.sin(a)), scale * y, scale * (-x * math.sin(a) + z * math.cos(a)))
+                  for x, y, z in vertices]
+        lo = [min(v[i] for v in turned) for i in range(3)]
+        hi = [max(v[i] for v in turned) for i in range(3)]
+        shift = (base[0] - (lo[0] + hi[0]) / 2, base[1] - lo[1], base[2] - (lo[2] + hi[2]) / 2)
+        first = len(self.vertices) + 1
+        self.vertices.extend(tuple(v[i] + shift[i] for i in range(3)) for v in turned)
+        for face in faces:
+            assert all(i > 0 for i in face), path + ": negative face indices are not read here"
+            self.lines.append("f " + " ".join(str(first + i - 1) for i in face))
+        return [hi[i] - lo[i] for i in range(3)]
+
+    def furnished_room(self, size, wall, ceiling, floor):
+        """`room` with its three materials: walls, ceiling, floor (defined first, in that order)."""
+        self.material("wall", wall)
+        self.material("ceiling", ceiling)
+        self.material("floor", floor)
+        self.room(size, lambda name: {"floor": "floor", "ceiling": "ceiling"}.get(name, "wall"))
+
+    def ceiling_lamp(self, size, cx, cz, half):
+        """A square lamp of side 2 `half` centred on (cx, cz), 5 mm under the ceiling, facing down."""
+        y = size[1] - 0.005
+        self.face([(cx - half, y, cz - half), (cx + half, y, cz - half), (cx + half, y, cz + half),
+                   (cx - half, y, cz + half)], (0, -1, 0))
 
     def write(self):
         fmt = lambda v: " ".join(f"{c:.6g}" for c in v)
@@ -143,22 +182,16 @@ def cornell_box():
 def office():
     """A 6 x 3 x 5 m office: four tables, a desk, five chairs, one lamp at the ceiling's centre."""
     obj = Obj("office", camera="eye 0.4 2.3 4.6 target 3.4 0.7 1.6 up 0 1 0 fov 65")
-    obj.material("wall", (0.75, 0.74, 0.70))
-    obj.material("ceiling", (0.8, 0.8, 0.8))
-    obj.material("floor", (0.45, 0.35, 0.25))
+    size = (6.0, 3.0, 5.0)
+    obj.furnished_room(size, wall=(0.75, 0.74, 0.70), ceiling=(0.8, 0.8, 0.8), floor=(0.45, 0.35, 0.25))
     obj.material("wood", (0.6, 0.45, 0.3))
     obj.material("desk", (0.35, 0.25, 0.18))
     obj.material("chair", (0.2, 0.3, 0.6))
     obj.material("metal", (0.5, 0.5, 0.5))
     obj.material("lamp", (0.8, 0.8, 0.8), (40, 38, 34))
-    size = (6.0, 3.0, 5.0)
-    obj.room(size, lambda wall: {"floor": "floor", "ceiling": "ceiling"}.get(wall, "wall"))
 
     obj.group("lamp", "lamp")
-    cx, cz, half = size[0] / 2, size[2] / 2, 0.3
-    y = size[1] - 0.005
-    obj.face([(cx - half, y, cz - half), (cx + half, y, cz - half), (cx + half, y, cz + half), (cx - half, y, cz + half)],
-             (0, -1, 0))
+    obj.ceiling_lamp(size, size[0] / 2, size[2] / 2, 0.3)
 
     def table(name, x, z, w=1.4, d=0.8, h=0.72, top="wood"):
         obj.group(name, top)
@@ -185,7 +218,32 @@ def office():
     obj.write()
 
 
+def gallery():
+    """A 7 x 3.2 x 6 m gallery: two scanned meshes (gallery/README.md: source and licence) on
+    plinths, two lamps under the ceiling. The meshes keep their own triangles, one patch each."""
+    obj = Obj("gallery", camera="eye 3.5 1.65 5.9 target 3.5 1.0 2.8 up 0 1 0 fov 40")
+    size = (7.0, 3.2, 6.0)
+    obj.furnished_room(size, wall=(0.78, 0.76, 0.72), ceiling=(0.8, 0.8, 0.8), floor=(0.35, 0.3, 0.26))
+    obj.material("plinth", (0.85, 0.85, 0.83))
+    obj.material("spot", (0.75, 0.45, 0.25))
+    obj.material("teapot", (0.3, 0.45, 0.7))
+    obj.material("lamp", (0.8, 0.8, 0.8), (30, 29, 26))
+    lift = 0.001  # the meshes stand 1 mm above their plinths, so no face lies in a plinth's top
+    for name, material, (x, z), (w, h, d), scale, turn in (
+            ("spot", "spot", (2.9, 2.9), (0.6, 0.9, 0.7), 0.36, 215),
+            ("teapot", "teapot", (4.15, 2.7), (0.8, 0.8, 0.6), 0.11, -25)):
+        obj.group(name + "_plinth", "plinth")
+        obj.box((x - w / 2, 0, z - d / 2), (x + w / 2, h, z + d / 2), skip=("bottom",))
+        obj.group(name, material)
+        obj.mesh(os.path.join(HERE, "gallery", name + ".obj"), scale, turn, (x, h + lift, z))
+    obj.group("lamps", "lamp")
+    for cx, cz in ((2.9, 3.4), (4.15, 3.2)):
+        obj.ceiling_lamp(size, cx, cz, 0.4)
+    obj.write()
+
+
 if __name__ == "__main__":
     cube()
     cornell_box()
     office()
+    gallery()

@@ -3,6 +3,7 @@ add_executable(radiosity_tests
   determinism_test.cpp
   effects_test.cpp
   form_factor_test.cpp
+  gallery_test.cpp
   hierarchy_test.cpp
   mesh_export_test.cpp
   run_checks_test.cpp

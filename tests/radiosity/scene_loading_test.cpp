@@ -392,7 +392,7 @@ TEST_F(SceneFiles, SceneTooFarFromTheOriginForItsSize) {
 }
 
 TEST_F(SceneFiles, BuiltInScenesResolveAndLoad) {
-  for (const char* name : {"cornell_box", "office", "cube"}) {
+  for (const char* name : {"cornell_box", "office", "cube", "gallery"}) {
     const Scene scene = loadScene(resolveScenePath(name));
     EXPECT_GT(scene.polygons.size(), 5u) << name;
     EXPECT_TRUE(scene.camera.has_value()) << name;
