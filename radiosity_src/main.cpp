@@ -233,7 +233,11 @@ int main(int argc, char** argv) {
     std::vector<MeshFormat> meshFormats;
     for (const std::string& path : meshPaths) meshFormats.push_back(meshFormatOf("--out-mesh", path));
 
+    ProgramStageSeconds stages;
+    const Stopwatch loadWatch;
     const Scene scene = loadScene(resolveScenePath(sceneArg));
+    stages.load = loadWatch.seconds();
+    const Stopwatch checksWatch;
     // Everything that can be refused is refused here, before the solve.
     std::vector<OutputFiles::Request> requests{
         {"--out-csv", csvPath}, {"--out-png", pngPath}, {"--out-json", jsonPath}};
@@ -255,12 +259,14 @@ int main(int argc, char** argv) {
                    "multipath: warning: %s: faces without a material (no usemtl before them): %d, made grey "
                    "(reflectance 0.5, no emission)\n",
                    scene.source.c_str(), scene.facesWithDefaultMaterial);
+    stages.checks = checksWatch.seconds();
 
     const Solution solution = solve(scene, options);
     const RunSummary& s = solution.summary;
     std::fprintf(stderr, "multipath: %lld patches, %d channel(s), %lld lines, %lld iterations, unshot left %.3g of emitted\n",
                  static_cast<long long>(s.patches), s.channels, static_cast<long long>(s.linesCast),
                  static_cast<long long>(s.iterations), s.unshotPowerLeft / s.emittedPower);
+    const Stopwatch outputWatch;
     if (outputs.wanted("--out-csv")) outputs.write("--out-csv", csvText(solution, scene));
     if (rendered) {
       const VertexMesh mesh = vertexRadiosity(solution.patches, solution.radiosity, creaseAngle);
@@ -270,8 +276,9 @@ int main(int argc, char** argv) {
       for (size_t i = 0; i < meshPaths.size(); ++i)
         outputs.write("--out-mesh", meshPaths[i], meshBytes(meshFormats[i], mesh, rendering.tone));
     }
+    stages.output = outputWatch.seconds();
     if (outputs.wanted("--out-json"))
-      outputs.write("--out-json", jsonSummaryText(solution, options, sceneArg, wall.seconds()));
+      outputs.write("--out-json", jsonSummaryText(solution, options, sceneArg, stages, wall.seconds()));
     outputs.publish();
   } catch (const InputError& e) {
     std::fprintf(stderr, "multipath: error: %s\n", e.what());

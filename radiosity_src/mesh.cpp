@@ -12,12 +12,15 @@ Patch makePatch(const std::array<Vec3, 4>& corners, int cornerCount, const Polyg
   Patch patch;
   patch.corners = corners;
   patch.cornerCount = cornerCount;
-  const std::vector<Vec3> ring(corners.begin(), corners.begin() + cornerCount);
-  const Vec3 n = newellNormal(ring);
+  // Newell's normal and the centroid of the corners, without a heap copy of them (a scanned
+  // mesh makes a million patches).
+  Vec3 n, sum;
+  for (int i = 0; i < cornerCount; ++i) {
+    n += cross(corners[i], corners[(i + 1) % cornerCount]);
+    sum += corners[i];
+  }
   patch.area = 0.5 * length(n);
   patch.normal = normalize(n);
-  Vec3 sum;
-  for (const auto& c : ring) sum += c;
   patch.centroid = sum / cornerCount;
   patch.material = from.material;
   patch.polygon = polygon;
@@ -84,6 +87,18 @@ bool cutAsQuadGrid(const Polygon& polygon) {
   return polygon.corners.size() == 4 && isConvexPlanar(polygon.corners);
 }
 
+// Calls `use` with each triangle of a polygon that is not cut as a quad grid: a triangle as it
+// is (most faces of a scanned mesh: no ear clipping, no allocation), anything else ear-clipped.
+template <class Use>
+void forEachTriangle(const Polygon& polygon, Use&& use) {
+  const auto& c = polygon.corners;
+  if (c.size() == 3) {
+    use(std::array<Vec3, 3>{c[0], c[1], c[2]});
+    return;
+  }
+  for (const auto& t : triangulate(c)) use(t);
+}
+
 }  // namespace
 
 double estimatedPatchCount(const Scene& scene, double maxPatchArea) {
@@ -93,10 +108,10 @@ double estimatedPatchCount(const Scene& scene, double maxPatchArea) {
       const auto [nu, nv] = quadGrid(polygon.corners, maxPatchArea);
       count += nu * nv;
     } else {
-      for (const auto& t : triangulate(polygon.corners)) {
+      forEachTriangle(polygon, [&](const std::array<Vec3, 3>& t) {
         const double area = 0.5 * length(cross(t[1] - t[0], t[2] - t[0]));
         if (area > 0) count += std::pow(triangleCuts(area, maxPatchArea), 2);
-      }
+      });
     }
   }
   return count;
@@ -104,14 +119,15 @@ double estimatedPatchCount(const Scene& scene, double maxPatchArea) {
 
 std::vector<Patch> meshScene(const Scene& scene, double maxPatchArea) {
   std::vector<Patch> patches;
+  // Counted first (cheaply), so that a million patches are not copied as the vector grows.
+  patches.reserve(static_cast<size_t>(estimatedPatchCount(scene, maxPatchArea)));
   for (size_t p = 0; p < scene.polygons.size(); ++p) {
     const Polygon& polygon = scene.polygons[p];
     const int index = static_cast<int>(p);
     if (cutAsQuadGrid(polygon)) {
       meshQuad(polygon, index, maxPatchArea, patches);
     } else {
-      for (const auto& triangle : triangulate(polygon.corners))
-        meshTriangle(triangle, polygon, index, maxPatchArea, patches);
+      forEachTriangle(polygon, [&](const std::array<Vec3, 3>& t) { meshTriangle(t, polygon, index, maxPatchArea, patches); });
     }
   }
   return patches;

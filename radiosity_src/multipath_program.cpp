@@ -60,6 +60,7 @@ struct MultipathState {
   std::int64_t iterations = 0;
 
   double firstShotSeconds = 0, castSeconds = 0, iterationSeconds = 0;
+  double bvhSeconds = 0;  // building the scene's BVH, on each node that built one (not in the stages above)
   std::int64_t transfersStored = 0;  // the rows' lengths summed as they are cast (the rows are scratch)
 
   // The hierarchy (settings.hierarchical): subscenes, their lines, and per angular region
@@ -95,10 +96,13 @@ std::int64_t bundleLength(std::int64_t total, std::int64_t size, std::int64_t bu
 #pragma mssp program scratch(bundles, lineRows)
 void solveMultipath(MultipathState& s) {
   // Direct light: rays from the emitters.
-#pragma mssp parallel_for first_shot chunk(1) reduce(+: received, firstShotSeconds)
+#pragma mssp parallel_for first_shot chunk(1) reduce(+: received, firstShotSeconds, bvhSeconds)
   for (std::int64_t b = 0; b < s.settings.firstShotBundleCount; ++b) {
+    const Stopwatch bvhWatch;  // the first call on a node builds the BVH; later ones find it
+    const EmbreeScene& bvh = sceneBvh(s);
+    s.bvhSeconds += bvhWatch.seconds();
     const Stopwatch watch;
-    shootFromEmitters(sceneBvh(s), s.patches, s.emission, s.reflectance, s.settings.channels, s.emitters,
+    shootFromEmitters(bvh, s.patches, s.emission, s.reflectance, s.settings.channels, s.emitters,
                       s.sphere, s.settings.seed, s.settings.firstShotRays, b * s.settings.linesPerBundle,
                       bundleLength(s.settings.firstShotRays, s.settings.linesPerBundle, b), s.received);
     s.firstShotSeconds += watch.seconds();
@@ -109,10 +113,13 @@ void solveMultipath(MultipathState& s) {
 
   if (s.settings.iterate && s.settings.hierarchical) {
     // Locally global lines of every subscene, numbered globally, cast once.
-#pragma mssp parallel_for cast_subscene_lines chunk(1) reduce(+: crossingWeight, entering, leaving, directWeight, castSeconds, transfersStored)
+#pragma mssp parallel_for cast_subscene_lines chunk(1) reduce(+: crossingWeight, entering, leaving, directWeight, castSeconds, transfersStored, bvhSeconds)
     for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
+      const Stopwatch bvhWatch;
+      const EmbreeScene& bvh = sceneBvh(s);
+      s.bvhSeconds += bvhWatch.seconds();
       const Stopwatch watch;
-      s.lineRows[b] = castSubsceneLines(sceneBvh(s), s.patches, s.hierarchy, s.settings.seed,
+      s.lineRows[b] = castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed,
                                         b * s.settings.linesPerBundle,
                                         bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering,
                                         s.directWeight);
@@ -177,10 +184,13 @@ void solveMultipath(MultipathState& s) {
     }
   } else if (s.settings.iterate) {
     // Global lines, cast once; their transfers are reused by every iteration.
-#pragma mssp parallel_for cast_lines chunk(1) reduce(+: crossings, castSeconds, transfersStored)
+#pragma mssp parallel_for cast_lines chunk(1) reduce(+: crossings, castSeconds, transfersStored, bvhSeconds)
     for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
+      const Stopwatch bvhWatch;
+      const EmbreeScene& bvh = sceneBvh(s);
+      s.bvhSeconds += bvhWatch.seconds();
       const Stopwatch watch;
-      s.bundles[b] = castLines(sceneBvh(s), s.patches, s.sphere, s.settings.seed, b * s.settings.linesPerBundle,
+      s.bundles[b] = castLines(bvh, s.patches, s.sphere, s.settings.seed, b * s.settings.linesPerBundle,
                                bundleLength(s.settings.lines, s.settings.linesPerBundle, b));
       countCrossings(s.bundles[b], s.crossings);
       s.transfersStored += static_cast<std::int64_t>(s.bundles[b].size());
@@ -264,9 +274,12 @@ void allocateHierarchy(MultipathState& s, HierarchyPlan& plan, std::int64_t line
     field->assign(regions * s.settings.channels, 0);
 }
 
-MultipathState initialState(const Scene& scene, const SolverOptions& options, HierarchyPlan& plan) {
+MultipathState initialState(const Scene& scene, const SolverOptions& options, HierarchyPlan& plan,
+                            double& meshSeconds) {
   MultipathState s;
+  const Stopwatch meshWatch;
   s.patches = meshScene(scene, options.patchArea);
+  meshSeconds = meshWatch.seconds();
   s.geometryId = newGeometryId();
   s.sphere = boundingSphere(s.patches);
   const size_t patchCount = s.patches.size();
@@ -354,6 +367,7 @@ RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOp
   summary.firstShotSeconds = s.firstShotSeconds;
   summary.castSeconds = s.castSeconds;
   summary.iterationSeconds = s.iterationSeconds;
+  summary.bvhSeconds = s.bvhSeconds;
 
   auto& effects = summary.effects;
   effects.push_back("first shot: " + std::to_string(s.settings.firstShotRays) + " rays from " +
@@ -387,11 +401,16 @@ RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOp
 
 Solution solve(const Scene& scene, const SolverOptions& options) {
   HierarchyPlan plan;
-  MultipathState s = initialState(scene, options, plan);
+  double meshSeconds = 0;
+  const Stopwatch prepareWatch;
+  MultipathState s = initialState(scene, options, plan, meshSeconds);
+  const double prepareSeconds = prepareWatch.seconds() - meshSeconds;
   solveMultipath(s);
 
   Solution solution;
   solution.summary = summarize(s, scene, options, plan);
+  solution.summary.meshSeconds = meshSeconds;
+  solution.summary.prepareSeconds = prepareSeconds;
   const int channels = s.settings.channels;
   solution.radiosity.resize(s.patches.size());
   for (size_t p = 0; p < s.patches.size(); ++p)

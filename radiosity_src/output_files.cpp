@@ -34,7 +34,7 @@ std::string csvText(const Solution& solution, const Scene& scene) {
 }
 
 std::string jsonSummaryText(const Solution& solution, const SolverOptions& options, const std::string& scene,
-                            double wallSeconds) {
+                            const ProgramStageSeconds& program, double wallSeconds) {
   const RunSummary& s = solution.summary;
   nlohmann::ordered_json json;
   json["scene"] = scene;
@@ -51,9 +51,14 @@ std::string jsonSummaryText(const Solution& solution, const SolverOptions& optio
   json["unshot_power_left"] = s.unshotPowerLeft;
   json["unshot_fraction_left"] = s.unshotPowerLeft / s.emittedPower;
   json["stranded_power"] = s.strandedPower;
-  json["stage_seconds"] = {{"first_shot", s.firstShotSeconds},
-                           {"cast_lines", s.castSeconds},
-                           {"iterations", s.iterationSeconds}};
+  // Every stage in the order it runs; set-up is everything before the first shot.
+  const double setup = program.load + program.checks + s.meshSeconds + s.prepareSeconds + s.bvhSeconds;
+  json["stage_seconds"] = {{"load", program.load},       {"checks", program.checks},
+                           {"mesh", s.meshSeconds},       {"prepare", s.prepareSeconds},
+                           {"bvh", s.bvhSeconds},         {"first_shot", s.firstShotSeconds},
+                           {"cast_lines", s.castSeconds}, {"iterations", s.iterationSeconds},
+                           {"output", program.output}};
+  json["setup_seconds"] = setup;
   json["wall_seconds"] = wallSeconds;
   const HierarchySummary& h = s.hierarchy;
   nlohmann::ordered_json hierarchy;

@@ -14,8 +14,14 @@
 namespace radiosity {
 
 std::string csvText(const Solution& solution, const Scene& scene);
+// The stages the program times around solve(): reading the scene, the checks before the run
+// (resource estimate, output paths), and the outputs up to the JSON summary itself (CSV, vertex
+// radiosity, rendering, PNG and mesh encoding).
+struct ProgramStageSeconds {
+  double load = 0, checks = 0, output = 0;
+};
 std::string jsonSummaryText(const Solution& solution, const SolverOptions& options, const std::string& scene,
-                            double wallSeconds);
+                            const ProgramStageSeconds& program, double wallSeconds);
 
 // The solution seen from a camera: linear radiosity per pixel, rows from the top, black where no
 // front face is seen; and the tone map whose white is the 95th percentile of what is seen, so a

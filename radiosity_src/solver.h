@@ -61,6 +61,9 @@ struct RunSummary {
   double unshotPowerLeft = 0;
   double strandedPower = 0;  // unshot power on patches no line crossed (cannot be shot)
   double firstShotSeconds = 0, castSeconds = 0, iterationSeconds = 0;
+  double meshSeconds = 0;     // the scene's polygons cut into patches
+  double prepareSeconds = 0;  // the rest of the set-up in solve(): tables per patch, emitters, the hierarchy's plan
+  double bvhSeconds = 0;      // the Embree scene built, summed over the nodes that built one
   std::vector<std::string> effects;
   HierarchySummary hierarchy;
 };
