@@ -73,6 +73,11 @@ Config Config::from_environment() {
   return c;
 }
 
+std::chrono::microseconds Config::heartbeat_period() const {
+  const double seconds = std::min(1.0, slave_timeout / 4);
+  return std::chrono::microseconds(std::max<long long>(1, static_cast<long long>(seconds * 1e6)));
+}
+
 bool Config::partials_on_slaves(std::size_t slaves) const {
   if (merges != Merges::Auto) return merges == Merges::Slaves;
   return slaves >= kMergeOnSlavesFrom;

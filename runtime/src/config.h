@@ -1,6 +1,7 @@
 // The runtime's settings, read once from the environment (see runtime/README.md).
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <string>
 
@@ -25,6 +26,9 @@ struct Config {
   // made them (owner), or come back to the master (scratch fields stay on the slaves either way).
   bool owner_residence = true;
   double slave_timeout = 5.0;    // MSSP_SLAVE_TIMEOUT: seconds of silence before a slave is dead
+  // How often a busy slave says it is alive: a quarter of slave_timeout, at most 1 s, so that
+  // a timeout of 1 s or less does not take a slave in a long block for a lost one.
+  std::chrono::microseconds heartbeat_period() const;
   std::string stats_path;        // MSSP_STATS
   std::string trace_path;        // MSSP_TRACE
 

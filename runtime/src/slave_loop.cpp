@@ -25,15 +25,15 @@ namespace mssp {
 namespace {
 
 constexpr int kMaster = 0;
-constexpr auto kHeartbeatPeriod = std::chrono::milliseconds(1000);
 // Open MPI's eager limit counts its own header too (16 bytes in ob1): a margin for it.
 constexpr std::size_t kEagerHeaderBytes = 64;
 
-// While a block runs, tells the master every second that this slave is alive (not on
-// simulated MPI, where a slave is never lost and a second thread may not call MPI).
+// While a block runs, tells the master that this slave is alive, every heartbeat period (a
+// quarter of MSSP_SLAVE_TIMEOUT, at most 1 s: config.h), not on simulated MPI, where a slave is
+// never lost and a second thread may not call MPI.
 class Heartbeat {
  public:
-  Heartbeat() {
+  Heartbeat() : period_(Config::from_environment().heartbeat_period()) {
     if constexpr (!kSimulatedMpi) thread_ = std::thread([this] { beat(); });
   }
   ~Heartbeat() {
@@ -50,12 +50,13 @@ class Heartbeat {
   void beat() {
     MpiChannel channel;
     std::unique_lock<std::mutex> lock(mutex_);
-    while (!wake_.wait_for(lock, kHeartbeatPeriod, [this] { return stopping_; })) {
+    while (!wake_.wait_for(lock, period_, [this] { return stopping_; })) {
       if (!busy_) continue;
       channel.send(kMaster, kHeartbeat, Buffer());
       channel.flush();
     }
   }
+  const std::chrono::microseconds period_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stopping_ = false;

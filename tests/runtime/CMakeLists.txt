@@ -73,6 +73,11 @@ add_mpi_test(runtime_mpi_stats_and_trace_paths 120
 add_mpi_test(runtime_mpi_paused_job 120
   env WALK_SLEEP_US=50000 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/paused_job.sh "${MPIRUN}" ${BIN}/walk_master
   ${BIN}/walk_slave --limit 20)
+# Blocks of 1.2 s under MSSP_SLAVE_TIMEOUT=0.5: a busy slave's heartbeat comes every quarter of
+# the timeout (it came every second, and a timeout of 1 s or less took busy slaves for lost ones).
+add_mpi_test(runtime_mpi_long_blocks_short_timeout 60
+  env MSSP_SLAVE_TIMEOUT=0.5 WALK_SLEEP_US=1200000 ${MPIRUN_LIST} -np 1 ${BIN}/walk_master --limit 1
+  : -np 2 ${BIN}/walk_slave)
 # Bad launches: one clear line, non-zero exit.
 add_mpi_test(runtime_mpi_no_slaves 30 ${MPIRUN_LIST} -np 1 ${BIN}/walk_master)
 set_tests_properties(runtime_mpi_no_slaves PROPERTIES PASS_REGULAR_EXPRESSION "mssp: .walk. has no slaves")
