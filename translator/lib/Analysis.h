@@ -52,6 +52,7 @@ struct ProgramContext {
   std::map<const clang::FunctionDecl*, const Directive*> cached;  // canonical decls
   std::set<const clang::FunctionDecl*> pure;                      // canonical decls
   std::map<const clang::VarDecl*, int> frame_slots;  // program-function locals -> frame
+  std::map<int, clang::SourceLocation> reduce_op_named;  // field -> the reduce() clause that chose its operation
 
   const clang::SourceManager& sources() const { return ast.getSourceManager(); }
   int fieldIndex(const clang::FieldDecl* field) const;

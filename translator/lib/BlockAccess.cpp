@@ -170,7 +170,7 @@ class BlockAnalyzer {
                 const clang::VarDecl* induction)
       : context_(context), block_(block), directive_(directive), induction_(induction),
         uses_(context.ast) {
-    for (const NameRef& name : directive.reduce) reduced_.insert(context.fieldIndex(name.name));
+    for (const ReduceName& name : directive.reduce) reduced_[context.fieldIndex(name.name)] = name.op;
   }
 
   void analyzeRegion(const clang::Stmt* region) {
@@ -310,7 +310,7 @@ class BlockAnalyzer {
     // Only an unconditional `s.f = ...` (or `s.f[i] = ...` in a parallel_for) replaces all
     // of what the block sends back; any other assignment leaves some of the old value.
     if (use == Use::Assign && (deeper || !unconditional(path))) use = Use::Write;
-    record(field, use, indexed, offset, path->getExprLoc());
+    record(field, use, indexed, offset, path->getExprLoc(), path);
   }
 
   /// `laplacian(s.p, n, i)`: a field passed by reference to a helper msspc can see is followed
@@ -593,25 +593,45 @@ class BlockAnalyzer {
 
   void everyField(Use use, clang::SourceLocation where) {
     for (size_t field = 0; field < context_.fields.size(); ++field)
-      record(static_cast<int>(field), use, false, std::nullopt, where);
+      record(static_cast<int>(field), use, false, std::nullopt, where, nullptr);
   }
 
-  void record(int field, Use use, bool indexed, const std::optional<Offset>& offset, clang::SourceLocation where) {
+  /// `target` is the expression used (the field, or an element or member of it), or null when
+  /// the use is of the whole state.
+  void record(int field, Use use, bool indexed, const std::optional<Offset>& offset, clang::SourceLocation where,
+              const clang::Expr* target) {
     FieldAccess& access = accesses_[field];
     access.field = field;
     const StateField& model = context_.model.state.fields[field];
     bool vector_field = model.shape != FieldShape::Whole;
     bool partitioned = indexed && offset.has_value() && vector_field;
     bool own_element = partitioned && offset->constant == 0 && offset->invariant.empty();  // f[i]
-    if (reduced_.count(field)) {
-      if (use == Use::Add || use == Use::PassedMutable) {
-        access.write = WriteAccess::Reduce;
+    if (auto reduced = reduced_.find(field); reduced != reduced_.end()) {
+      const ReduceOp op = reduced->second;
+      const bool allowed = op == ReduceOp::Sum ? use == Use::Add || use == Use::PassedMutable
+                           : !target       ? false
+                           : use == Use::Read ? readInExtremumUpdate(target, op)
+                                              : extremumUpdate(target, op);
+      if (allowed) {
+        if (use != Use::Read) access.write = WriteAccess::Reduce;
         return;
       }
-      error(where, "parallel_for '" + block_.name + "' " + (use == Use::Read ? "reads" : "assigns") +
-                       " reduce(+) field '" + model.name + "'; inside the loop a reduced field may only be "
-                       "added to ('" + model.name + " += x' or '" + model.name + "[k] += x'), because each "
-                       "chunk starts from zero and the partial sums are added at commit");
+      const std::string verb = use == Use::Read ? "reads" : "assigns";
+      if (op == ReduceOp::Sum) {
+        error(where, "parallel_for '" + block_.name + "' " + verb + " reduce(+) field '" + model.name +
+                         "'; inside the loop a reduced field may only be added to ('" + model.name + " += x' or '" +
+                         model.name + "[k] += x'), because each chunk starts from zero and the partial sums are "
+                         "added at commit");
+      } else {
+        const bool max = op == ReduceOp::Max;
+        error(where, std::string("parallel_for '") + block_.name + "' " + verb + " reduce(" + reduceOpSpelling(op) +
+                         ") field '" + model.name + "' other than as a running " + (max ? "maximum" : "minimum") +
+                         "; inside the loop it may only be updated as '" + model.name + " = std::" +
+                         reduceOpSpelling(op) + "(" + model.name + ", x)' or 'if (x " + (max ? ">" : "<") + " " +
+                         model.name + ") " + model.name + " = x' (also element by element), because each chunk "
+                         "starts from the " + (max ? "lowest" : "highest") + " value and the master keeps the " +
+                         (max ? "largest" : "smallest") + " of the partials");
+      }
       return;
     }
     // A write reads what it writes too, unless it replaces all of it: a slave sends back
@@ -656,7 +676,87 @@ class BlockAnalyzer {
                                   : "as a whole") +
                      "; iterations run at once on different nodes, so a write must go to " + model.name +
                      "[" + index + "] (or a member or row of it), or the field must be listed in "
-                     "reduce(+: " + model.name + ")");
+                     "reduce(" + reduceOpSpelling(target && extremumUpdate(target, ReduceOp::Max)   ? ReduceOp::Max
+                                                  : target && extremumUpdate(target, ReduceOp::Min) ? ReduceOp::Min
+                                                                                                     : ReduceOp::Sum) +
+                     ": " + model.name + ")");
+  }
+
+  /// `target = std::max(target, x)` (std::fmax, fmax, either argument order) for Max, min alike,
+  /// or `target = x` guarded by `if (x > target)` (`target < x`, `>=`, `<=`; reversed for Min):
+  /// a running extremum, which a partial started from the identity computes exactly.
+  bool extremumUpdate(const clang::Expr* target, ReduceOp op) const {
+    auto* assignment = llvm::dyn_cast_or_null<clang::BinaryOperator>(uses_.parentStatement(target));
+    if (!assignment || assignment->getOpcode() != clang::BO_Assign ||
+        assignment->getLHS()->IgnoreParens() != target->IgnoreParens())
+      return false;
+    const std::string written = text(target);
+    if (auto* call = llvm::dyn_cast<clang::CallExpr>(assignment->getRHS()->IgnoreParenImpCasts()))
+      if (isExtremumCall(call, op))
+        return text(call->getArg(0)) == written || text(call->getArg(1)) == written;
+    const clang::IfStmt* guard = guardOf(assignment);
+    return guard && guardCompares(guard, written, text(assignment->getRHS()), op);
+  }
+
+  /// A read of a reduce(max/min) field inside its own running-extremum update: an argument of
+  /// the std::max call, or an operand of the guarding comparison.
+  bool readInExtremumUpdate(const clang::Expr* read, ReduceOp op) const {
+    const std::string name = text(read);
+    for (const clang::Stmt* at = uses_.parentStatement(read); at && at != region_; at = uses_.parentStatement(at)) {
+      if (auto* call = llvm::dyn_cast<clang::CallExpr>(at)) {
+        if (!isExtremumCall(call, op)) return false;
+        const clang::Stmt* up = uses_.parentStatement(call);
+        while (up && (llvm::isa<clang::ImplicitCastExpr>(up) || llvm::isa<clang::ParenExpr>(up))) up = uses_.parentStatement(up);
+        auto* assignment = llvm::dyn_cast_or_null<clang::BinaryOperator>(up);
+        return assignment && assignment->getOpcode() == clang::BO_Assign && text(assignment->getLHS()) == name &&
+               extremumUpdate(assignment->getLHS(), op);
+      }
+      if (auto* guard = llvm::dyn_cast<clang::IfStmt>(at)) {
+        const clang::Stmt* then = guard->getThen();
+        if (auto* block = llvm::dyn_cast<clang::CompoundStmt>(then); block && block->size() == 1) then = block->body_front();
+        auto* assignment = llvm::dyn_cast<clang::BinaryOperator>(then);
+        return assignment && assignment->getOpcode() == clang::BO_Assign && text(assignment->getLHS()) == name &&
+               extremumUpdate(assignment->getLHS(), op);
+      }
+    }
+    return false;
+  }
+
+  static bool isExtremumCall(const clang::CallExpr* call, ReduceOp op) {
+    const clang::FunctionDecl* callee = call->getDirectCallee();
+    if (!callee || call->getNumArgs() != 2 || !callee->getIdentifier()) return false;
+    const llvm::StringRef name = callee->getName();
+    return op == ReduceOp::Max ? name == "max" || name == "fmax" : name == "min" || name == "fmin";
+  }
+
+  /// The `if` (without else) whose only statement is `assignment`.
+  const clang::IfStmt* guardOf(const clang::BinaryOperator* assignment) const {
+    const clang::Stmt* up = uses_.parentStatement(assignment);
+    if (auto* block = llvm::dyn_cast_or_null<clang::CompoundStmt>(up)) {
+      if (block->size() != 1) return nullptr;
+      up = uses_.parentStatement(block);
+    }
+    auto* guard = llvm::dyn_cast_or_null<clang::IfStmt>(up);
+    return guard && !guard->getElse() && !guard->getInit() && !guard->getConditionVariable() ? guard : nullptr;
+  }
+
+  bool guardCompares(const clang::IfStmt* guard, const std::string& target, const std::string& value, ReduceOp op) const {
+    auto* compare = llvm::dyn_cast<clang::BinaryOperator>(guard->getCond()->IgnoreParenImpCasts());
+    if (!compare) return false;
+    const std::string left = text(compare->getLHS()), right = text(compare->getRHS());
+    const auto opcode = compare->getOpcode();
+    const bool greater = opcode == clang::BO_GT || opcode == clang::BO_GE;
+    const bool less = opcode == clang::BO_LT || opcode == clang::BO_LE;
+    // Max: value > target or target < value; Min: value < target or target > value.
+    const bool value_wins = (op == ReduceOp::Max) ? ((greater && left == value && right == target) ||
+                                                     (less && left == target && right == value))
+                                                  : ((less && left == value && right == target) ||
+                                                     (greater && left == target && right == value));
+    return value_wins;
+  }
+
+  std::string text(const clang::Expr* expression) const {
+    return context_.sourceText(expression->IgnoreParenImpCasts()->getSourceRange());
   }
 
   void error(clang::SourceLocation where, const std::string& message) {
@@ -706,7 +806,7 @@ class BlockAnalyzer {
   const clang::Stmt* region_ = nullptr;
   const clang::VarDecl* induction_;
   UseClassifier uses_;
-  std::set<int> reduced_;
+  std::map<int, ReduceOp> reduced_;  // reduce() fields and their operations
   std::set<int> constant_offsets_;  // fields read at a constant offset: offset_min/max are set
   std::set<int> offset_fields_;     // state fields read by loop-invariant offsets
   std::set<int> scratch_reported_;  // scratch fields written whole: one error each
@@ -761,22 +861,32 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
     while (offset < buffer.size() && buffer[offset] == ' ') ++offset, ++block.body_indent;
   }
 
-  for (const NameRef& name : directive.reduce) {
+  for (const ReduceName& name : directive.reduce) {
     int field = context.fieldIndex(name.name);
+    const std::string op = reduceOpSpelling(name.op);
     if (field < 0) {
       context.reporter.error(name.loc, "reduce() names '" + name.name + "', which is not a field of the state struct '" +
                                            context.model.state.type + "'");
     } else if (!context.model.state.fields[field].reducible) {
-      context.reporter.error(name.loc, "reduce(+) field '" + name.name + "' has type " +
-                                           context.model.state.fields[field].type +
-                                           "; reduce(+) adds arithmetic scalars, arrays and vectors of them "
+      context.reporter.error(name.loc, "reduce(" + op + ") field '" + name.name + "' has type " +
+                                           context.model.state.fields[field].type + "; reduce(" + op +
+                                           ") combines arithmetic scalars, arrays and vectors of them "
                                            "element by element");
+    } else if (auto named = context.reduce_op_named.find(field);
+               named != context.reduce_op_named.end() && context.model.state.fields[field].reduce_op != name.op) {
+      context.reporter.error(name.loc, "reduce(" + op + ") names '" + name.name + "', which another loop reduces with " +
+                                           reduceOpSpelling(context.model.state.fields[field].reduce_op) +
+                                           "; a field is reduced one way throughout the program: use a field for each");
+      context.reporter.note(named->second, "reduced this way here");
     } else if (context.model.state.fields[field].scratch) {
-      context.reporter.error(name.loc, "reduce(+) names scratch field '" + name.name + "'; the master adds the "
+      context.reporter.error(name.loc, "reduce(" + op + ") names scratch field '" + name.name + "'; the master adds the "
                                            "partial sums of a reduction, so its result would have to come back "
                                            "to the master, while a scratch field's rows stay on the slaves: "
                                            "reduce into a field that is not scratch, or remove '" + name.name +
                                            "' from the program's scratch()");
+    } else {
+      context.model.state.fields[field].reduce_op = name.op;
+      context.reduce_op_named.emplace(field, name.loc);
     }
   }
   for (const SpeculateClause& clause : directive.speculate) {

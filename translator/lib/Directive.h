@@ -23,6 +23,11 @@ struct NameRef {
   clang::SourceLocation loc;
 };
 
+/// A field of a reduce(OP: ...) clause and its operation.
+struct ReduceName : NameRef {
+  ReduceOp op = ReduceOp::Sum;
+};
+
 struct SpeculateClause {
   NameRef field;
   Predictor predictor = Predictor::Last;
@@ -35,7 +40,7 @@ struct Directive {
   clang::SourceLocation target;  // first token after the pragma line; invalid at end of file
   NameRef name;                  // block, parallel_for, sequential_for
   int64_t chunk = 0;
-  std::vector<NameRef> reduce;
+  std::vector<ReduceName> reduce;  // every reduce() clause's fields, in order
   std::vector<SpeculateClause> speculate;
   std::vector<NameRef> cached_fields;
   std::vector<NameRef> scratch;  // program: fields whose rows stay on the slaves

@@ -303,8 +303,11 @@ class ProgramEmitter {
     const std::string& state = model_.state_type_spelling;
     std::vector<std::string> fields, blocks, sites;
     for (const StateField& field : model_.state.fields)
-      fields.push_back("mssp::field<&" + state + "::" + field.name + ">(\"" + field.name + "\"" +
-                       (field.scratch ? ", mssp::Residence::Slaves)" : ")"));
+      fields.push_back("mssp::field<&" + state + "::" + field.name +
+                       (field.reduce_op == ReduceOp::Max   ? ", mssp::ReduceOp::Max"
+                        : field.reduce_op == ReduceOp::Min ? ", mssp::ReduceOp::Min"
+                                                           : "") +
+                       ">(\"" + field.name + "\"" + (field.scratch ? ", mssp::Residence::Slaves)" : ")"));
     for (const BlockModel& block : model_.blocks) {
       std::vector<std::string> speculate;
       for (const Speculation& speculation : block.speculate)

@@ -92,7 +92,7 @@ class DirectiveParser {
                                                              : ""));
         return false;
       }
-      if (!seen.insert(clause).second) {
+      if (!seen.insert(clause).second && clause != "reduce") {  // reduce(+: a) reduce(max: b)
         reporter_.error(clause_loc, "clause '" + clause + "' appears twice; merge its lists");
         return false;
       }
@@ -117,7 +117,7 @@ class DirectiveParser {
     switch (kind) {
       case Directive::Block: return "a block takes only speculate(FIELD: PREDICTOR, ...)";
       case Directive::ParallelFor:
-        return "a parallel_for takes chunk(N), reduce(+: FIELD, ...) and "
+        return "a parallel_for takes chunk(N), reduce(+|max|min: FIELD, ...) and "
                "speculate(FIELD: PREDICTOR, ...)";
       case Directive::Program: return "a program takes only scratch(FIELD, ...)";
       default:
@@ -154,15 +154,32 @@ class DirectiveParser {
   }
 
   bool parseReduce(Directive& out) {
-    if (atEnd() || current().isNot(clang::tok::plus)) {
+    ReduceOp op = ReduceOp::Sum;
+    if (!atEnd() && current().is(clang::tok::plus)) {
+      op = ReduceOp::Sum;
+    } else if (!atEnd() && isIdentifier() && (spelling() == "max" || spelling() == "min")) {
+      op = spelling() == "max" ? ReduceOp::Max : ReduceOp::Min;
+    } else {
       reporter_.error(atEnd() ? end_ : here(),
-                      "reduce() supports only '+': write reduce(+: FIELD, ...)");
+                      "reduce() takes '+', 'max' or 'min': write reduce(+: FIELD, ...), reduce(max: FIELD, ...) "
+                      "or reduce(min: FIELD, ...)");
       return false;
     }
+    const std::string spelled = reduceOpSpelling(op);
     advance();
-    if (!expectPunct(clang::tok::colon, "':' after 'reduce(+'; write reduce(+: FIELD, ...)"))
+    if (!expectPunct(clang::tok::colon, "':' after 'reduce(" + spelled + "'; write reduce(" + spelled + ": FIELD, ...)"))
       return false;
-    return parseNameList(out.reduce, "a state field name");
+    std::vector<NameRef> names;
+    if (!parseNameList(names, "a state field name")) return false;
+    for (const NameRef& name : names) {
+      for (const ReduceName& earlier : out.reduce)
+        if (earlier.name == name.name) {
+          reporter_.error(name.loc, "field '" + name.name + "' is named twice in reduce(); a field is reduced one way");
+          return false;
+        }
+      out.reduce.push_back({name, op});
+    }
+    return true;
   }
 
   bool parseSpeculate(Directive& out) {

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -38,9 +39,11 @@ struct Codec<std::vector<U>> {
   }
   static void load(Buffer& b, std::vector<U>& v) {
     const auto count = b.get<std::uint64_t>();
-    // Every element takes at least one byte unless it is empty-sized; refuse absurd counts
-    // before allocating, so a corrupt length is an error and not an allocation failure.
-    if (count > b.remaining() && sizeof(U) > 0 && std::is_trivially_copyable_v<U>)
+    // Refuse a count the message cannot hold before allocating, so that a corrupt length is an
+    // error and not an allocation failure: an element takes sizeof(U) bytes when it is
+    // trivially copyable, and at least one byte in every encoding (a vector its 8-byte length).
+    const std::size_t least_bytes = std::is_trivially_copyable_v<U> ? sizeof(U) : 1;
+    if (count > b.remaining() / least_bytes)
       throw ProtocolError("vector length " + std::to_string(count) + " exceeds the message");
     v.resize(count);
     load_elements(b, v, 0, count);
@@ -65,54 +68,75 @@ struct Codec<std::vector<U>> {
   }
 };
 
-// Reductions: arithmetic values, std::array and std::vector of reducible values.
+// Reductions: arithmetic values, std::array and std::vector of reducible values, element by
+// element, with + (reduce(+: f)), max or min (reduce(max: f), reduce(min: f)). `zero` sets the
+// operation's identity (0, the lowest value, the highest), `add` combines a partial into it.
+enum class ReduceOp : std::uint8_t { Sum, Max, Min };
+
 template <class T, class Enable = void>
 struct Reduce;  // not reducible
 
 template <class T, class = void>
 struct is_reducible : std::false_type {};
 template <class T>
-struct is_reducible<T, std::void_t<decltype(Reduce<T>::zero(std::declval<T&>()))>> : std::true_type {};
+struct is_reducible<T, std::void_t<decltype(Reduce<T>::template zero<ReduceOp::Sum>(std::declval<T&>()))>>
+    : std::true_type {};
 
 template <class T>
 struct Reduce<T, std::enable_if_t<std::is_arithmetic_v<T>>> {
-  static void zero(T& value) { value = T(0); }
-  static void add(T& into, const T& partial) { into += partial; }
+  template <ReduceOp Op>
+  static void zero(T& value) {
+    // -inf and +inf for floating point, so that a partial of no iteration changes nothing.
+    constexpr bool infinite = std::numeric_limits<T>::has_infinity;
+    if constexpr (Op == ReduceOp::Sum) value = T(0);
+    if constexpr (Op == ReduceOp::Max) value = infinite ? -std::numeric_limits<T>::infinity() : std::numeric_limits<T>::lowest();
+    if constexpr (Op == ReduceOp::Min) value = infinite ? std::numeric_limits<T>::infinity() : std::numeric_limits<T>::max();
+  }
+  template <ReduceOp Op>
+  static void add(T& into, const T& partial) {
+    if constexpr (Op == ReduceOp::Sum) into += partial;
+    if constexpr (Op == ReduceOp::Max) into = into < partial ? partial : into;  // as std::max(into, partial)
+    if constexpr (Op == ReduceOp::Min) into = partial < into ? partial : into;  // as std::min(into, partial)
+  }
 };
 
 template <class U, std::size_t N>
 struct Reduce<std::array<U, N>, std::enable_if_t<is_reducible<U>::value>> {
+  template <ReduceOp Op>
   static void zero(std::array<U, N>& a) {
-    for (auto& x : a) Reduce<U>::zero(x);
+    for (auto& x : a) Reduce<U>::template zero<Op>(x);
   }
+  template <ReduceOp Op>
   static void add(std::array<U, N>& into, const std::array<U, N>& partial) {
-    for (std::size_t i = 0; i < N; ++i) Reduce<U>::add(into[i], partial[i]);
+    for (std::size_t i = 0; i < N; ++i) Reduce<U>::template add<Op>(into[i], partial[i]);
   }
 };
 
 template <class U>
 struct Reduce<std::vector<U>, std::enable_if_t<is_reducible<U>::value>> {
   // Zeroing keeps the shape: a partial sum has as many elements as the field.
+  template <ReduceOp Op>
   static void zero(std::vector<U>& v) {
-    for (auto& x : v) Reduce<U>::zero(x);
+    for (auto& x : v) Reduce<U>::template zero<Op>(x);
   }
+  template <ReduceOp Op>
   static void add(std::vector<U>& into, const std::vector<U>& partial) {
     if (into.size() != partial.size())
       throw ProtocolError("reduce partial has " + std::to_string(partial.size()) +
                           " elements, the field has " + std::to_string(into.size()));
-    for (std::size_t i = 0; i < into.size(); ++i) Reduce<U>::add(into[i], partial[i]);
+    for (std::size_t i = 0; i < into.size(); ++i) Reduce<U>::template add<Op>(into[i], partial[i]);
   }
 };
 
-// Adds a partial sum that is still in a message to `into`, without decoding it first: the
+// Combines a partial that is still in a message into `into`, without decoding it first: the
 // master adds one partial per chunk, and a per-patch vector is large.
-template <class T>
+template <ReduceOp Op, class T>
 void add_encoded(T& into, Buffer& b) {
   T partial;
   Codec<T>::load(b, partial);
-  Reduce<T>::add(into, partial);
+  Reduce<T>::template add<Op>(into, partial);
 }
-template <class U>
+template <ReduceOp Op, class U>
 void add_encoded(std::vector<U>& into, Buffer& b) {
   if constexpr (std::is_arithmetic_v<U>) {
     const auto count = b.get<std::uint64_t>();
@@ -123,12 +147,12 @@ void add_encoded(std::vector<U>& into, Buffer& b) {
     for (std::size_t i = 0; i < into.size(); ++i) {
       U x;
       std::memcpy(&x, bytes + i * sizeof(U), sizeof(U));
-      into[i] += x;
+      Reduce<U>::template add<Op>(into[i], x);
     }
   } else {
     std::vector<U> partial;
     Codec<std::vector<U>>::load(b, partial);
-    Reduce<std::vector<U>>::add(into, partial);
+    Reduce<std::vector<U>>::template add<Op>(into, partial);
   }
 }
 

@@ -48,7 +48,8 @@ struct FieldInfo {
   void (*resize)(void* state, std::int64_t size);
   void (*save_range)(const void* state, std::int64_t lo, std::int64_t hi, Buffer&);
   void (*load_range)(void* state, std::int64_t lo, std::int64_t hi, Buffer&);
-  // reduce(+) support; nullptr when the field's type is not reducible.
+  // reduce() support, for the field's ReduceOp: zero sets the identity, add combines a
+  // partial; nullptr when the field's type is not reducible.
   void (*zero)(void* state);
   void (*add)(void* state, Buffer& partial);
   Residence residence;
@@ -137,8 +138,9 @@ StateType state_type() {
 }
 
 // FieldInfo for `&State::member`, e.g. mssp::field<&Scene::patches>("patches"), or
-// mssp::field<&Scene::rows>("rows", mssp::Residence::Slaves) for a scratch field.
-template <auto Member>
+// mssp::field<&Scene::rows>("rows", mssp::Residence::Slaves) for a scratch field. `Op` is how
+// the blocks that reduce the field combine partials (one operation per field).
+template <auto Member, ReduceOp Op = ReduceOp::Sum>
 FieldInfo field(const char* name, Residence residence = Residence::Master) {
   using State = typename detail::MemberTraits<decltype(Member)>::State;
   using T = typename detail::MemberTraits<decltype(Member)>::Type;
@@ -182,8 +184,8 @@ FieldInfo field(const char* name, Residence residence = Residence::Master) {
     };
   }
   if constexpr (is_reducible<T>::value) {
-    info.zero = [](void* s) { Reduce<T>::zero(static_cast<State*>(s)->*Member); };
-    info.add = [](void* s, Buffer& b) { add_encoded(static_cast<State*>(s)->*Member, b); };
+    info.zero = [](void* s) { Reduce<T>::template zero<Op>(static_cast<State*>(s)->*Member); };
+    info.add = [](void* s, Buffer& b) { add_encoded<Op>(static_cast<State*>(s)->*Member, b); };
   } else {
     info.zero = nullptr;
     info.add = nullptr;

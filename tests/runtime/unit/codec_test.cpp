@@ -1,6 +1,9 @@
 // Buffers, codecs, reductions and the tables built by mssp::field<>.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "mssp/mssp.h"
 #include "protocol.h"
 #include "scalar_value.h"
@@ -41,6 +44,13 @@ TEST(Codec, ACorruptLengthIsAnErrorNotAnAllocation) {
   b.put<std::uint64_t>(1ull << 40);
   std::vector<double> v;
   EXPECT_THROW(Codec<std::vector<double>>::load(b, v), ProtocolError);
+  // Rows too (found by tests/fuzz/messages_fuzzer: resize(2^40) of rows, a bad_alloc): a row
+  // takes at least its 8-byte length.
+  Buffer rows;
+  rows.put<std::uint64_t>(1ull << 40);
+  rows.put<std::uint64_t>(0);
+  std::vector<std::vector<int>> r;
+  EXPECT_THROW(Codec<std::vector<std::vector<int>>>::load(rows, r), ProtocolError);
 }
 
 TEST(Codec, ElementRangesTouchOnlyTheirElements) {
@@ -56,13 +66,41 @@ TEST(Codec, ElementRangesTouchOnlyTheirElements) {
 }
 
 TEST(Reduce, VectorsAddElementWiseAndMustAgreeInLength) {
+  using Sum = Reduce<std::vector<double>>;
   std::vector<double> total = {1, 2}, partial = {0.5, 0.25};
-  Reduce<std::vector<double>>::add(total, partial);
+  Sum::add<ReduceOp::Sum>(total, partial);
   EXPECT_EQ(total, (std::vector<double>{1.5, 2.25}));
   std::vector<double> short_partial = {1};
-  EXPECT_THROW(Reduce<std::vector<double>>::add(total, short_partial), ProtocolError);
-  Reduce<std::vector<double>>::zero(total);
+  EXPECT_THROW(Sum::add<ReduceOp::Sum>(total, short_partial), ProtocolError);
+  Sum::zero<ReduceOp::Sum>(total);
   EXPECT_EQ(total, (std::vector<double>{0, 0}));
+}
+
+TEST(Reduce, MaxAndMinStartFromTheirIdentityAndCombineElementWise) {
+  std::vector<double> highest(2), lowest(2);
+  Reduce<std::vector<double>>::zero<ReduceOp::Max>(highest);
+  Reduce<std::vector<double>>::zero<ReduceOp::Min>(lowest);
+  EXPECT_EQ(highest, (std::vector<double>{-HUGE_VAL, -HUGE_VAL}));
+  EXPECT_EQ(lowest, (std::vector<double>{HUGE_VAL, HUGE_VAL}));
+  for (const std::vector<double>& partial : {std::vector<double>{3, -7}, std::vector<double>{-1, 2.5}}) {
+    Reduce<std::vector<double>>::add<ReduceOp::Max>(highest, partial);
+    Reduce<std::vector<double>>::add<ReduceOp::Min>(lowest, partial);
+  }
+  EXPECT_EQ(highest, (std::vector<double>{3, 2.5}));
+  EXPECT_EQ(lowest, (std::vector<double>{-1, -7}));
+  int count = 0;
+  Reduce<int>::zero<ReduceOp::Max>(count);
+  EXPECT_EQ(count, std::numeric_limits<int>::lowest());
+  // Through the field table, from an encoded partial, as the master combines them.
+  const FieldInfo longest = field<&Sample::count, ReduceOp::Max>("count");
+  Sample sample;
+  longest.zero(&sample);
+  for (int partial : {4, 9, 2}) {
+    Buffer b;
+    Codec<int>::save(b, partial);
+    longest.add(&sample, b);
+  }
+  EXPECT_EQ(sample.count, 9);
 }
 
 TEST(FieldTables, ShapesScalarsAndReducibilityAreDeduced) {

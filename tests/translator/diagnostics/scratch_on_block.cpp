@@ -17,4 +17,4 @@ int main() {
   run(s);
 }
 
-// CHECK: {{.*}}scratch_on_block.cpp:10:32: error: clause 'scratch' is not allowed on 'parallel_for'; a parallel_for takes chunk(N), reduce(+: FIELD, ...) and speculate(FIELD: PREDICTOR, ...); scratch(FIELD, ...) is a clause of '#pragma mssp program'
+// CHECK: {{.*}}scratch_on_block.cpp:10:32: error: clause 'scratch' is not allowed on 'parallel_for'; a parallel_for takes chunk(N), reduce(+|max|min: FIELD, ...) and speculate(FIELD: PREDICTOR, ...); scratch(FIELD, ...) is a clause of '#pragma mssp program'

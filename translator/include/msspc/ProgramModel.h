@@ -20,6 +20,11 @@ struct SourcePlace {
 
 /// How the runtime moves a field: as one value, or by ranges of elements or rows.
 enum class FieldShape { Whole, Elements, Rows };
+/// How a reduce() field's partials combine: reduce(+: f), reduce(max: f), reduce(min: f).
+enum class ReduceOp { Sum, Max, Min };
+inline const char* reduceOpSpelling(ReduceOp op) {
+  return op == ReduceOp::Sum ? "+" : op == ReduceOp::Max ? "max" : "min";
+}
 
 struct StateField {
   std::string name;
@@ -27,6 +32,7 @@ struct StateField {
   FieldShape shape = FieldShape::Whole;
   bool arithmetic_scalar = false;  // may be named in speculate()
   bool reducible = false;          // arithmetic scalar, array or vector of arithmetic
+  ReduceOp reduce_op = ReduceOp::Sum;  // how the blocks that reduce it combine partials (one for all)
   bool scratch = false;  // named in `program scratch(...)`: its rows stay on the slaves that wrote them
 };
 
