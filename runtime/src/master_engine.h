@@ -136,7 +136,6 @@ class MasterEngine {
   // `branches`, that could squash it (a predicted branch); 0 if none.
   std::int64_t older_toucher(const Entry& entry, int field, ElementRange range, bool branches) const;
   // The oldest older instance whose partitioned write of `range` will leave rows kept; 0 if none.
-  std::int64_t older_keeping_writer(const Entry& entry, int field, ElementRange range) const;
   // Fetches the kept rows of `range` (of every row of `fields`): whether any had to be asked for.
   bool bring_home(int field, ElementRange range);
   bool bring_home(const std::vector<int>& fields);

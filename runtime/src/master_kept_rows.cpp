@@ -51,14 +51,6 @@ std::int64_t MasterEngine::older_toucher(const Entry& entry, int field, ElementR
   return toucher;
 }
 
-std::int64_t MasterEngine::older_keeping_writer(const Entry& entry, int field, ElementRange range) const {
-  const std::int64_t size = versions_.size(field);
-  return oldest_older_access(entry, field, [&](const Access& a, const Entry& older) {
-    return a.mode == Mode::Write && a.extent == Extent::Partitioned &&
-           overlaps(access_range(a, older.lo, older.hi, size), range);
-  });
-}
-
 MasterEngine::Placement MasterEngine::kept_rows_placement(const Entry& entry, bool guesses) {
   struct Kept {
     int field;
@@ -71,10 +63,12 @@ MasterEngine::Placement MasterEngine::kept_rows_placement(const Entry& entry, bo
     if (!keeps_rows(a.field)) continue;
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
     if (writes(a)) {
-      // Over kept rows, or rows an older writer may leave kept on the slave this one
-      // overwrites them on: older readers and writers first.
+      // The rows this writes stay on its slave, in the one copy older instances sent there
+      // later would read (and an older one fetched back, its stale rows overwrite): older
+      // readers and writers of them first. (Only rows that were not kept yet had skipped
+      // this: a loop reading t, then one writing t, sent to one slave in the other order,
+      // made the reader see the new t.) Over rows kept already, also nothing that can squash.
       const bool kept = any_kept(a.field, range);
-      if (!kept && older_keeping_writer(entry, a.field, range) == 0) continue;
       if (kept && guesses) return Placement::not_ready(0);
       if (const std::int64_t older = older_toucher(entry, a.field, range, kept)) return Placement::not_ready(older);
       continue;
