@@ -11,6 +11,7 @@
 #include "idle_waiter.h"
 #include "output_file.h"
 #include "stats_file.h"
+#include "wire_messages.h"
 
 namespace mssp {
 namespace {
@@ -97,9 +98,10 @@ void MasterSession::handshake() {
       if (message->tag != kHello)
         throw ProtocolError("expected a hello, got message tag " + std::to_string(message->tag));
       SlaveProcess& slave = slaves.at(slave_index(message->source));
-      slave.pid = message->body.get<std::int32_t>();
-      const auto theirs = message->body.get<std::uint64_t>();
-      slave.host = get_string(message->body);
+      const auto hello = get_message<HelloMessage>(message->body);
+      slave.pid = hello.pid;
+      const auto theirs = hello.fingerprint;
+      slave.host = hello.host;
       slave.last_heard = now();
       if (theirs != mine)
         fail("slave rank " + std::to_string(slave.rank) + " runs other program tables than the master ('" +
