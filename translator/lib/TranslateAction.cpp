@@ -8,6 +8,7 @@
 #include "clang/AST/ASTConsumer.h"
 #include "clang/Frontend/CompilerInstance.h"
 #include "clang/Frontend/FrontendAction.h"
+#include "clang/Frontend/Utils.h"
 #include "clang/Tooling/CompilationDatabase.h"
 #include "clang/Tooling/Tooling.h"
 #include "llvm/Support/FileSystem.h"
@@ -21,11 +22,19 @@
 namespace msspc {
 namespace {
 
+// Every file the preprocessor enters, system headers included (as -MD does): a build that
+// reads the dependency file translates again when any of them changes.
+class InputFiles : public clang::DependencyCollector {
+ public:
+  bool needSystemDependencies() override { return true; }
+};
+
 class AnalysisConsumer : public clang::ASTConsumer {
  public:
   AnalysisConsumer(clang::CompilerInstance& compiler, std::vector<Directive>& directives, Reporter& reporter,
-                   const TranslateOptions& options, std::optional<ProgramModel>& result)
-      : compiler_(compiler), directives_(directives), reporter_(reporter), options_(options), result_(result) {}
+                   const InputFiles& inputs, const TranslateOptions& options, std::optional<ProgramModel>& result)
+      : compiler_(compiler), directives_(directives), reporter_(reporter), inputs_(inputs), options_(options),
+        result_(result) {}
 
   void HandleTranslationUnit(clang::ASTContext& ast) override {
     if (compiler_.getDiagnostics().hasErrorOccurred()) return;  // clang has said why
@@ -36,6 +45,11 @@ class AnalysisConsumer : public clang::ASTConsumer {
     const clang::FileEntry* file = sources.getFileEntryForID(sources.getMainFileID());
     model.source_file = context.places.relativePath(file->getName());
     model.stem = std::string(llvm::sys::path::stem(file->getName()));
+    for (llvm::StringRef input : inputs_.getDependencies()) {
+      llvm::SmallString<256> path(input);
+      compiler_.getFileManager().makeAbsolutePath(path);  // against the compile command's folder
+      model.input_files.push_back(std::string(path.str()));
+    }
     if (!attachDirectives(context, directives_) || !analyzeState(context) || !lowerProgram(context) ||
         !rejectHiddenState(context))
       return;
@@ -51,6 +65,7 @@ class AnalysisConsumer : public clang::ASTConsumer {
   clang::CompilerInstance& compiler_;
   std::vector<Directive>& directives_;
   Reporter& reporter_;
+  const InputFiles& inputs_;
   const TranslateOptions& options_;
   std::optional<ProgramModel>& result_;
 };
@@ -63,12 +78,13 @@ class AnalysisAction : public clang::ASTFrontendAction {
   bool BeginSourceFileAction(clang::CompilerInstance& compiler) override {
     reporter_ = std::make_unique<Reporter>(compiler.getDiagnostics());
     installPragmaHandler(compiler.getPreprocessor(), directives_, *reporter_);
+    inputs_.attachToPreprocessor(compiler.getPreprocessor());  // before the main file is entered
     return true;
   }
 
   std::unique_ptr<clang::ASTConsumer> CreateASTConsumer(clang::CompilerInstance& compiler,
                                                         llvm::StringRef) override {
-    return std::make_unique<AnalysisConsumer>(compiler, directives_, *reporter_, options_, result_);
+    return std::make_unique<AnalysisConsumer>(compiler, directives_, *reporter_, inputs_, options_, result_);
   }
 
  private:
@@ -76,6 +92,7 @@ class AnalysisAction : public clang::ASTFrontendAction {
   std::optional<ProgramModel>& result_;
   std::vector<Directive> directives_;
   std::unique_ptr<Reporter> reporter_;
+  InputFiles inputs_;
 };
 
 class AnalysisActionFactory : public clang::tooling::FrontendActionFactory {

@@ -1,4 +1,5 @@
-// msspc PROGRAM.cpp -o OUTDIR [-p BUILD_DIR] [--root DIR] [--dump-blocks] [-- COMPILER_FLAGS]
+// msspc PROGRAM.cpp -o OUTDIR [-p BUILD_DIR] [--root DIR] [--dependency-file FILE] [--dump-blocks]
+//       [-- COMPILER_FLAGS]
 // The thin command line over msspc_lib: parse the options, analyze, write or print.
 #include "msspc/Translator.h"
 
@@ -11,7 +12,8 @@
 namespace {
 
 const char* const kUsage =
-    "usage: msspc PROGRAM.cpp -o OUTDIR [-p BUILD_DIR] [--root DIR] [--dump-blocks] [-- COMPILER_FLAGS...]\n"
+    "usage: msspc PROGRAM.cpp -o OUTDIR [-p BUILD_DIR] [--root DIR] [--dependency-file FILE] [--dump-blocks]\n"
+    "             [-- COMPILER_FLAGS...]\n"
     "\n"
     "Translates a C++17 program annotated with '#pragma mssp' into a master and a slave program\n"
     "that call the MPI speculation runtime libmssp (see translator/README.md).\n"
@@ -19,6 +21,9 @@ const char* const kUsage =
     "  -o OUTDIR       write OUTDIR/<stem>_master.cpp and OUTDIR/<stem>_slave.cpp\n"
     "  -p BUILD_DIR    read the compiler flags from BUILD_DIR/compile_commands.json\n"
     "  --root DIR      paths in generated comments are relative to DIR (default: PROGRAM's folder)\n"
+    "  --dependency-file FILE\n"
+    "                  also write FILE, in Make syntax: the master's path, then PROGRAM and every\n"
+    "                  file it includes (for a build's DEPFILE)\n"
     "  --dump-blocks   print the analysis (fields, blocks, accesses, dependencies, branches) as JSON\n"
     "  -- FLAGS        compiler flags to parse PROGRAM with, e.g. -- -std=c++17 -Iinclude\n"
     "  --help          this text\n"
@@ -45,7 +50,7 @@ bool writeFile(const std::string& path, const std::string& text) {
 
 int main(int argc, char** argv) {
   msspc::TranslateOptions options;
-  std::string output_dir;
+  std::string output_dir, dependency_file;
   bool dump_blocks = false;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
@@ -55,10 +60,11 @@ int main(int argc, char** argv) {
       return 0;
     } else if (arg == "--") {
       for (++i; i < argc; ++i) options.compiler_flags.push_back(argv[i]);
-    } else if (arg == "-o" || arg == "-p" || arg == "--root") {
+    } else if (arg == "-o" || arg == "-p" || arg == "--root" || arg == "--dependency-file") {
       const char* given = value();
       if (!given) return usageError("option " + arg + " needs a value");
-      (arg == "-o" ? output_dir : arg == "-p" ? options.build_dir : options.root) = given;
+      (arg == "-o" ? output_dir : arg == "-p" ? options.build_dir : arg == "--root" ? options.root : dependency_file) =
+          given;
     } else if (arg == "--dump-blocks") {
       dump_blocks = true;
     } else if (!arg.empty() && arg[0] == '-') {
@@ -72,6 +78,8 @@ int main(int argc, char** argv) {
   }
   if (options.source.empty()) return usageError("no program given");
   if (output_dir.empty() && !dump_blocks) return usageError("no output folder given (-o OUTDIR)");
+  if (output_dir.empty() && !dependency_file.empty())
+    return usageError("--dependency-file names what -o writes; give -o OUTDIR too");
   struct stat info;
   if (stat(options.source.c_str(), &info) != 0)
     return usageError("cannot read '" + options.source + "'");
@@ -85,5 +93,8 @@ int main(int argc, char** argv) {
   msspc::GeneratedFiles files = msspc::emitProgram(*model);
   std::string base = output_dir + "/" + model->stem;
   if (!writeFile(base + "_master.cpp", files.master) || !writeFile(base + "_slave.cpp", files.slave)) return 1;
+  // Written last, so a build never sees a dependency file newer than the files it describes.
+  if (!dependency_file.empty() && !writeFile(dependency_file, msspc::dependencyFile(*model, base + "_master.cpp")))
+    return 1;
   return 0;
 }

@@ -154,6 +154,7 @@ struct ProgramModel {
   std::string source_file;  // relative to the source root
   std::string stem;
   std::string source_text;  // the annotated file, as read
+  std::vector<std::string> input_files;  // the annotated file, then every file it included (absolute)
   StateModel state;
   std::string program_function;  // its name
   std::string state_parameter;   // its parameter's name

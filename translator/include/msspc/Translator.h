@@ -30,6 +30,10 @@ struct GeneratedFiles {
 /// The translated programs, calling the runtime API of runtime/include/mssp/.
 GeneratedFiles emitProgram(const ProgramModel& model);
 
+/// A Make-style dependency file (--dependency-file): `target: ` and the model's input files,
+/// so a build (Ninja's or CMake's DEPFILE) translates again when one of them changes.
+std::string dependencyFile(const ProgramModel& model, const std::string& target);
+
 /// The analysis as JSON (--dump-blocks): state fields, blocks with their accesses,
 /// dependencies between blocks, speculated inputs and the branches the master predicts.
 std::string dumpBlocks(const ProgramModel& model);
