@@ -4,25 +4,11 @@
 # The master's main is radiosity_src/main.cpp (every option of the sequential multipath),
 # compiled with -Dmain=mssp_user_main: the generated master starts the runtime, then calls it.
 set(radiosity_program ${PROJECT_SOURCE_DIR}/radiosity_src/multipath_program.cpp)
-set(generated_master ${CMAKE_CURRENT_SOURCE_DIR}/multipath_program_master.cpp)
-set(generated_slave ${CMAKE_CURRENT_SOURCE_DIR}/multipath_program_slave.cpp)
-
-add_library(multipath_cluster_cli OBJECT ${PROJECT_SOURCE_DIR}/radiosity_src/main.cpp)
-target_compile_definitions(multipath_cluster_cli PRIVATE main=mssp_user_main)
-target_link_libraries(multipath_cluster_cli PRIVATE radiosity)
-
-foreach(program multipath_master multipath_slave multipath_cluster)
-  if(program STREQUAL "multipath_slave")
-    add_executable(${program} ${generated_slave})
-  else()
-    add_executable(${program} ${generated_master})
-    target_link_libraries(${program} PRIVATE multipath_cluster_cli)
-  endif()
-  target_include_directories(${program} PRIVATE ${PROJECT_SOURCE_DIR}/radiosity_src)
-  target_link_libraries(${program} PRIVATE radiosity mssp::mssp)
-  target_compile_options(${program} PRIVATE -Wno-unknown-pragmas)
-endforeach()
-target_compile_definitions(multipath_cluster PRIVATE MSSP_COMBINED)
+mssp_add_program(multipath ${radiosity_program}
+                 TRANSLATED ${CMAKE_CURRENT_SOURCE_DIR}
+                 COMBINED multipath_cluster
+                 MASTER_SOURCES ${PROJECT_SOURCE_DIR}/radiosity_src/main.cpp
+                 LINK_LIBRARIES radiosity)
 
 # `cmake --build build --target regenerate` rewrites the committed files from radiosity_src.
 set(translate_command $<TARGET_FILE:msspc> ${radiosity_program} -p ${CMAKE_BINARY_DIR} --root ${PROJECT_SOURCE_DIR})
