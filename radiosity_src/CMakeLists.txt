@@ -6,6 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(radiosity STATIC
+  command_line.cpp
   embree_scene.cpp
   first_shot.cpp
   global_lines.cpp
