@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 # C is enabled too: LLVM's FindFFI (pulled in by find_package(Clang)) needs it.
-project(mssp VERSION 0.1 LANGUAGES C CXX)
+project(mssp VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +24,12 @@ endif()
 
 enable_testing()
 
+# Install destinations (bin, lib, include, share): cmake/MsspPackage.cmake. The solver looks
+# for its built-in scenes in MSSP_INSTALL_SCENESDIR, relative to its own folder.
+include(GNUInstallDirs)
+set(MSSP_INSTALL_SCENESDIR ${CMAKE_INSTALL_DATADIR}/mssp/scenes)
+file(RELATIVE_PATH MSSP_SCENES_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${MSSP_INSTALL_SCENESDIR})
+
 # Every part is a folder with its own CMakeLists.txt; the order is the dependency order
 # (the runtime before the translator that emits calls to it, both before what they build).
 foreach(part runtime translator radiosity_src generated examples bench sim tests)
@@ -31,3 +37,4 @@ foreach(part runtime translator radiosity_src generated examples bench sim tests
     add_subdirectory(${part})
   endif()
 endforeach()
+include(cmake/MsspPackage.cmake)

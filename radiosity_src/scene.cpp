@@ -15,8 +15,8 @@
 
 #include "polygon_geometry.h"
 
-#ifndef RADIOSITY_SCENES_DIR
-#error "RADIOSITY_SCENES_DIR must name the folder of the built-in scenes"
+#if !defined(RADIOSITY_SCENES_DIR) || !defined(RADIOSITY_SCENES_FROM_BINDIR)
+#error "RADIOSITY_SCENES_DIR and RADIOSITY_SCENES_FROM_BINDIR must name the folders of the built-in scenes"
 #endif
 
 namespace radiosity {
@@ -428,9 +428,19 @@ Camera checkedCamera(Camera camera, bool upGiven, const std::string& where) {
   return camera;
 }
 
+// A built-in scene: installed, beside the program (RADIOSITY_SCENES_FROM_BINDIR, relative to
+// the folder of /proc/self/exe, so a moved prefix still works), else in the source tree.
+static std::string builtinScenePath(const std::string& name) {
+  std::error_code error;
+  const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", error);
+  const std::filesystem::path installed = program.parent_path() / RADIOSITY_SCENES_FROM_BINDIR / (name + ".obj");
+  if (!error && std::filesystem::is_regular_file(installed, error)) return installed.lexically_normal().string();
+  return std::string(RADIOSITY_SCENES_DIR) + "/" + name + ".obj";
+}
+
 std::string resolveScenePath(const std::string& nameOrPath) {
   for (const char* builtin : {"cornell_box", "office", "cube", "gallery"})
-    if (nameOrPath == builtin) return std::string(RADIOSITY_SCENES_DIR) + "/" + builtin + ".obj";
+    if (nameOrPath == builtin) return builtinScenePath(builtin);
   return nameOrPath;
 }
 

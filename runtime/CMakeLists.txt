@@ -30,9 +30,11 @@ add_library(mssp
   src/trace_recorder.cpp
   src/value_predictor.cpp)
 add_library(mssp::mssp ALIAS mssp)
-target_include_directories(mssp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(mssp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mssp PUBLIC MPI::MPI_CXX PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_features(mssp PUBLIC cxx_std_17)
+# nlohmann_json is header-only: an installed libmssp.a needs nothing of it.
+target_link_libraries(mssp PUBLIC MPI::MPI_CXX PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads)
 find_package(Threads REQUIRED)
 set_target_properties(mssp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -1,5 +1,15 @@
 # msspc: the library that does the work (msspc_lib) and the thin command-line tool.
-find_package(Clang REQUIRED CONFIG HINTS /usr/lib/llvm-14/lib/cmake/clang)
+# Clang 14's CMake package. llvm-config (llvm-config-14 first) says where LLVM's is; elsewhere,
+# set MSSPC_LLVM_CONFIG, or LLVM_DIR and Clang_DIR, or CMAKE_PREFIX_PATH.
+find_program(MSSPC_LLVM_CONFIG NAMES llvm-config-14 llvm-config DOC "llvm-config of the LLVM msspc is built on")
+if(MSSPC_LLVM_CONFIG)
+  execute_process(COMMAND ${MSSPC_LLVM_CONFIG} --cmakedir OUTPUT_VARIABLE llvm_cmake_dir
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+find_package(LLVM 14 REQUIRED CONFIG HINTS ${llvm_cmake_dir})
+find_package(Clang REQUIRED CONFIG HINTS ${LLVM_DIR}/../clang)
+# FileCheck, for the translator's tests.
+set(MSSPC_LLVM_TOOLS_DIR "${LLVM_TOOLS_BINARY_DIR}" CACHE INTERNAL "LLVM's tools")
 
 set(MSSPC_CLANG_RESOURCE_DIR "${LLVM_LIBRARY_DIR}/clang/${LLVM_PACKAGE_VERSION}")
 
@@ -27,21 +37,7 @@ target_link_libraries(msspc_lib PUBLIC clang-cpp LLVM)
 add_executable(msspc tool/msspc.cpp)
 target_link_libraries(msspc PRIVATE msspc_lib)
 
-
-
 # In the source tree, mssp_add_program uses these; an installed tree defines them in
-# msspConfig.cmake.
+# msspConfig.cmake (the package: cmake/MsspPackage.cmake).
 add_executable(mssp::msspc ALIAS msspc)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/MsspAddProgram.cmake)
-
-# cmake --install: msspc, the runtime (a target of runtime/, installed here with the package
-# it belongs to), its headers, and the CMake package `mssp` with mssp_add_program.
-install(TARGETS msspc RUNTIME DESTINATION bin)
-if(TARGET mssp)
-  install(TARGETS mssp ARCHIVE DESTINATION lib LIBRARY DESTINATION lib)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/mssp DESTINATION include)
-  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/msspConfig.cmake
-       INPUT ${CMAKE_CURRENT_SOURCE_DIR}/cmake/msspConfig.cmake.in)
-  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/msspConfig.cmake ${CMAKE_CURRENT_SOURCE_DIR}/cmake/MsspAddProgram.cmake
-          DESTINATION lib/cmake/mssp)
-endif()

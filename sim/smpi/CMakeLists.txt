@@ -20,9 +20,6 @@ add_compile_options(-Wall -Wextra)
 get_filename_component(top ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 add_subdirectory(${top}/runtime runtime)
 add_subdirectory(${top}/radiosity_src radiosity_src)
-# radiosity_src/CMakeLists.txt finds the built-in scenes under PROJECT_SOURCE_DIR, which is
-# sim/smpi here: point it at the repository's scenes/ (its only compile definition).
-set_target_properties(radiosity PROPERTIES COMPILE_DEFINITIONS "RADIOSITY_SCENES_DIR=\"${top}/scenes\"")
 
 add_library(multipath_smpi_cli OBJECT ${top}/radiosity_src/main.cpp)
 target_compile_definitions(multipath_smpi_cli PRIVATE main=mssp_user_main)

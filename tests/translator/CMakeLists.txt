@@ -1,6 +1,6 @@
 # msspc's tests: diagnostics (FileCheck on stderr, at [[@LINE]] locations), golden
 # translations (expected files, updated with MSSPC_UPDATE_GOLDEN=1) that must compile.
-set(MSSPC_FILECHECK /usr/lib/llvm-14/bin/FileCheck)
+find_program(MSSPC_FILECHECK NAMES FileCheck FileCheck-14 HINTS ${MSSPC_LLVM_TOOLS_DIR} REQUIRED)
 
 file(GLOB diagnostic_inputs ${CMAKE_CURRENT_SOURCE_DIR}/diagnostics/*.cpp)
 foreach(input ${diagnostic_inputs})
