@@ -27,7 +27,15 @@ add_library(radiosity STATIC
   virtual_walls.cpp
 )
 target_include_directories(radiosity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(radiosity PRIVATE RADIOSITY_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+# The built-in scenes: installed, beside the program (bin/../share/mssp/scenes: the top level
+# says where from GNUInstallDirs; sim/smpi, which builds this folder alone, does not), else in
+# the repository's scenes/.
+if(NOT DEFINED MSSP_SCENES_FROM_BINDIR)
+  set(MSSP_SCENES_FROM_BINDIR ../share/mssp/scenes)
+endif()
+get_filename_component(scenes_dir ${CMAKE_CURRENT_SOURCE_DIR}/../scenes ABSOLUTE)
+target_compile_definitions(radiosity PRIVATE RADIOSITY_SCENES_DIR="${scenes_dir}"
+                                             RADIOSITY_SCENES_FROM_BINDIR="${MSSP_SCENES_FROM_BINDIR}")
 target_link_libraries(radiosity PUBLIC embree nlohmann_json::nlohmann_json PkgConfig::STB)
 
 # The annotated program: the state, the program function and its blocks.
