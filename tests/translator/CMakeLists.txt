@@ -48,6 +48,11 @@ set_tests_properties(translator_cli_unknown_option PROPERTIES PASS_REGULAR_EXPRE
 add_test(NAME translator_cli_missing_folder
          COMMAND msspc ${CMAKE_CURRENT_SOURCE_DIR}/golden/block_basic/block_basic.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder -- -std=c++17)
 set_tests_properties(translator_cli_missing_folder PROPERTIES PASS_REGULAR_EXPRESSION "output folder .* does not exist")
+add_test(NAME translator_cli_dependency_file_without_output
+         COMMAND msspc ${CMAKE_CURRENT_SOURCE_DIR}/golden/block_basic/block_basic.cpp --dump-blocks
+                 --dependency-file ${CMAKE_CURRENT_BINARY_DIR}/block_basic.d -- -std=c++17)
+set_tests_properties(translator_cli_dependency_file_without_output PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--dependency-file names what -o writes; give -o OUTDIR too")
 
 # cmake --install and the mssp package, used from a project outside this tree.
 if(TARGET mandelbrot_sequential)
