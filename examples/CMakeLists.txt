@@ -14,11 +14,12 @@ set(example_arguments_sized 20000 1024)
 set(example_arguments_fill 5000 4)
 set(example_arguments_stencil 48 12)
 set(example_arguments_extremes 30000 4)
+set(example_arguments_progress 20000 4)
 
 # The n-body example spans files: its state is in a header, its main in main.cpp.
 set(example_sources_nbody nbody/main.cpp)
 
-foreach(example heat nbody mandelbrot shares rows sized fill stencil extremes)
+foreach(example heat nbody mandelbrot shares rows sized fill stencil extremes progress)
   add_executable(${example}_sequential ${example}/${example}.cpp ${example_sources_${example}})
   target_compile_options(${example}_sequential PRIVATE -Wno-unknown-pragmas)
   if(example_sources_${example})

@@ -11,6 +11,7 @@ add_library(mssp
   src/instance_sizing.cpp
   src/kept_partials.cpp
   src/launch.cpp
+  src/block_output.cpp
   src/master_commit.cpp
   src/master_dispatch.cpp
   src/master_engine.cpp

@@ -5,6 +5,7 @@
 #include "field_generation.h"
 #include "instance_access.h"
 #include "master_engine.h"
+#include "block_output.h"
 #include "protocol.h"
 #include "wire_messages.h"
 #include "scalar_value.h"
@@ -45,7 +46,7 @@ void MasterEngine::handle_message(Message& message) {
     throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
   const bool failed = message.tag == kFailure;
   const FailureMessage failure = failed ? get_message<FailureMessage>(message.body) : FailureMessage{};
-  const ResultMessage result = failed ? ResultMessage{failure.run, 0} : get_message<ResultMessage>(message.body);
+  const ResultMessage result = failed ? ResultMessage{failure.run, 0, {}, {}} : get_message<ResultMessage>(message.body);
   const std::int64_t run = result.run;
   auto& runs = outstanding_[slave];
   const auto it = std::find_if(runs.begin(), runs.end(), [run](const OutstandingRun& r) { return r.run == run; });
@@ -61,6 +62,7 @@ void MasterEngine::handle_message(Message& message) {
   for (Entry& entry : rob_) {
     if (entry.kind != EntryKind::Instance || entry.run != run || entry.status != InstanceStatus::Running) continue;
     entry.slave_seconds = result.seconds;
+    entry.printed = {result.out, result.err};
     entry.result = std::move(message.body);  // its writes, read on from its cursor at commit
     entry.status = InstanceStatus::Done;
     entry.done_at = session_.now();
@@ -205,6 +207,7 @@ bool MasterEngine::commit_head() {
       train_predictors(head);
       try {
         apply_writes(head, ++commit_version_);
+        emit(head.printed);  // in program order; a squashed run's output is never printed
       } catch (const ProtocolError& e) {
         session_.fail("bad result from slave rank " + std::to_string(session_.slaves[head.slave].rank) + " for " +
                       describe_instance(program_.blocks[head.block], head.lo, head.hi) + ": " + e.what());

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "block_output.h"
 #include "mssp/buffer.h"
 #include "mssp/master.h"
 #include "mssp/program.h"
@@ -55,6 +56,7 @@ struct Entry {
   std::int64_t run = 0; // id of the current run; results of older runs are discarded
   std::vector<ConsumedPrediction> predictions;
   Buffer result;
+  CapturedOutput printed;  // what the run printed on its slave
   double issued_at = 0, sent_at = 0, done_at = 0, slave_seconds = 0;
   std::int64_t bytes_sent = 0;
 

@@ -17,6 +17,7 @@
 #include "instance_access.h"
 #include "kept_partials.h"
 #include "mpi_channel.h"
+#include "block_output.h"
 #include "protocol.h"
 #include "wire_messages.h"
 #include "simulated_mpi.h"
@@ -116,6 +117,7 @@ class Slave {
     apply_updates(message);
     if (message.remaining() != 0) throw ProtocolError("run message has trailing bytes");
     heartbeat.set_busy(true);
+    printed_.begin();
     const auto started = std::chrono::steady_clock::now();
     const bool reduces = std::any_of(block.accesses.begin(), block.accesses.end(),
                                      [](const Access& a) { return a.mode == Mode::Reduce; });
@@ -130,10 +132,12 @@ class Slave {
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     heartbeat.set_busy(false);
-    return result(block, lo, hi, seconds);
+    return result(block, lo, hi, seconds, printed_.take());
   }
 
   std::int64_t current_run() const { return run_; }
+  // After a block threw: its output goes to the slave's own stderr and stdout again.
+  void stop_capturing() { printed_.abandon(); }
 
   // The kept rows the master asks back (a Fetch): what this slave's copy holds now.
   Buffer fetched(Buffer& request) {
@@ -246,9 +250,9 @@ class Slave {
     }
   }
 
-  Buffer result(const BlockInfo& block, std::int64_t lo, std::int64_t hi, double seconds) {
+  Buffer result(const BlockInfo& block, std::int64_t lo, std::int64_t hi, double seconds, CapturedOutput printed) {
     Buffer message;
-    put_message(message, ResultMessage{run_, seconds});
+    put_message(message, ResultMessage{run_, seconds, std::move(printed.out), std::move(printed.err)});
     const auto writes = std::count_if(block.accesses.begin(), block.accesses.end(),
                                       [](const Access& a) { return a.mode != Mode::Read; });
     const auto reduces = std::count_if(block.accesses.begin(), block.accesses.end(),
@@ -315,6 +319,7 @@ class Slave {
   bool keep_partials_ = false;  // the master's choice for the current run
   std::int64_t leaf_ = 0;       // the current run's iterations per reduction leaf; 0: one partial
   std::int64_t chunk_ = 0;      // iterations per chunk of a run of chunks; 0: one partial
+  BlockOutput printed_;         // what the current run prints
   std::vector<std::vector<Buffer>> chunk_partials_;  // [chunk][reduce access] of run_chunks
   bool keep_rows_ = false;      // the current run's partitioned writes stay here (MSSP_RESIDENCE=owner)
 };
@@ -406,6 +411,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
       peers.progress();
     } catch (const std::exception& e) {
       heartbeat.set_busy(false);
+      slave.stop_capturing();
       Buffer failure;
       put_message(failure, FailureMessage{slave.current_run(), e.what()});
       channel.send(kMaster, kFailure, std::move(failure));

@@ -43,8 +43,9 @@ struct RunMessage {
 struct ResultMessage {
   std::int64_t run = 0;
   double seconds = 0;  // the block's own run time
+  std::string out, err;  // what the block printed (block_output.h): printed at commit
   template <class Io, class Self>
-  static void fields(Io& io, Self& m) { io(m.run, m.seconds); }
+  static void fields(Io& io, Self& m) { io(m.run, m.seconds, m.out, m.err); }
 };
 
 // slave -> master: the block threw.

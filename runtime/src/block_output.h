@@ -1,0 +1,48 @@
+// What a block prints on a slave, caught so that the master prints it at commit, in program
+// order, and a squashed run's output is never seen: the cluster run prints exactly what the
+// sequential program prints (a progress line from a block came out twice, out of order, or
+// for an iteration the sequential program never ran, speculated past the loop's exit).
+//
+// Between begin() and take(), file descriptors 1 and 2 of the process point at two anonymous
+// files, made once per process (a few system calls a run, not a file each); take() points
+// them back and returns what was written. C stdio and C++ streams are flushed at both ends,
+// so printf, std::cout and write(1, ...) are all caught.
+#pragma once
+
+#include <string>
+
+namespace mssp {
+
+struct CapturedOutput {
+  std::string out, err;
+};
+
+class BlockOutput {
+ public:
+  BlockOutput();
+  ~BlockOutput();
+  BlockOutput(const BlockOutput&) = delete;
+  BlockOutput& operator=(const BlockOutput&) = delete;
+
+  void begin();
+  CapturedOutput take();
+  // Points stdout and stderr back without reading them (the block threw).
+  void abandon();
+
+ private:
+  struct Stream {
+    int fd = -1;       // 1 or 2
+    int saved = -1;    // the original, dup()ed
+    int capture = -1;  // the anonymous file it points at during a run
+  };
+  void restore();
+  static std::string read_all(int fd);
+
+  Stream streams_[2];
+  bool capturing_ = false;
+};
+
+// Writes what a run printed to this process's stdout and stderr (the master, at commit).
+void emit(const CapturedOutput& output);
+
+}  // namespace mssp
