@@ -833,10 +833,14 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
     CountedLoop loop;
     auto* for_loop = llvm::cast<clang::ForStmt>(statement);
     if (!matchCountedLoop(for_loop, loop)) {
-      context.reporter.error(statement->getBeginLoc(),
+      // Name the part that is not counted, where it is: `!=` is the common one.
+      auto* condition = llvm::dyn_cast_or_null<clang::BinaryOperator>(for_loop->getCond());
+      const bool not_equal = condition && condition->getOpcode() == clang::BO_NE;
+      context.reporter.error(not_equal ? condition->getOperatorLoc() : statement->getBeginLoc(),
                              "parallel_for '" + block.name + "' must be a counted loop 'for (int i = A; "
                              "i < B; ++i)' (or 'i <= B', 'i++', 'i += 1'), so that its iterations can be "
-                             "cut into chunks");
+                             "cut into chunks" +
+                                 std::string(not_equal ? "; its condition uses '!=': write 'i < B'" : ""));
       return false;
     }
     induction = loop.variable;

@@ -61,6 +61,12 @@ class DirectiveParser {
                             word + " NAME'");
         return false;
       }
+      // The name becomes an enumerator and a function name in the generated code.
+      if (current().getIdentifierInfo()->isKeyword(pp_.getLangOpts())) {
+        reporter_.error(here(), "'" + spelling() + "' is a C++ keyword and cannot name a " + word +
+                                    ": the name becomes an identifier in the generated code; choose another");
+        return false;
+      }
       out.name = {spelling(), here()};
       advance();
     }
