@@ -12,14 +12,15 @@
 
 #include "../walk/walk_generated.h"
 #include "protocol.h"
+#include "wire_messages.h"
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
   const std::string mode = argc > 1 ? argv[1] : "";
   mssp::Buffer hello;
-  hello.put<std::int32_t>(static_cast<std::int32_t>(getpid()));
-  hello.put(mssp::fingerprint(walk_generated::program()) + (mode == "wrong-tables" ? 1 : 0));
-  mssp::put_string(hello, "rogue");
+  mssp::put_message(hello, mssp::HelloMessage{static_cast<std::int32_t>(getpid()),
+                                              mssp::fingerprint(walk_generated::program()) + (mode == "wrong-tables" ? 1 : 0),
+                                              "rogue"});
   MPI_Send(hello.data(), static_cast<int>(hello.size()), MPI_BYTE, 0, mssp::kHello, MPI_COMM_WORLD);
 
   MPI_Status status;
@@ -29,13 +30,12 @@ int main(int argc, char** argv) {
   std::vector<std::uint8_t> bytes(count);
   MPI_Recv(bytes.data(), count, MPI_BYTE, 0, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   mssp::Buffer run(std::move(bytes));
-  const auto run_id = run.get<std::int64_t>();
+  const auto run_id = mssp::get_message<mssp::RunMessage>(run).run;
 
   mssp::Buffer reply;
   int tag = mssp::kResult;
-  reply.put(mode == "foreign-run" ? run_id + 1000 : run_id);
+  mssp::put_message(reply, mssp::ResultMessage{mode == "foreign-run" ? run_id + 1000 : run_id, 0.0, {}, {}});
   if (mode == "truncated-result") {
-    reply.put(0.0);
     reply.put<std::uint32_t>(2);  // announces two writes, carries none
   } else if (mode == "unknown-tag") {
     tag = 999;
