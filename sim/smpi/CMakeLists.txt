@@ -24,7 +24,9 @@ add_subdirectory(${top}/radiosity_src radiosity_src)
 add_library(multipath_smpi_cli OBJECT ${top}/radiosity_src/main.cpp)
 target_compile_definitions(multipath_smpi_cli PRIVATE main=mssp_user_main)
 target_link_libraries(multipath_smpi_cli PRIVATE radiosity)
-target_compile_options(multipath_smpi_cli PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/cli11_under_smpi.h)
+# The command line is read with CLI11 in command_line.cpp (part of the solver's library).
+set_source_files_properties(${top}/radiosity_src/command_line.cpp TARGET_DIRECTORY radiosity PROPERTIES
+                            COMPILE_OPTIONS "-include;${CMAKE_CURRENT_SOURCE_DIR}/cli11_under_smpi.h")
 
 add_executable(multipath_cluster_smpi ${top}/generated/multipath_program_master.cpp)
 target_compile_definitions(multipath_cluster_smpi PRIVATE MSSP_COMBINED)
