@@ -116,7 +116,11 @@ class LineReader {
 // Opens `path`, or says why it cannot be read.
 std::string openForReading(const std::string& path, std::ifstream& in) {
   std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) return "it is a folder";
+  const std::filesystem::file_status status = std::filesystem::status(path, ignored);
+  if (std::filesystem::is_directory(status)) return "it is a folder";
+  // A device or a pipe may never end (mtllib /dev/zero read forever).
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    return "it is not a regular file (a device, a pipe or a socket)";
   errno = 0;
   in.open(path);
   if (in) return "";
