@@ -41,9 +41,9 @@ std::int64_t InstanceSizer::instance_end(const LoopCut& loop, std::int64_t next,
   // An aligned run of 2^k leaves is one subtree of the loop's reduction tree. At the end of
   // the loop the run is cut short: its leaves are a forest, which the slave folds from the
   // right as the tree folds what is left when the last chunk is in (reduction_tree.h), so the
-  // loop's tail is one instance rather than ten ever smaller ones.
-  // The power of two nearest to what is wanted (rounding down would halve a slave's share);
-  // a forced length is an upper bound.
+  // loop's tail is one instance rather than ten ever smaller ones. The run is the power of two
+  // nearest to what is wanted (rounding down would halve a slave's share); a forced length is
+  // an upper bound.
   const std::int64_t index = (next - loop.lo) / loop.leaf;
   const std::int64_t most = forced_ > 0 ? wanted : wanted + wanted / 2;
   std::int64_t leaves = 1;

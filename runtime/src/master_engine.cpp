@@ -73,9 +73,10 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
                       std::all_of(block.accesses.begin(), block.accesses.end(), [this](const Access& a) {
                         const FieldInfo& f = program_.fields[a.field];
                         if (a.mode != Mode::Reduce) return true;
+                        if (f.shape != FieldShape::Whole) return false;  // a vector's length may change
                         Buffer encoded;
                         f.save(state_, encoded);
-                        return f.shape == FieldShape::Whole && encoded.size() < kTreePartialBytes;
+                        return encoded.size() < kTreePartialBytes;
                       });
     for (const Access& a : block.accesses) {
       if (writes(a)) block_writes_field_[b][a.field] = true;

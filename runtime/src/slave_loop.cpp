@@ -190,13 +190,7 @@ class Slave {
       left.leaves += right.leaves;
     };
     for (std::int64_t first = lo; first < hi; first += leaf_) {
-      zero_reduced(block);
-      locals.rewind();
-      block.run(state_.get(), locals, first, std::min(hi, first + leaf_));
-      Subtree leaf;
-      leaf.partials.resize(reduced.size());
-      for (std::size_t k = 0; k < reduced.size(); ++k) reduced[k]->save(state_.get(), leaf.partials[k]);
-      subtrees.push_back(std::move(leaf));
+      subtrees.push_back({run_into_partials(block, locals, first, std::min(hi, first + leaf_)), 1});
       while (subtrees.size() >= 2 && subtrees[subtrees.size() - 2].leaves == subtrees.back().leaves) merge_top_two();
     }
     // The loop's last instance may leave a forest: folded from the right, as the master's
@@ -212,18 +206,22 @@ class Slave {
   // one by one, so the master adds them in chunk order exactly as if each chunk had been an
   // instance of its own.
   void run_chunks(const BlockInfo& block, Buffer& locals, std::int64_t lo, std::int64_t hi) {
-    for (std::int64_t first = lo; first < hi; first += chunk_) {
-      zero_reduced(block);
-      locals.rewind();
-      block.run(state_.get(), locals, first, std::min(hi, first + chunk_));
-      std::vector<Buffer> partials;
-      for (const Access& a : block.accesses) {
-        if (a.mode != Mode::Reduce) continue;
-        partials.emplace_back();
-        field_at(program_, a.field).save(state_.get(), partials.back());
-      }
-      chunk_partials_.push_back(std::move(partials));
+    for (std::int64_t first = lo; first < hi; first += chunk_)
+      chunk_partials_.push_back(run_into_partials(block, locals, first, std::min(hi, first + chunk_)));
+  }
+
+  // Iterations [first, last) added into zeroed reduced fields: their partials, in the block's order.
+  std::vector<Buffer> run_into_partials(const BlockInfo& block, Buffer& locals, std::int64_t first, std::int64_t last) {
+    zero_reduced(block);
+    locals.rewind();
+    block.run(state_.get(), locals, first, last);
+    std::vector<Buffer> partials;
+    for (const Access& a : block.accesses) {
+      if (a.mode != Mode::Reduce) continue;
+      partials.emplace_back();
+      field_at(program_, a.field).save(state_.get(), partials.back());
     }
+    return partials;
   }
 
   void apply_updates(Buffer& message) {

@@ -703,21 +703,21 @@ class BlockAnalyzer {
   bool readInExtremumUpdate(const clang::Expr* read, ReduceOp op) const {
     const std::string name = text(read);
     for (const clang::Stmt* at = uses_.parentStatement(read); at && at != region_; at = uses_.parentStatement(at)) {
+      const clang::Stmt* update = nullptr;  // the statement that would assign what is read
       if (auto* call = llvm::dyn_cast<clang::CallExpr>(at)) {
         if (!isExtremumCall(call, op)) return false;
-        const clang::Stmt* up = uses_.parentStatement(call);
-        while (up && (llvm::isa<clang::ImplicitCastExpr>(up) || llvm::isa<clang::ParenExpr>(up))) up = uses_.parentStatement(up);
-        auto* assignment = llvm::dyn_cast_or_null<clang::BinaryOperator>(up);
-        return assignment && assignment->getOpcode() == clang::BO_Assign && text(assignment->getLHS()) == name &&
-               extremumUpdate(assignment->getLHS(), op);
+        update = uses_.parentStatement(call);  // through the casts of std::max's const T& result
+        while (update && (llvm::isa<clang::ImplicitCastExpr>(update) || llvm::isa<clang::ParenExpr>(update)))
+          update = uses_.parentStatement(update);
+      } else if (auto* guard = llvm::dyn_cast<clang::IfStmt>(at)) {
+        update = guard->getThen();
+        if (auto* block = llvm::dyn_cast<clang::CompoundStmt>(update); block && block->size() == 1) update = block->body_front();
+      } else {
+        continue;
       }
-      if (auto* guard = llvm::dyn_cast<clang::IfStmt>(at)) {
-        const clang::Stmt* then = guard->getThen();
-        if (auto* block = llvm::dyn_cast<clang::CompoundStmt>(then); block && block->size() == 1) then = block->body_front();
-        auto* assignment = llvm::dyn_cast<clang::BinaryOperator>(then);
-        return assignment && assignment->getOpcode() == clang::BO_Assign && text(assignment->getLHS()) == name &&
-               extremumUpdate(assignment->getLHS(), op);
-      }
+      auto* assignment = llvm::dyn_cast_or_null<clang::BinaryOperator>(update);
+      return assignment && assignment->getOpcode() == clang::BO_Assign && text(assignment->getLHS()) == name &&
+             extremumUpdate(assignment->getLHS(), op);
     }
     return false;
   }
