@@ -3,33 +3,33 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(mssp
-  src/config.cpp
-  src/field_generation.cpp
-  src/field_versions.cpp
-  src/gathered_body.cpp
-  src/idle_waiter.cpp
-  src/instance_sizing.cpp
-  src/kept_partials.cpp
-  src/launch.cpp
-  src/block_output.cpp
-  src/master_commit.cpp
-  src/master_dispatch.cpp
-  src/master_engine.cpp
-  src/master_head_runs.cpp
-  src/master_partials.cpp
-  src/master_kept_rows.cpp
-  src/master_session.cpp
-  src/mpi_channel.cpp
-  src/piecewise_versions.cpp
-  src/process_world.cpp
-  src/protocol.cpp
-  src/reduction_tree.cpp
-  src/scalar_value.cpp
-  src/slave_loop.cpp
-  src/output_file.cpp
-  src/stats_file.cpp
-  src/trace_recorder.cpp
-  src/value_predictor.cpp)
+  src/master/commit.cpp
+  src/master/dispatch.cpp
+  src/master/engine.cpp
+  src/master/head_runs.cpp
+  src/master/instance_sizing.cpp
+  src/master/kept_rows.cpp
+  src/master/partials.cpp
+  src/master/session.cpp
+  src/partials/kept_partials.cpp
+  src/partials/reduction_tree.cpp
+  src/predict/value_predictor.cpp
+  src/process/config.cpp
+  src/process/idle_waiter.cpp
+  src/process/launch.cpp
+  src/process/process_world.cpp
+  src/report/output_file.cpp
+  src/report/stats_file.cpp
+  src/report/trace_recorder.cpp
+  src/slave/block_output.cpp
+  src/slave/slave_loop.cpp
+  src/versions/field_generation.cpp
+  src/versions/field_versions.cpp
+  src/versions/piecewise_versions.cpp
+  src/wire/gathered_body.cpp
+  src/wire/mpi_channel.cpp
+  src/wire/protocol.cpp
+  src/wire/scalar_value.cpp)
 add_library(mssp::mssp ALIAS mssp)
 target_include_directories(mssp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -4,7 +4,7 @@
 # builds one program, multipath_cluster_smpi: the generated master compiled with -DMSSP_COMBINED
 # (rank 0 is the master, the others are slaves), as generated/CMakeLists.txt builds
 # multipath_cluster. The runtime sees smpicxx's mpi.h (SMPI_H) and waits with blocking MPI
-# calls, without a heartbeat thread (runtime/src/simulated_mpi.h).
+# calls, without a heartbeat thread (runtime/src/wire/simulated_mpi.h).
 cmake_minimum_required(VERSION 3.25)
 project(mssp_smpi LANGUAGES C CXX)
 

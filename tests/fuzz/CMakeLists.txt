@@ -62,5 +62,5 @@ foreach(target scene_fuzzer command_line_fuzzer)
   target_compile_definitions(${target} PRIVATE ${scene_definitions})
 endforeach()
 
-add_fuzzer(messages messages_fuzzer.cpp ${root}/runtime/src/protocol.cpp)
+add_fuzzer(messages messages_fuzzer.cpp ${root}/runtime/src/wire/protocol.cpp)
 target_include_directories(messages_fuzzer PRIVATE ${root}/runtime/include ${root}/runtime/src)

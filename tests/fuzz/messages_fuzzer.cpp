@@ -17,8 +17,8 @@
 #include "mssp/buffer.h"
 #include "mssp/codec.h"
 #include "mssp/program.h"
-#include "protocol.h"
-#include "wire_messages.h"
+#include "wire/protocol.h"
+#include "wire/wire_messages.h"
 
 namespace {
 

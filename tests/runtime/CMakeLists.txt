@@ -112,7 +112,7 @@ endforeach()
 find_program(SMPICXX smpicxx)
 find_program(SMPIRUN smpirun)
 if(SMPICXX AND SMPIRUN)
-  file(GLOB mssp_sources ${PROJECT_SOURCE_DIR}/runtime/src/*.cpp)
+  file(GLOB_RECURSE mssp_sources ${PROJECT_SOURCE_DIR}/runtime/src/*.cpp)
   set(walk_smpi ${CMAKE_CURRENT_BINARY_DIR}/smpi/walk_combined)
   add_custom_command(
     OUTPUT ${walk_smpi}

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "../walk/walk_generated.h"
-#include "protocol.h"
-#include "wire_messages.h"
+#include "wire/protocol.h"
+#include "wire/wire_messages.h"
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);

@@ -1,5 +1,5 @@
 // The BTB's 2-bit counters on the branch patterns of program functions.
-#include "branch_target_buffer.h"
+#include "predict/branch_target_buffer.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <numeric>
 #include <vector>
 
-#include "field_generation.h"
+#include "versions/field_generation.h"
 
 namespace mssp {
 namespace {

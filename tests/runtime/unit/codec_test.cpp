@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "mssp/mssp.h"
-#include "protocol.h"
-#include "scalar_value.h"
+#include "wire/protocol.h"
+#include "wire/scalar_value.h"
 
 namespace mssp {
 namespace {

@@ -1,5 +1,5 @@
 // The version cache: what a slave holds, and what must be sent to it.
-#include "field_versions.h"
+#include "versions/field_versions.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // A gathered body travels as its own bytes with the shared byte strings spliced in where
 // put_shared_bytes was called: the receiver must read exactly what put_bytes would have written.
-#include "gathered_body.h"
+#include "wire/gathered_body.h"
 
 #include <gtest/gtest.h>
 
-#include "protocol.h"
+#include "wire/protocol.h"
 
 namespace mssp {
 namespace {

@@ -2,7 +2,7 @@
 // a millisecond of work or more once measured, and, where the loop reduces, aligned runs of
 // 2^k leaves whose length depends on the trip count alone; loops with chunk() in runs of
 // whole chunks.
-#include "instance_sizing.h"
+#include "master/instance_sizing.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // A slave's kept partials: merges applied in the master's order whatever order contributions
 // arrive in, and a partial leaves only once every merge announced into it is applied. Partials
 // here are one int64 each, and "adding" appends digits, so any change of order shows.
-#include "kept_partials.h"
+#include "partials/kept_partials.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // PiecewiseVersions against the obvious one-value-per-element model, over random edits.
-#include "piecewise_versions.h"
+#include "versions/piecewise_versions.h"
 
 #include <gtest/gtest.h>
 

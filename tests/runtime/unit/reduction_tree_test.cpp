@@ -1,6 +1,6 @@
 // The order of the adds depends only on the number of chunks: a binary counter over them;
 // at the end the subtrees left (one per set bit of the count) are folded by the master.
-#include "reduction_tree.h"
+#include "partials/reduction_tree.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "reorder_buffer.h"
+#include "master/reorder_buffer.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Value predictors on hand-made sequences: each must reach the accuracy its design promises,
 // and none may claim accuracy (or confidence) on random values.
-#include "value_predictor.h"
+#include "predict/value_predictor.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,376 @@
+// The engine's main loop, the step function's events, and fault checks.
+#include "master/engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "versions/field_generation.h"
+#include "wire/instance_access.h"
+#include "wire/protocol.h"
+#include "wire/simulated_mpi.h"
+
+namespace mssp {
+namespace {
+constexpr double kFaultCheckSeconds = 0.1;
+}  // namespace
+
+// ---- Master: the events forward to the engine ---------------------------------------------
+
+void Master::issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals, std::initializer_list<Halo> halos) {
+  engine_.issue(block, lo, hi, std::move(locals), halos);
+}
+
+Halo Halo::covering(std::initializer_list<std::int64_t> offsets) {
+  Halo halo;
+  if (offsets.size() == 0) return halo;
+  halo.first_offset = std::min(offsets);
+  halo.last_offset = std::max(offsets);
+  return halo;
+}
+bool Master::branch(int site, std::initializer_list<int> fields_read, Condition condition) {
+  return engine_.branch(site, fields_read, condition);
+}
+bool Master::wait_for(std::initializer_list<int> fields) { return engine_.wait_for(fields); }
+
+// ---- the engine ---------------------------------------------------------------------------
+
+MasterEngine::MasterEngine(MasterSession& session, void* state, const void* initial_frame, std::size_t frame_size,
+                           const detail::StepFunction& step)
+    : session_(session),
+      program_(session.program),
+      config_(session.config),
+      state_(state),
+      frame_(static_cast<const std::uint8_t*>(initial_frame),
+             static_cast<const std::uint8_t*>(initial_frame) + frame_size),
+      step_(step),
+      master_(*this),
+      rob_(session.config.rob_entries(session.slaves.size())),
+      versions_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
+      encoded_(session.program.fields.size()),
+      partials_on_slaves_(session.config.partials_on_slaves(session.slaves.size())),
+      scratch_state_(session.program.state.create(), session.program.state.destroy),
+      partials_here_([this](int field, Buffer& into, Buffer& from) {
+        return add_partials(program_.fields[field], scratch_state_.get(), into, from);
+      }),
+      btb_(session.program.branch_sites.size()),
+      outstanding_(session.slaves.size()),
+      master_shares_a_core_(!kSimulatedMpi && session.world.idle_policy != IdlePolicy::Spin),
+      waiter_(session.world.idle_policy),
+      block_writes_field_(session.program.blocks.size(), std::vector<bool>(session.program.fields.size(), false)),
+      block_seconds_(session.program.blocks.size(), -1.0),
+      iteration_seconds_(session.program.blocks.size(), -1.0),
+      block_is_homed_(session.program.blocks.size(), false),
+      runs_chunks_(session.program.blocks.size(), false),
+      read_whole_(fields_read_whole(session.program)),
+      sizer_(static_cast<int>(session.slaves.size()), session.config.instance_iterations) {
+  for (std::size_t b = 0; b < program_.blocks.size(); ++b) {
+    const BlockInfo& block = program_.blocks[b];
+    declared_accesses_.push_back(std::make_shared<const std::vector<Access>>(block.accesses));
+    // Runs of chunks return a partial per chunk: only for sums of a fixed, small size.
+    runs_chunks_[b] = block.kind == BlockKind::ParallelFor && block.chunk > 0 &&
+                      std::all_of(block.accesses.begin(), block.accesses.end(), [this](const Access& a) {
+                        const FieldInfo& f = program_.fields[a.field];
+                        if (a.mode != Mode::Reduce) return true;
+                        if (f.shape != FieldShape::Whole) return false;  // a vector's length may change
+                        Buffer encoded;
+                        f.save(state_, encoded);
+                        return encoded.size() < kTreePartialBytes;
+                      });
+    for (const Access& a : block.accesses) {
+      if (writes(a)) block_writes_field_[b][a.field] = true;
+      if (block.kind == BlockKind::ParallelFor && a.extent == Extent::Partitioned &&
+          program_.fields[a.field].residence != Residence::Slaves && keeps_rows(a.field))
+        block_is_homed_[b] = true;
+    }
+  }
+}
+
+Stats MasterEngine::run() {
+  const double started = session_.now();
+  // The master's own code may have changed any field since the last run: everything is new.
+  std::vector<std::int64_t> sizes;
+  for (std::size_t f = 0; f < program_.fields.size(); ++f) {
+    sizes.push_back(program_.fields[f].size(state_));
+    bump_field_generation(static_cast<int>(f));
+  }
+  versions_.reset(sizes, ++commit_version_);
+  row_keepers_.assign(program_.fields.size(), PiecewiseVersions());
+  reductions_.assign(program_.fields.size(), FieldReduction());
+  open_reductions_.clear();
+  sums_awaited_ = 0;
+  rows_fetching_.assign(program_.fields.size(), PiecewiseVersions());
+  for (std::size_t f = 0; f < program_.fields.size(); ++f) {
+    if (!keeps_rows(static_cast<int>(f))) continue;
+    row_keepers_[f].assign_all(sizes[f], -1);
+    rows_fetching_[f].assign_all(sizes[f], 0);
+  }
+
+  bool changed = true;  // dispatch decisions change only with messages, commits and issues
+  for (;;) {
+    const double now = session_.now();  // a busy master checks its slaves too
+    if (now - last_fault_check_ > kFaultCheckSeconds) {
+      last_fault_check_ = now;
+      session_.restart_silence_after_pause(now);  // a stopped master heard nothing: that is no silence
+      changed |= receive_messages();              // what is waiting speaks for its slave
+      check_slaves();
+    }
+    changed |= receive_messages();
+    changed |= commit_head();
+    changed |= feed_pending();
+    if (changed) dispatch();
+    if (can_step()) {
+      try {
+        call_step();
+      } catch (const std::exception& e) {
+        session_.fail(std::string("the program's step function failed: ") + e.what());
+      }
+      changed = true;
+      continue;
+    }
+    if (ended_ && !pending_.active && rob_.empty() && sums_awaited_ == 0) {
+      bring_everything_home();  // the caller sees the sequential state
+      if (fetches_in_flight_ == 0 && no_runs_outstanding()) break;
+    }
+    if (changed) {
+      waiter_.progressed();
+      changed = false;
+      continue;
+    }
+    session_.channel.progress();
+    const double idle_from = session_.now();
+    if (master_shares_a_core_) waiter_.expect_quiet(quiet_seconds());
+    session_.channel.idle(waiter_);
+    stats_.master_idle_seconds += session_.now() - idle_from;
+  }
+  session_.channel.flush();
+  stats_.wall_seconds = session_.now() - started;
+
+  Stats& t = session_.totals;
+  t.instances_issued += stats_.instances_issued;
+  t.instances_committed += stats_.instances_committed;
+  t.instances_squashed += stats_.instances_squashed;
+  t.value_predictions += stats_.value_predictions;
+  t.value_mispredictions += stats_.value_mispredictions;
+  t.branch_predictions += stats_.branch_predictions;
+  t.branch_mispredictions += stats_.branch_mispredictions;
+  t.bytes_sent += stats_.bytes_sent;
+  t.bytes_received += stats_.bytes_received;
+  t.master_idle_seconds += stats_.master_idle_seconds;
+  t.wall_seconds += stats_.wall_seconds;  // MSSP_STATS: written when the master ends (shutdown)
+  return stats_;
+}
+
+// ---- the step function and its events -----------------------------------------------------
+
+bool MasterEngine::can_step() const { return !ended_ && !pending_.active && !rob_.full() && !step_blocked_; }
+
+bool MasterEngine::no_runs_outstanding() const {
+  return std::all_of(outstanding_.begin(), outstanding_.end(), [](const auto& runs) { return runs.empty(); });
+}
+
+double MasterEngine::quiet_seconds() const {
+  if (fetches_in_flight_ != 0 || sums_awaited_ != 0) return 0;
+  double first_dry = std::numeric_limits<double>::infinity();
+  for (const std::vector<OutstandingRun>& runs : outstanding_) {
+    if (runs.empty()) continue;
+    double dry = runs.front().started_at;
+    for (const OutstandingRun& r : runs) {
+      if (block_seconds_[r.block] < 0) return 0;
+      dry += block_seconds_[r.block];
+    }
+    first_dry = std::min(first_dry, dry);
+  }
+  return std::isinf(first_dry) ? 0 : std::max(0.0, first_dry - session_.now());
+}
+
+void MasterEngine::call_step() {
+  step_start_frame_ = frame_;
+  in_step_ = true;
+  step_not_ready_ = false;
+  step_entered_buffer_ = false;
+  const bool more = step_(master_, state_, frame_.data());
+  in_step_ = false;
+  if (step_not_ready_) {
+    frame_ = step_start_frame_;  // the state runs again from its start once a commit happened
+    step_blocked_ = true;
+  } else if (!more) {
+    ended_ = true;  // perhaps on a predicted path: a branch recovery resumes stepping
+  }
+}
+
+void MasterEngine::begin_event(bool enters_buffer) {
+  if (!in_step_) throw std::logic_error("mssp: a Master event was raised outside the step function");
+  if (step_entered_buffer_ && enters_buffer)
+    throw std::logic_error("mssp: the step function raised two issue/branch events in one call");
+  if (enters_buffer) step_entered_buffer_ = true;
+}
+
+bool MasterEngine::fields_committed(const std::vector<int>& fields) const {
+  for (int f : fields) {
+    field_at(program_, f);  // checks the id
+    if (awaiting_sum(f)) return false;
+  }
+  for (auto it = rob_.begin(); it != rob_.end(); ++it) {
+    if (it->kind != EntryKind::Instance) continue;
+    for (const Access& a : program_.blocks[it->block].accesses)
+      if (writes(a) && std::find(fields.begin(), fields.end(), a.field) != fields.end()) return false;
+  }
+  return true;
+}
+
+bool MasterEngine::readable_here(const std::vector<int>& fields) {
+  return fields_committed(fields) && !bring_home(fields);
+}
+
+void MasterEngine::issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals,
+                         std::initializer_list<Halo> halos) {
+  if (step_not_ready_) return;  // this step call is being undone
+  begin_event(true);
+  const BlockInfo& info = block_at(program_, block);
+  if (info.kind == BlockKind::ParallelFor && info.chunk < 0)
+    throw std::logic_error("mssp: parallel_for '" + std::string(info.name) + "' has chunk " +
+                           std::to_string(info.chunk) + "; it must be at least 1, or 0 for sized instances");
+  pending_.accesses = accesses_with_halos(block, halos);
+  pending_.active = lo < hi;
+  pending_.block = block;
+  pending_.next = lo;
+  pending_.hi = hi;
+  pending_.chunk = info.kind == BlockKind::ParallelFor ? info.chunk : hi - lo;
+  pending_.loop = pending_.chunk == kAutoChunk ? InstanceSizer::cut(lo, hi)
+                  : runs_chunks_[block]     ? LoopCut{lo, hi, 0, pending_.chunk}
+                                            : LoopCut{lo, hi, 0, 0};
+  pending_.occurrence = next_occurrence_++;
+  pending_.locals = std::move(locals);
+}
+
+bool MasterEngine::branch(int site, std::initializer_list<int> fields, Condition condition) {
+  if (step_not_ready_) return false;
+  const std::vector<int> fields_read(fields);
+  if (site < 0 || site >= static_cast<int>(program_.branch_sites.size()))
+    throw std::logic_error("mssp: branch site " + std::to_string(site) + " is not in the program's tables");
+  const auto forced = forced_outcomes_.find(site);
+  if (forced != forced_outcomes_.end()) {
+    const bool outcome = forced->second;  // resolved by the misprediction we restarted from
+    forced_outcomes_.erase(forced);
+    return outcome;
+  }
+  if (readable_here(fields_read)) {
+    const bool outcome = condition(state_, frame_.data());
+    btb_.update(site, outcome);
+    return outcome;
+  }
+  if (!config_.speculation) {
+    step_not_ready_ = true;
+    return false;
+  }
+  begin_event(true);
+  Entry entry;
+  entry.kind = EntryKind::Branch;
+  entry.site = site;
+  entry.condition = condition;
+  entry.fields_read = fields_read;
+  entry.predicted_outcome = btb_.predict(site);
+  entry.restart_frame = step_start_frame_;
+  entry.condition_frame = frame_;
+  ++stats_.branch_predictions;
+  return rob_.push(std::move(entry)).predicted_outcome;
+}
+
+bool MasterEngine::wait_for(std::initializer_list<int> field_list) {
+  if (step_not_ready_) return false;
+  const std::vector<int> fields(field_list);
+  if (!in_step_) throw std::logic_error("mssp: wait_for outside the step function");
+  if (readable_here(fields)) return true;
+  if (step_entered_buffer_)
+    throw std::logic_error("mssp: the step function waited for fields after an issue/branch in the same call");
+  step_not_ready_ = true;
+  return false;
+}
+
+std::shared_ptr<const std::vector<Access>> MasterEngine::accesses_with_halos(int block,
+                                                                          std::initializer_list<Halo> halos) const {
+  const BlockInfo& info = program_.blocks[block];
+  const auto needed = std::count_if(info.accesses.begin(), info.accesses.end(),
+                                    [](const Access& a) { return a.offsets_at_issue; });
+  if (needed != static_cast<std::ptrdiff_t>(halos.size()))
+    throw std::logic_error("mssp: block '" + std::string(info.name) + "' was issued with " +
+                           std::to_string(halos.size()) + " halos; its loop-invariant offsets need " +
+                           std::to_string(needed));
+  if (needed == 0) return declared_accesses_[block];
+  auto resolved = std::make_shared<std::vector<Access>>(info.accesses);
+  const Halo* halo = halos.begin();
+  for (Access& a : *resolved) {
+    if (!a.offsets_at_issue) continue;
+    a.first_offset = halo->first_offset;
+    a.last_offset = halo->last_offset;
+    ++halo;
+  }
+  return resolved;
+}
+
+bool MasterEngine::feed_pending() {
+  bool fed = false;
+  while (pending_.active && !rob_.full()) {
+    Entry entry;
+    entry.block = pending_.block;
+    entry.lo = pending_.next;
+    entry.hi = pending_.chunk == kAutoChunk || pending_.loop.chunk > 0
+                   ? sizer_.instance_end(pending_.loop, pending_.next, iteration_seconds_[pending_.block])
+                   : std::min(pending_.hi, pending_.next + pending_.chunk);
+    entry.leaf = pending_.loop.leaf;
+    entry.chunk = pending_.loop.chunk;
+    if (block_is_homed_[pending_.block]) entry.home = sizer_.home(pending_.loop, entry.lo);
+    entry.locals = pending_.locals;
+    entry.accesses = pending_.accesses;
+    entry.occurrence = pending_.occurrence;
+    entry.issued_at = session_.now();
+    pending_.next = entry.hi;
+    rob_.push(std::move(entry));
+    pending_.active = pending_.next < pending_.hi;
+    fed = true;
+  }
+  return fed;
+}
+
+// ---- faults -------------------------------------------------------------------------------
+
+std::string MasterEngine::describe_runs_of(int slave) const {
+  if (outstanding_[slave].empty()) return "while idle";
+  const OutstandingRun& r = outstanding_[slave].front();
+  return "while running " + describe_instance(program_.blocks[r.block], r.lo, r.hi);
+}
+
+void MasterEngine::check_slaves() {
+  const double now = session_.now();
+  for (std::size_t s = 0; s < session_.slaves.size(); ++s) {
+    const SlaveProcess& slave = session_.slaves[s];
+    if (!session_.slave_alive(slave))
+      session_.fail("slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) + " on " +
+                    slave.host + ") died " + describe_runs_of(static_cast<int>(s)));
+    // Simulated time passes in jumps as long as a block's computation: silence means nothing.
+    if (!kSimulatedMpi && !outstanding_[s].empty() && now - slave.last_heard > config_.slave_timeout)
+      session_.fail("slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) + " on " +
+                    slave.host + ") stopped answering for " + std::to_string(now - slave.last_heard) + " s " +
+                    describe_runs_of(static_cast<int>(s)));
+  }
+}
+
+namespace detail {
+Stats run_program(void* state, const void* initial_frame, std::size_t frame_size, const StepFunction& step) {
+  MasterSession* session = MasterSession::current();
+  if (!session)
+    throw std::logic_error("mssp::run_program before mssp::start_master or mssp::start_combined");
+  if (session->is_shut_down())
+    throw std::logic_error("mssp::run_program called again on simulated MPI, where the first run ends the slaves");
+  MasterEngine engine(*session, state, initial_frame, frame_size, step);
+  const Stats stats = engine.run();
+  // SMPI runs the ranks' mains as actors and atexit() only after the simulation: the slaves
+  // must be released (and MPI finalized) while the master's actor still runs.
+  if constexpr (kSimulatedMpi) session->shutdown();
+  return stats;
+}
+}  // namespace detail
+
+}  // namespace mssp

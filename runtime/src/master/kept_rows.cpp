@@ -1,0 +1,153 @@
+// Kept rows: what a partitioned write of a vector field makes stays on the slave that made it
+// (scratch fields always; by default, MSSP_RESIDENCE=owner, every vector field that no block
+// reads whole), and the master records only who keeps which rows. A field some block reads
+// whole comes back with each result, as before: fetching it for every whole read, one round
+// trip after the writers committed and behind the keepers' queued blocks, made an n-body's
+// force loop 1.85 times slower than having it sent back as it was made. An instance that
+// reads kept rows runs where most of them are; the few kept elsewhere (the edge of another
+// slave's range) come back to the master first and go out from there. The master's own code (wait_for, a branch
+// condition, a block it runs itself) and the caller, when the program function returns, get
+// the rows fetched back.
+//
+// A kept row has one committed copy: the keeper's. An instance that writes kept rows, or rows
+// an older instance in flight writes, goes only once no older instance reads or writes them;
+// over kept rows, also only when nothing can squash it: it consumed no guess and no predicted
+// branch is older than it. Then it runs wherever it is placed, and its rows are the committed
+// ones once it commits.
+#include <algorithm>
+#include <map>
+
+#include "versions/field_generation.h"
+#include "wire/instance_access.h"
+#include "master/engine.h"
+#include "wire/protocol.h"
+#include "wire/wire_messages.h"
+
+namespace mssp {
+
+bool MasterEngine::keeps_rows(int field) const {
+  const FieldInfo& f = program_.fields[field];
+  return f.residence == Residence::Slaves || (config_.owner_residence && f.shape != FieldShape::Whole &&
+                                              !read_whole_[field]);
+}
+
+bool MasterEngine::any_kept(int field, ElementRange range) const {
+  if (!keeps_rows(field)) return false;
+  bool kept = false;
+  row_keepers_[field].for_each(range, [&](std::int64_t, std::int64_t, std::int64_t slave) { kept = kept || slave >= 0; });
+  return kept;
+}
+
+std::int64_t MasterEngine::older_toucher(const Entry& entry, int field, ElementRange range, bool branches) const {
+  const std::int64_t size = versions_.size(field);
+  const std::int64_t toucher = oldest_older_access(entry, field, [&](const Access& a, const Entry& older) {
+    const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
+    return whole || overlaps(access_range(a, older.lo, older.hi, size), range);
+  });
+  if (!branches) return toucher;
+  // A predicted branch older than `entry`: a wrong guess there would squash the rewrite.
+  for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it)
+    if (it->kind == EntryKind::Branch) return toucher == 0 ? it->sequence : std::min(toucher, it->sequence);
+  return toucher;
+}
+
+MasterEngine::Placement MasterEngine::kept_rows_placement(const Entry& entry, bool guesses) {
+  struct Kept {
+    int field;
+    ElementRange range;
+    int slave;
+  };
+  std::vector<Kept> reads;
+  std::map<int, std::int64_t> kept_by;  // slave -> rows of the instance's reads it keeps
+  for (const Access& a : *entry.accesses) {
+    if (!keeps_rows(a.field)) continue;
+    const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
+    if (writes(a)) {
+      // The rows this writes stay on its slave, in the one copy older instances sent there
+      // later would read (and an older one fetched back, its stale rows overwrite): older
+      // readers and writers of them first. (Only rows that were not kept yet had skipped
+      // this: a loop reading t, then one writing t, sent to one slave in the other order,
+      // made the reader see the new t.) Over rows kept already, also nothing that can squash.
+      const bool kept = any_kept(a.field, range);
+      if (kept && guesses) return Placement::not_ready(0);
+      if (const std::int64_t older = older_toucher(entry, a.field, range, kept)) return Placement::not_ready(older);
+      continue;
+    }
+    row_keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
+      if (slave < 0) return;
+      reads.push_back({a.field, {first, last}, static_cast<int>(slave)});
+      kept_by[static_cast<int>(slave)] += last - first;
+    });
+  }
+  if (kept_by.empty()) return Placement::anywhere();
+  const int keeper = std::max_element(kept_by.begin(), kept_by.end(),
+                                      [](const auto& x, const auto& y) { return x.second < y.second; })->first;
+  bool fetching = false;
+  for (const Kept& k : reads) {
+    if (k.slave == keeper) continue;
+    fetch_kept_rows(k.field, k.range);
+    fetching = true;
+  }
+  return fetching ? Placement::not_ready(0) : Placement::on(keeper);
+}
+
+bool MasterEngine::bring_home(int field, ElementRange range) {
+  if (!any_kept(field, range)) return false;
+  fetch_kept_rows(field, range);
+  return true;
+}
+
+bool MasterEngine::bring_home(const std::vector<int>& fields) {
+  bool fetching = false;
+  for (int field : fields) fetching |= bring_home(field, {0, versions_.size(field)});
+  return fetching;
+}
+
+void MasterEngine::bring_everything_home() {
+  // Scratch fields are the user's word that nothing outside the program function reads them.
+  for (std::size_t f = 0; f < program_.fields.size(); ++f)
+    if (program_.fields[f].residence != Residence::Slaves) bring_home(static_cast<int>(f), {0, versions_.size(f)});
+}
+
+void MasterEngine::fetch_kept_rows(int field, ElementRange range) {
+  // One Fetch per keeper for the rows not already asked for.
+  std::vector<std::pair<std::int64_t, ElementRange>> wanted;  // keeper, rows
+  row_keepers_[field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
+    if (slave < 0) return;
+    rows_fetching_[field].for_each({first, last}, [&](std::int64_t a, std::int64_t b, std::int64_t asked) {
+      if (!asked) wanted.push_back({slave, {a, b}});
+    });
+  });
+  for (const auto& [slave, rows] : wanted) {
+    Buffer request;
+    request.put<std::uint32_t>(1);
+    put_message(request, RowRange{field, rows.first, rows.second});
+    session_.channel.send(session_.slaves[slave].rank, kFetch, std::move(request));
+    rows_fetching_[field].assign(rows, 1);
+    ++fetches_in_flight_;
+  }
+}
+
+void MasterEngine::receive_fetched(int slave, Buffer& body) {
+  const auto count = body.get<std::uint32_t>();
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const auto [field, lo, hi] = get_message<RowRange>(body);
+    const FieldInfo& f = field_at(program_, field);
+    if (!keeps_rows(field)) throw ProtocolError(std::string("fetched rows of field '") + f.name + "', which no slave keeps");
+    bool asked = true;
+    row_keepers_[field].for_each({lo, hi}, [&](std::int64_t, std::int64_t, std::int64_t keeper) {
+      asked = asked && keeper == slave;
+    });
+    if (!asked) throw ProtocolError(std::string("fetched rows of field '") + f.name + "' that this slave does not keep");
+    get_bytes_in_place(body, f, [&](Buffer& data) { load_checked_range(f, state_, lo, hi, data); });
+    bump_field_generation(field);
+    row_keepers_[field].assign({lo, hi}, -1);  // the master's copy is the committed one again
+    rows_fetching_[field].assign({lo, hi}, 0);
+    --fetches_in_flight_;
+  }
+  if (body.remaining() != 0) throw ProtocolError("fetched rows have trailing bytes");
+  ++readiness_epoch_;  // instances waiting for these rows may go
+  step_blocked_ = false;  // and so may the master's own code
+}
+
+}  // namespace mssp

@@ -1,0 +1,139 @@
+#include "master/session.h"
+
+#include <mpi.h>
+#include <signal.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+
+#include "process/idle_waiter.h"
+#include "report/output_file.h"
+#include "report/stats_file.h"
+#include "wire/wire_messages.h"
+
+namespace mssp {
+namespace {
+std::unique_ptr<MasterSession> session;
+constexpr double kHandshakeSeconds = 60;
+}  // namespace
+
+MasterSession::MasterSession(const Program& p, Config c, const ProcessWorld& w)
+    : program(p), config(std::move(c)), world(w), clock_origin_(MPI_Wtime()) {}
+
+MasterSession* MasterSession::current() { return session.get(); }
+
+void MasterSession::start(const Program& program, const ProcessWorld& world) {
+  session = std::make_unique<MasterSession>(program, Config::from_environment(), world);
+  session->check_output_paths();
+  session->handshake();
+  // The program's main has returned and its outputs are written: a statistics or trace file
+  // that cannot be written now only changes the exit status, after stdout is flushed.
+  std::atexit([] {
+    if (!session || session->shutdown()) return;
+    std::fflush(nullptr);
+    std::_Exit(kOutputFailureStatus);
+  });
+}
+
+double MasterSession::now() const { return MPI_Wtime() - clock_origin_; }
+
+bool MasterSession::restart_silence_after_pause(double now) {
+  const bool paused = now - last_silence_check_ > kPausedSeconds;
+  last_silence_check_ = now;
+  if (paused)
+    for (SlaveProcess& slave : slaves) slave.last_heard = std::max(slave.last_heard, now);
+  return paused;
+}
+
+void MasterSession::fail(const std::string& message, int status) {
+  std::fprintf(stderr, "mssp: %s\n", message.c_str());
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, status);
+  std::_Exit(status);
+}
+
+void MasterSession::check_output_paths() {
+  const std::pair<const char*, const std::string&> outputs[] = {{"MSSP_STATS", config.stats_path},
+                                                                {"MSSP_TRACE", config.trace_path}};
+  for (const auto& [variable, path] : outputs) {
+    if (path.empty()) continue;
+    const std::string why = why_not_replaceable(path);
+    if (!why.empty()) fail(std::string(variable) + "='" + path + "': cannot write it: " + why, kRefusedStatus);
+  }
+  if (!config.stats_path.empty() && !config.trace_path.empty() &&
+      resolved_path(config.stats_path) == resolved_path(config.trace_path))
+    fail("MSSP_STATS and MSSP_TRACE name the same file '" + config.trace_path + "'", kRefusedStatus);
+}
+
+int MasterSession::slave_index(int rank) const {
+  if (rank < 1 || rank > static_cast<int>(slaves.size()))
+    throw ProtocolError("message from rank " + std::to_string(rank) + ", which is not a slave");
+  return rank - 1;
+}
+
+bool MasterSession::slave_alive(const SlaveProcess& slave) const {
+  if (slave.host != world.host) return true;  // another node: only silence tells
+  return kill(slave.pid, 0) == 0 || errno != ESRCH;
+}
+
+void MasterSession::handshake() {
+  const int expected = world.size - 1;
+  slaves.resize(expected, SlaveProcess{0, 0, "", 0});
+  for (int i = 0; i < expected; ++i) slaves[i].rank = i + 1;
+  const std::uint64_t mine = fingerprint(program);
+  IdleWaiter waiter(IdlePolicy::Sleep);
+  int greeted = 0;
+  while (greeted < expected) {
+    auto message = channel.try_receive();
+    if (!message) {
+      if (now() > kHandshakeSeconds)
+        fail("only " + std::to_string(greeted) + " of " + std::to_string(expected) +
+             " slaves said hello within " + std::to_string(int(kHandshakeSeconds)) + " s");
+      channel.idle(waiter);
+      continue;
+    }
+    try {
+      if (message->tag != kHello)
+        throw ProtocolError("expected a hello, got message tag " + std::to_string(message->tag));
+      SlaveProcess& slave = slaves.at(slave_index(message->source));
+      const auto hello = get_message<HelloMessage>(message->body);
+      slave.pid = hello.pid;
+      const auto theirs = hello.fingerprint;
+      slave.host = hello.host;
+      slave.last_heard = now();
+      if (theirs != mine)
+        fail("slave rank " + std::to_string(slave.rank) + " runs other program tables than the master ('" +
+             program.name + "'): build master and slave from the same translation");
+      ++greeted;
+    } catch (const ProtocolError& e) {
+      fail("during the handshake, rank " + std::to_string(message->source) + ": " + e.what());
+    }
+  }
+  for (const SlaveProcess& s : slaves) trace.note_slave(s.rank);
+}
+
+bool MasterSession::shutdown() {
+  if (shut_down_) return true;
+  shut_down_ = true;
+  for (const SlaveProcess& s : slaves) channel.send(s.rank, kShutdown, Buffer());
+  channel.flush();
+  bool written = true;
+  auto write = [&written](const std::string& path, const char* what, auto text) {
+    if (path.empty()) return;
+    try {
+      replace_file(path, text(), what);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mssp: %s\n", e.what());
+      written = false;
+    }
+  };
+  write(config.stats_path, "the statistics (MSSP_STATS)",
+        [this] { return stats_json(totals, static_cast<int>(slaves.size()), config.speculation); });
+  write(config.trace_path, "the trace (MSSP_TRACE)", [this] { return trace.json(); });
+  finalize_process_world();
+  return written;
+}
+
+}  // namespace mssp

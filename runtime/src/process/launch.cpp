@@ -1,0 +1,77 @@
+// start_master, start_combined, run_slave: MPI's lifetime and the roles of the ranks.
+#include "mssp/launch.h"
+
+#include <mpi.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "process/config.h"
+#include "master/session.h"
+#include "process/process_world.h"
+#include "slave/slave_loop.h"
+
+namespace mssp {
+namespace {
+
+[[noreturn]] void abort_job(const std::string& message) {
+  std::fprintf(stderr, "mssp: %s\n", message.c_str());
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 2);
+  std::_Exit(2);
+}
+
+const ProcessWorld& start_world(int argc, char** argv) {
+  Config config;
+  std::string error;
+  try {
+    config = Config::from_environment();
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  const ProcessWorld& world = init_process_world(argc, argv, config.wait);
+  if (!error.empty()) abort_job(error.substr(error.find(' ') + 1));
+  return world;
+}
+
+void become_master(const Program& program, const ProcessWorld& world) {
+  if (world.size < 2)
+    abort_job(std::string("'") + program.name + "' has no slaves: start it with at least 2 ranks "
+              "(mpirun -np 1 NAME_master : -np K NAME_slave, or mpirun -np K+1 NAME)");
+  MasterSession::start(program, world);
+}
+
+int slave_life(const Program& program, const ProcessWorld& world) {
+  const int status = serve_as_slave(program, world);
+  finalize_process_world();
+  return status;
+}
+
+}  // namespace
+
+void start_master(int argc, char** argv, const Program& program) {
+  const ProcessWorld& world = start_world(argc, argv);
+  if (world.rank != 0)
+    abort_job("the master of '" + std::string(program.name) + "' is rank " + std::to_string(world.rank) +
+              "; it must be rank 0: mpirun -np 1 NAME_master : -np K NAME_slave");
+  become_master(program, world);
+}
+
+void start_combined(int argc, char** argv, const Program& program) {
+  const ProcessWorld& world = start_world(argc, argv);
+  if (world.rank == 0) {
+    become_master(program, world);
+    return;
+  }
+  std::exit(slave_life(program, world));
+}
+
+int run_slave(int argc, char** argv, const Program& program) {
+  const ProcessWorld& world = start_world(argc, argv);
+  if (world.rank == 0)
+    abort_job("a slave of '" + std::string(program.name) +
+              "' is rank 0, where the master must be: mpirun -np 1 NAME_master : -np K NAME_slave");
+  return slave_life(program, world);
+}
+
+}  // namespace mssp

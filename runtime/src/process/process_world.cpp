@@ -1,0 +1,137 @@
+#include "process/process_world.h"
+
+#include <mpi.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <thread>
+
+#include "wire/simulated_mpi.h"
+
+namespace mssp {
+namespace {
+ProcessWorld world;
+bool initialized = false;
+// Measured on 2 cores, 3 ranks: a dependent empty instance costs ~20 us with Yield, ~130 us
+// with Sleep, at the same throughput for 1 ms instances (bench/runtime).
+constexpr IdlePolicy kOversubscribedPolicy = IdlePolicy::Yield;
+
+// The node's cores, not this process's affinity mask: mpirun binds each rank to one core.
+int node_cores() {
+  const long online = sysconf(_SC_NPROCESSORS_ONLN);
+  return online > 0 ? static_cast<int>(online) : static_cast<int>(std::thread::hardware_concurrency());
+}
+// Open MPI's launcher says it; other launchers (SimGrid's smpirun) get the collective, which
+// a rank that never starts the runtime would hang, hence the launcher's word first.
+int count_ranks_on_node(int rank) {
+  if (const char* local_size = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) {
+    const int n = std::atoi(local_size);
+    if (n > 0) return n;
+  }
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
+  int ranks = 1;
+  MPI_Comm_size(node, &ranks);
+  MPI_Comm_free(&node);
+  return ranks;
+}
+
+// Open MPI's shared-memory transport sends a message of more than 4 KB by rendezvous: it moves
+// only while its receiver calls MPI too. A slave's per-patch partial sum (91 KB on the office)
+// then waits for the master to be scheduled on a core that two busy slaves share, and the
+// slave waits with it. Sent eagerly, it is copied out at once and the slave computes on
+// (2 slaves on 2 cores: 26 to 46 ms less of a 0.75 s solve, faster in each of 27 pairs).
+// Open MPI reads these at MPI_Init, other MPIs ignore them. If the user set any of the three,
+// none is touched: the rendezvous limit must not exceed the eager limit.
+void prefer_eager_shared_memory_sends() {
+  constexpr const char* kLimits[] = {"OMPI_MCA_btl_vader_eager_limit", "OMPI_MCA_btl_vader_max_send_size",
+                                     "OMPI_MCA_btl_vader_rndv_eager_limit"};
+  for (const char* name : kLimits)
+    if (std::getenv(name)) return;
+  for (const char* name : kLimits) setenv(name, "131072", 0);
+}
+
+#ifndef SMPI_H  // SMPI has no MPI_T
+template <class T>
+std::size_t read_cvar(MPI_T_cvar_handle handle) {
+  T value{};
+  return MPI_T_cvar_read(handle, &value) == MPI_SUCCESS ? static_cast<std::size_t>(value) : 0;
+}
+std::size_t read_size_cvar(MPI_T_cvar_handle handle, MPI_Datatype type) {
+  if (type == MPI_UNSIGNED_LONG) return read_cvar<unsigned long>(handle);
+  if (type == MPI_UNSIGNED_LONG_LONG) return read_cvar<unsigned long long>(handle);
+  if (type == MPI_UNSIGNED || type == MPI_INT) return read_cvar<unsigned>(handle);
+  return 0;
+}
+
+// The eager limit Open MPI's shared-memory transport runs with, as MPI_T reports it: 0 when
+// that transport is not in use (excluded from OMPI_MCA_btl, one rank only, or another MPI).
+std::size_t shared_memory_eager_limit() {
+  int provided = 0;
+  if (MPI_T_init_thread(MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS) return 0;
+  std::size_t limit = 0;
+  int index = -1;
+  if (MPI_T_cvar_get_index("btl_vader_eager_limit", &index) == MPI_SUCCESS) {
+    MPI_Datatype type = MPI_DATATYPE_NULL;
+    int no_name = 0, no_description = 0, verbosity = 0, binding = 0, scope = 0;  // lengths 0: no strings
+    MPI_T_enum enumtype;
+    MPI_T_cvar_get_info(index, nullptr, &no_name, &verbosity, &type, &enumtype, nullptr, &no_description, &binding,
+                        &scope);
+    MPI_T_cvar_handle handle;
+    int count = 0;
+    if (MPI_T_cvar_handle_alloc(index, nullptr, &handle, &count) == MPI_SUCCESS) {
+      if (count == 1) limit = read_size_cvar(handle, type);
+      MPI_T_cvar_handle_free(&handle);
+    }
+  }
+  MPI_T_finalize();
+  return limit;
+}
+#else
+std::size_t shared_memory_eager_limit() { return 0; }
+#endif
+
+}  // namespace
+
+const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
+  if (initialized) return world;
+  if constexpr (!kSimulatedMpi) prefer_eager_shared_memory_sends();
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+  initialized = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &world.rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &world.size);
+  const int ranks_on_node = count_ranks_on_node(world.rank);
+  switch (wait) {
+    case WaitMode::Auto:
+      world.idle_policy = ranks_on_node <= node_cores() ? IdlePolicy::Spin : kOversubscribedPolicy;
+      break;
+    case WaitMode::Spin:
+      world.idle_policy = IdlePolicy::Spin;
+      break;
+    case WaitMode::Yield:
+      world.idle_policy = IdlePolicy::Yield;
+      break;
+    case WaitMode::Sleep:
+      world.idle_policy = IdlePolicy::Sleep;
+      break;
+  }
+  // Only when every rank is on this node is the master surely reached through shared memory.
+  if (ranks_on_node == world.size) world.eager_bytes_to_master = shared_memory_eager_limit();
+  // MPI's name of the node (the host name on a real cluster; the simulated node's name under
+  // SMPI, where every rank is an actor of one process, so a slave's pid is no process to ask).
+  char host[MPI_MAX_PROCESSOR_NAME] = {};
+  int length = 0;
+  MPI_Get_processor_name(host, &length);
+  world.host.assign(host, length);
+  IdleWaiter::tighten_timer_slack();
+  return world;
+}
+
+void finalize_process_world() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (initialized && !finalized) MPI_Finalize();
+}
+
+}  // namespace mssp

@@ -1,0 +1,27 @@
+// This process's place in the MPI job, and the MPI lifetime (init once, finalize once).
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "process/config.h"
+#include "process/idle_waiter.h"
+
+namespace mssp {
+
+struct ProcessWorld {
+  int rank = 0;
+  int size = 1;
+  IdlePolicy idle_policy = IdlePolicy::Sleep;  // Spin only if ranks on this node fit its cores
+  std::string host;
+  // A message to the master of at most this many bytes is copied out whole when it is sent
+  // (an eager send over shared memory): the sender need not wait for the master to take it.
+  // 0 on simulated MPI, over TCP, or when some rank is on another node.
+  std::size_t eager_bytes_to_master = 0;
+};
+
+// MPI_Init_thread (serialized) and the waiting policy; later calls return the same world.
+const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait);
+void finalize_process_world();
+
+}  // namespace mssp

@@ -1,0 +1,426 @@
+#include "slave/slave_loop.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <memory>
+#include <thread>
+
+#include "process/config.h"
+#include "versions/field_generation.h"
+#include "process/idle_waiter.h"
+#include "wire/instance_access.h"
+#include "partials/kept_partials.h"
+#include "wire/mpi_channel.h"
+#include "slave/block_output.h"
+#include "wire/protocol.h"
+#include "wire/wire_messages.h"
+#include "wire/simulated_mpi.h"
+
+namespace mssp {
+namespace {
+
+constexpr int kMaster = 0;
+// Open MPI's eager limit counts its own header too (16 bytes in ob1): a margin for it.
+constexpr std::size_t kEagerHeaderBytes = 64;
+
+// While a block runs, tells the master that this slave is alive, every heartbeat period (a
+// quarter of MSSP_SLAVE_TIMEOUT, at most 1 s: process/config.h), not on simulated MPI, where a slave is
+// never lost and a second thread may not call MPI.
+class Heartbeat {
+ public:
+  Heartbeat() : period_(Config::from_environment().heartbeat_period()) {
+    if constexpr (!kSimulatedMpi) thread_ = std::thread([this] { beat(); });
+  }
+  ~Heartbeat() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  void set_busy(bool busy) { busy_ = busy; }
+
+ private:
+  void beat() {
+    MpiChannel channel;
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!wake_.wait_for(lock, period_, [this] { return stopping_; })) {
+      if (!busy_) continue;
+      channel.send(kMaster, kHeartbeat, Buffer());
+      channel.flush();
+    }
+  }
+  const std::chrono::microseconds period_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  std::atomic<bool> busy_{false};
+  std::thread thread_;
+};
+
+class Slave {
+ public:
+  explicit Slave(const Program& program)
+      : program_(program),
+        read_whole_(fields_read_whole(program)),
+        state_(program.state.create(), program.state.destroy),
+        scratch_(program.state.create(), program.state.destroy),
+        partials_([this](int field, Buffer& into, Buffer& from) {
+          return add_partials(field_at(program_, field), scratch_.get(), into, from);
+        }) {}
+
+  // An order about kept partials from the master, or a Partial from another slave: what
+  // becomes ready to leave.
+  std::vector<KeptPartials::Outgoing> partial_message(int tag, Buffer& body) {
+    std::vector<KeptPartials::Outgoing> out;
+    if (tag == kMerge) {
+      const auto m = get_message<MergeOrder>(body);
+      field_at(program_, m.field);  // checks the id
+      out = partials_.merge(m.field, m.into, m.step, m.from, m.from_here != 0);
+    } else if (tag == kSend) {
+      const auto m = get_message<SendOrder>(body);
+      field_at(program_, m.field);
+      out = partials_.send(m.field, m.run, m.to_rank, m.into, m.step);
+    } else if (tag == kGiveBack) {
+      const auto m = get_message<GiveBackOrder>(body);
+      field_at(program_, m.field);
+      out = partials_.give_back(m.field, m.run);
+    } else {  // kPartial
+      const auto m = get_message<PartialHeader>(body);
+      field_at(program_, m.field);
+      out = partials_.contribution(m.field, m.into, m.step, get_bytes(body));
+    }
+    if (body.remaining() != 0) throw ProtocolError("partial-sum message has trailing bytes");
+    return out;
+  }
+  void drop_partials(Buffer& body) { partials_.drop(get_message<DropOrder>(body).run); }
+
+  Buffer run(Buffer& message, Heartbeat& heartbeat) {
+    RunMessage header = get_message<RunMessage>(message);
+    run_ = header.run;
+    const BlockInfo& block = block_at(program_, header.block);
+    const std::int64_t lo = header.lo, hi = header.hi;
+    Buffer& locals = header.locals;
+    keep_partials_ = header.keep_partials != 0;
+    leaf_ = header.leaf;
+    if (leaf_ < 0) throw ProtocolError("negative reduction leaf");
+    chunk_ = header.chunk;
+    if (chunk_ < 0 || (chunk_ > 0 && leaf_ > 0)) throw ProtocolError("bad chunk length in a run");
+    keep_rows_ = header.keep_rows != 0;
+    apply_updates(message);
+    if (message.remaining() != 0) throw ProtocolError("run message has trailing bytes");
+    heartbeat.set_busy(true);
+    printed_.begin();
+    const auto started = std::chrono::steady_clock::now();
+    const bool reduces = std::any_of(block.accesses.begin(), block.accesses.end(),
+                                     [](const Access& a) { return a.mode == Mode::Reduce; });
+    chunk_partials_.clear();
+    if (reduces && leaf_ > 0 && hi - lo > leaf_) {
+      run_leaves(block, locals, lo, hi);
+    } else if (reduces && chunk_ > 0 && hi - lo > chunk_) {
+      run_chunks(block, locals, lo, hi);
+    } else {
+      zero_reduced(block);  // the block adds into zero: its partial sum
+      block.run(state_.get(), locals, lo, hi);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    heartbeat.set_busy(false);
+    return result(block, lo, hi, seconds, printed_.take());
+  }
+
+  std::int64_t current_run() const { return run_; }
+  // After a block threw: its output goes to the slave's own stderr and stdout again.
+  void stop_capturing() { printed_.abandon(); }
+
+  // The kept rows the master asks back (a Fetch): what this slave's copy holds now.
+  Buffer fetched(Buffer& request) {
+    const auto count = request.get<std::uint32_t>();
+    Buffer reply;
+    reply.put(count);
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const auto rows = get_message<RowRange>(request);
+      const FieldInfo& f = field_at(program_, rows.field);
+      if (rows.lo < 0 || rows.lo > rows.hi || rows.hi > f.size(state_.get()))
+        throw ProtocolError(std::string("fetch of rows outside field '") + f.name + "'");
+      put_message(reply, rows);
+      put_bytes_in_place(reply, [&](Buffer& data) { f.save_range(state_.get(), rows.lo, rows.hi, data); });
+    }
+    if (request.remaining() != 0) throw ProtocolError("fetch message has trailing bytes");
+    return reply;
+  }
+
+ private:
+  void zero_reduced(const BlockInfo& block) {
+    for (const Access& a : block.accesses) {
+      if (a.mode != Mode::Reduce) continue;
+      const FieldInfo& f = field_at(program_, a.field);
+      if (!f.zero) throw ProtocolError(std::string("reduce on field '") + f.name + "', which is not reducible");
+      f.zero(state_.get());
+    }
+  }
+
+  // An instance of a sized loop covers an aligned run of 2^k leaves (master/instance_sizing.h): each
+  // leaf adds into zeroed partials of its own, and they merge as the master's ReductionTree
+  // merges one-leaf instances, so the sum has the same bits however the loop was cut.
+  void run_leaves(const BlockInfo& block, Buffer& locals, std::int64_t lo, std::int64_t hi) {
+    std::vector<const FieldInfo*> reduced;  // in the block's order
+    for (const Access& a : block.accesses)
+      if (a.mode == Mode::Reduce) reduced.push_back(&program_.fields[a.field]);
+    struct Subtree {
+      std::vector<Buffer> partials;  // one per reduced field
+      std::int64_t leaves = 1;
+    };
+    std::vector<Subtree> subtrees;
+    auto merge_top_two = [&] {
+      Subtree right = std::move(subtrees.back());
+      subtrees.pop_back();
+      Subtree& left = subtrees.back();
+      for (std::size_t k = 0; k < reduced.size(); ++k) {
+        left.partials[k].rewind();
+        right.partials[k].rewind();
+        left.partials[k] = add_partials(*reduced[k], scratch_.get(), left.partials[k], right.partials[k]);
+      }
+      left.leaves += right.leaves;
+    };
+    for (std::int64_t first = lo; first < hi; first += leaf_) {
+      subtrees.push_back({run_into_partials(block, locals, first, std::min(hi, first + leaf_)), 1});
+      while (subtrees.size() >= 2 && subtrees[subtrees.size() - 2].leaves == subtrees.back().leaves) merge_top_two();
+    }
+    // The loop's last instance may leave a forest: folded from the right, as the master's
+    // tree folds what is left at the loop's end.
+    while (subtrees.size() >= 2) merge_top_two();
+    for (std::size_t k = 0; k < reduced.size(); ++k) {
+      subtrees.front().partials[k].rewind();
+      reduced[k]->load(state_.get(), subtrees.front().partials[k]);
+    }
+  }
+
+  // A run of several chunk() chunks: each adds into zeroed partials of its own, which go back
+  // one by one, so the master adds them in chunk order exactly as if each chunk had been an
+  // instance of its own.
+  void run_chunks(const BlockInfo& block, Buffer& locals, std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t first = lo; first < hi; first += chunk_)
+      chunk_partials_.push_back(run_into_partials(block, locals, first, std::min(hi, first + chunk_)));
+  }
+
+  // Iterations [first, last) added into zeroed reduced fields: their partials, in the block's order.
+  std::vector<Buffer> run_into_partials(const BlockInfo& block, Buffer& locals, std::int64_t first, std::int64_t last) {
+    zero_reduced(block);
+    locals.rewind();
+    block.run(state_.get(), locals, first, last);
+    std::vector<Buffer> partials;
+    for (const Access& a : block.accesses) {
+      if (a.mode != Mode::Reduce) continue;
+      partials.emplace_back();
+      field_at(program_, a.field).save(state_.get(), partials.back());
+    }
+    return partials;
+  }
+
+  void apply_updates(Buffer& message) {
+    const auto count = message.get<std::uint32_t>();
+    for (std::uint32_t i = 0; i < count; ++i) {
+      const auto update = get_record<UpdateKind>(message);
+      const FieldInfo& f = field_at(program_, update.field);
+      if (update.kind == UpdateKind::Resize) {
+        if (update.a < 0) throw ProtocolError("negative length for field '" + std::string(f.name) + "'");
+        f.resize(state_.get(), update.a);
+        bump_field_generation(update.field);
+        continue;
+      }
+      get_bytes_in_place(message, f, [&](Buffer& data) {
+        if (update.kind == UpdateKind::Whole) {
+          f.load(state_.get(), data);
+        } else if (update.kind == UpdateKind::Range) {
+          load_checked_range(f, state_.get(), update.a, update.b, data);
+        } else {
+          throw ProtocolError("unknown update kind " + std::to_string(static_cast<int>(update.kind)));
+        }
+      });
+      bump_field_generation(update.field);
+    }
+  }
+
+  Buffer result(const BlockInfo& block, std::int64_t lo, std::int64_t hi, double seconds, CapturedOutput printed) {
+    Buffer message;
+    put_message(message, ResultMessage{run_, seconds, std::move(printed.out), std::move(printed.err)});
+    const auto writes = std::count_if(block.accesses.begin(), block.accesses.end(),
+                                      [](const Access& a) { return a.mode != Mode::Read; });
+    const auto reduces = std::count_if(block.accesses.begin(), block.accesses.end(),
+                                       [](const Access& a) { return a.mode == Mode::Reduce; });
+    const auto extra_partials = chunk_partials_.empty() ? 0 : reduces * (chunk_partials_.size() - 1);
+    message.put(static_cast<std::uint32_t>(writes + extra_partials));
+    std::size_t reduced = 0;  // index of the reduce access among the block's
+    for (const Access& a : block.accesses) {
+      if (a.mode == Mode::Read) continue;
+      const FieldInfo& f = field_at(program_, a.field);
+      if (a.mode == Mode::Reduce && !chunk_partials_.empty()) {
+        for (std::vector<Buffer>& partials : chunk_partials_) {
+          put_record(message, FieldRecord<WriteKind>{a.field, WriteKind::Partial, 0, f.size(state_.get())});
+          put_bytes(message, partials[reduced]);
+        }
+        ++reduced;
+        bump_field_generation(a.field);
+        continue;
+      }
+      if (a.mode == Mode::Reduce) ++reduced;
+      const std::int64_t size = f.size(state_.get());
+      WriteKind kind;
+      ElementRange range{0, size};
+      if (a.mode == Mode::Reduce) {
+        Buffer partial;
+        f.save(state_.get(), partial);
+        // A loop cut into leaves adds every partial in its tree's order, whatever its size.
+        if (partial.size() < kTreePartialBytes && leaf_ == 0) {
+          kind = WriteKind::Partial;
+        } else if (keep_partials_) {
+          partials_.keep(a.field, run_, std::move(partial));
+          kind = WriteKind::KeptPartial;
+        } else {
+          kind = WriteKind::TreePartial;
+        }
+      } else if (a.extent == Extent::Whole || f.shape == FieldShape::Whole) {
+        kind = WriteKind::Whole;
+      } else {
+        range = access_range(a, lo, hi, size);
+        const bool kept = f.residence == Residence::Slaves || (keep_rows_ && !read_whole_[a.field]);
+        kind = kept ? WriteKind::Kept : WriteKind::Range;
+      }
+      put_record(message, FieldRecord<WriteKind>{a.field, kind, range.first, range.second});
+      put_bytes_in_place(message, [&](Buffer& data) {
+        if (kind == WriteKind::Range) {
+          f.save_range(state_.get(), range.first, range.second, data);
+        } else if (kind != WriteKind::Kept && kind != WriteKind::KeptPartial) {
+          f.save(state_.get(), data);
+        }
+      });
+      bump_field_generation(a.field);
+    }
+    return message;
+  }
+
+  const Program& program_;
+  const std::vector<bool> read_whole_;  // [field]: fields_read_whole(program_)
+  std::unique_ptr<void, void (*)(void*)> state_;
+  // Merges add in a state of their own: the slave's copy of a field must stay what the
+  // master's version cache believes it is.
+  std::unique_ptr<void, void (*)(void*)> scratch_;
+  KeptPartials partials_;
+  std::int64_t run_ = 0;
+  bool keep_partials_ = false;  // the master's choice for the current run
+  std::int64_t leaf_ = 0;       // the current run's iterations per reduction leaf; 0: one partial
+  std::int64_t chunk_ = 0;      // iterations per chunk of a run of chunks; 0: one partial
+  BlockOutput printed_;         // what the current run prints
+  std::vector<std::vector<Buffer>> chunk_partials_;  // [chunk][reduce access] of run_chunks
+  bool keep_rows_ = false;      // the current run's partitioned writes stay here (MSSP_RESIDENCE=owner)
+};
+
+}  // namespace
+
+int serve_as_slave(const Program& program, const ProcessWorld& world) {
+  MpiChannel channel;
+  Buffer hello;
+  put_message(hello, HelloMessage{static_cast<std::int32_t>(getpid()), fingerprint(program), world.host});
+  channel.send(kMaster, kHello, std::move(hello));
+
+  Slave slave(program);
+  Heartbeat heartbeat;
+  IdleWaiter waiter(world.idle_policy);
+  // Partial sums to other slaves go out on a channel of their own: they may wait for a busy
+  // receiver, and flushing what goes to the master must not wait for them.
+  MpiChannel peers;
+  auto send_partials = [&](std::vector<KeptPartials::Outgoing> out) {
+    for (KeptPartials::Outgoing& o : out) {
+      GatheredBody body;
+      if (o.to_rank >= 0) {
+        put_message(body.own(), PartialHeader{o.field, o.into, o.step});
+      } else {
+        put_message(body.own(), GivenHeader{o.field, o.into});
+      }
+      body.put_shared_bytes(std::make_shared<const Buffer>(std::move(o.bytes)));
+      if (o.to_rank >= 0) {
+        peers.send(o.to_rank, kPartial, std::move(body));
+      } else {
+        channel.send(kMaster, kGiven, std::move(body));
+        channel.flush();  // the master waits for it
+      }
+    }
+  };
+  auto partial_traffic = [](const Message& m) {
+    return m.tag == kMerge || m.tag == kSend || m.tag == kGiveBack || m.tag == kPartial;
+  };
+  // Everything the master sends is handled in order, but partial-sum traffic at once: a merge
+  // queued behind a block would wait the block's whole run, and the sum the master waits for
+  // at the end of the loop with it.
+  std::deque<Message> in_order;
+  int status = 0;
+  for (;;) {
+    try {
+      while (auto message = channel.try_receive()) {
+        waiter.progressed();
+        if (message->source != kMaster && message->tag != kPartial)
+          throw ProtocolError("unexpected message tag " + std::to_string(message->tag) + " from rank " +
+                              std::to_string(message->source));
+        if (partial_traffic(*message)) {
+          send_partials(slave.partial_message(message->tag, message->body));
+        } else {
+          in_order.push_back(std::move(*message));
+        }
+      }
+      if (in_order.empty()) {
+        channel.progress();
+        peers.progress();
+        channel.idle(waiter);
+        continue;
+      }
+      Message message = std::move(in_order.front());
+      in_order.pop_front();
+      if (message.tag == kShutdown) break;
+      if (message.tag == kDrop) {
+        slave.drop_partials(message.body);
+        continue;
+      }
+      if (message.tag == kFetch) {
+        channel.send(kMaster, kFetched, slave.fetched(message.body));
+        channel.flush();
+        continue;
+      }
+      if (message.tag != kRun) throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
+      Buffer result = slave.run(message.body, heartbeat);
+      // A result sent eagerly is out whole at once: waiting until the master has taken it
+      // would only wait for the master to get a core (3 ranks on 2 cores: about 0.15 ms a
+      // result). A larger one goes by rendezvous: it moves only while this slave calls MPI,
+      // so it must be through before the next block computes for milliseconds. Partials on
+      // their way to other slaves move on too, as far as their receivers let them.
+      const bool eager = result.size() + kEagerHeaderBytes <= world.eager_bytes_to_master;
+      channel.send(kMaster, kResult, std::move(result));
+      if (eager) {
+        channel.progress();
+      } else {
+        channel.flush();
+      }
+      peers.progress();
+    } catch (const std::exception& e) {
+      heartbeat.set_busy(false);
+      slave.stop_capturing();
+      Buffer failure;
+      put_message(failure, FailureMessage{slave.current_run(), e.what()});
+      channel.send(kMaster, kFailure, std::move(failure));
+      std::fprintf(stderr, "mssp: slave rank %d: %s\n", world.rank, e.what());
+      status = 1;
+      break;
+    }
+  }
+  channel.flush();
+  peers.flush();
+  return status;
+}
+
+}  // namespace mssp

@@ -1,0 +1,89 @@
+#include "wire/mpi_channel.h"
+
+#include <climits>
+#include <thread>
+
+#include "wire/simulated_mpi.h"
+
+namespace mssp {
+
+std::unique_lock<std::mutex> MpiChannel::lock_mpi() {
+  static std::mutex mutex;
+  if constexpr (kSimulatedMpi) return std::unique_lock<std::mutex>(mutex, std::defer_lock);
+  return std::unique_lock<std::mutex>(mutex);
+}
+
+void MpiChannel::idle(IdleWaiter& waiter, int source) {
+  if constexpr (kSimulatedMpi) {
+    MPI_Status status;
+    MPI_Probe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+  } else {
+    waiter.pause();
+  }
+}
+
+std::optional<Message> MpiChannel::try_receive(int source) {
+  const auto lock = lock_mpi();
+  int flag = 0;
+  MPI_Status status;
+  MPI_Iprobe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+  if (!flag) return std::nullopt;
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  std::vector<std::uint8_t> bytes(count);
+  MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return Message{status.MPI_SOURCE, status.MPI_TAG, Buffer(std::move(bytes))};
+}
+
+void MpiChannel::send(int destination, Tag tag, GatheredBody body) {
+  if (body.size() > static_cast<std::size_t>(INT_MAX))
+    throw ProtocolError("message of " + std::to_string(body.size()) + " bytes exceeds MPI's int count");
+  outbox_.push_back(Outgoing{MPI_REQUEST_NULL, std::move(body)});
+  Outgoing& out = outbox_.back();
+  const auto pieces = out.body.pieces();
+  const auto lock = lock_mpi();
+  if (pieces.size() <= 1) {
+    const void* data = pieces.empty() ? nullptr : pieces.front().first;
+    const int size = pieces.empty() ? 0 : static_cast<int>(pieces.front().second);
+    MPI_Isend(data, size, MPI_BYTE, destination, tag, MPI_COMM_WORLD, &out.request);
+    return;
+  }
+  // One message from several places: an hindexed type of byte blocks, placed from the first.
+  std::vector<int> lengths;
+  std::vector<MPI_Aint> displacements;
+  MPI_Aint base = 0;
+  MPI_Get_address(pieces.front().first, &base);
+  for (const auto& [data, size] : pieces) {
+    MPI_Aint at = 0;
+    MPI_Get_address(data, &at);
+    lengths.push_back(static_cast<int>(size));
+    displacements.push_back(MPI_Aint_diff(at, base));
+  }
+  MPI_Datatype gathered;
+  MPI_Type_create_hindexed(static_cast<int>(pieces.size()), lengths.data(), displacements.data(), MPI_BYTE, &gathered);
+  MPI_Type_commit(&gathered);
+  MPI_Isend(pieces.front().first, 1, gathered, destination, tag, MPI_COMM_WORLD, &out.request);
+  MPI_Type_free(&gathered);  // freed when the send no longer needs it
+}
+
+void MpiChannel::progress() {
+  const auto lock = lock_mpi();
+  for (auto it = outbox_.begin(); it != outbox_.end();) {
+    int done = 0;
+    MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+    it = done ? outbox_.erase(it) : std::next(it);
+  }
+}
+
+void MpiChannel::flush() {
+  if constexpr (kSimulatedMpi) {
+    for (Outgoing& out : outbox_) MPI_Wait(&out.request, MPI_STATUS_IGNORE);
+    outbox_.clear();
+  }
+  while (!outbox_.empty()) {
+    progress();
+    if (!outbox_.empty()) std::this_thread::yield();
+  }
+}
+
+}  // namespace mssp

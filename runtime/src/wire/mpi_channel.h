@@ -1,0 +1,50 @@
+// Sending and receiving Buffers over MPI_COMM_WORLD, never blocking in an MPI call.
+// One mutex guards every MPI call, so a slave's heartbeat thread can send while the main
+// thread runs a block (MPI_THREAD_SERIALIZED).
+#pragma once
+
+#include <mpi.h>
+
+#include <list>
+#include <mutex>
+#include <optional>
+
+#include "wire/gathered_body.h"
+#include "process/idle_waiter.h"
+#include "mssp/buffer.h"
+#include "wire/protocol.h"
+
+namespace mssp {
+
+struct Message {
+  int source;
+  int tag;
+  Buffer body;
+};
+
+class MpiChannel {
+ public:
+  // The message waiting from `source` (MPI_ANY_SOURCE for any), if one is.
+  std::optional<Message> try_receive(int source = MPI_ANY_SOURCE);
+  // Starts the send and keeps the body (and what it shares) until it completes: a large field
+  // for a busy slave must not stop the master.
+  void send(int destination, Tag tag, GatheredBody body);
+  // Completes what it can of the sends started; flush() waits for all of them.
+  void progress();
+  void flush();
+  // Nothing to do until a message from `source` comes: pause (real MPI) or block in
+  // MPI_Probe (simulated MPI).
+  void idle(IdleWaiter& waiter, int source = MPI_ANY_SOURCE);
+
+  // Every MPI call holds it (not taken on simulated MPI, which runs no second thread).
+  static std::unique_lock<std::mutex> lock_mpi();
+
+ private:
+  struct Outgoing {
+    MPI_Request request;
+    GatheredBody body;
+  };
+  std::list<Outgoing> outbox_;
+};
+
+}  // namespace mssp
