@@ -9,10 +9,12 @@ add_library(mssp
   src/master/head_runs.cpp
   src/master/instance_sizing.cpp
   src/master/kept_rows.cpp
-  src/master/partials.cpp
+  src/master/reductions.cpp
+  src/master/slave_queues.cpp
   src/master/session.cpp
   src/partials/kept_partials.cpp
   src/partials/reduction_tree.cpp
+  src/predict/block_predictors.cpp
   src/predict/value_predictor.cpp
   src/process/config.cpp
   src/process/idle_waiter.cpp
@@ -23,6 +25,7 @@ add_library(mssp
   src/report/trace_recorder.cpp
   src/slave/block_output.cpp
   src/slave/slave_loop.cpp
+  src/versions/encoded_fields.cpp
   src/versions/field_generation.cpp
   src/versions/field_versions.cpp
   src/versions/piecewise_versions.cpp

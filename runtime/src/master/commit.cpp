@@ -36,11 +36,15 @@ void MasterEngine::handle_message(Message& message) {
   if (message.tag == kHeartbeat) return;
   if (message.tag == kFetched) {
     stats_.bytes_received += static_cast<std::int64_t>(message.body.size());
-    return receive_fetched(slave, message.body);
+    kept_rows_.receive_fetched(slave, message.body);
+    return inputs_arrived();
   }
   if (message.tag == kGiven) {
     stats_.bytes_received += static_cast<std::int64_t>(message.body.size());
-    return receive_sum(message.body);
+    const std::optional<int> summed = reductions_.receive_sum(message.body);
+    if (!summed) return;
+    commit_sum(*summed);
+    return inputs_arrived();
   }
   if (message.tag != kResult && message.tag != kFailure)
     throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
@@ -48,13 +52,7 @@ void MasterEngine::handle_message(Message& message) {
   const FailureMessage failure = failed ? get_message<FailureMessage>(message.body) : FailureMessage{};
   const ResultMessage result = failed ? ResultMessage{failure.run, 0, {}, {}} : get_message<ResultMessage>(message.body);
   const std::int64_t run = result.run;
-  auto& runs = outstanding_[slave];
-  const auto it = std::find_if(runs.begin(), runs.end(), [run](const OutstandingRun& r) { return r.run == run; });
-  if (it == runs.end()) throw ProtocolError("result for run " + std::to_string(run) + ", which it was not running");
-  const OutstandingRun finished = *it;
-  const bool was_first = it == runs.begin();
-  runs.erase(it);
-  if (was_first && !runs.empty()) runs.front().started_at = session_.now();  // a slave runs them in order
+  const SlaveQueues::Run finished = queues_.answered(slave, run);
   if (failed)
     session_.fail("slave rank " + std::to_string(message.source) + " failed in " +
                   describe_instance(program_.blocks[finished.block], finished.lo, finished.hi) + ": " +
@@ -72,7 +70,24 @@ void MasterEngine::handle_message(Message& message) {
   stats_.bytes_received += static_cast<std::int64_t>(message.body.size());  // a squashed run's result
 }
 
+void MasterEngine::inputs_arrived() {
+  ++readiness_epoch_;    // instances waiting for them may go
+  step_blocked_ = false;  // and so may the master's own code
+}
+
 // ---- commit -------------------------------------------------------------------------------
+
+void MasterEngine::finish_reductions_after(std::int64_t occurrence) {
+  const bool continues = (!rob_.empty() && rob_.head().kind == EntryKind::Instance &&
+                          rob_.head().occurrence == occurrence) ||
+                         (pending_.active && pending_.occurrence == occurrence);
+  for (int field : reductions_.finish_after(occurrence, continues)) commit_sum(field);
+}
+
+void MasterEngine::commit_sum(int field) {
+  versions_.commit(field, {0, program_.fields[field].size(state_)}, ++commit_version_, -1, 0);
+  bump_field_generation(field);
+}
 
 std::vector<std::uint8_t> MasterEngine::field_bytes(int field) const {
   Buffer b;
@@ -94,18 +109,6 @@ bool MasterEngine::predictions_hold(const Entry& entry) {
   return hold;
 }
 
-void MasterEngine::train_predictors(const Entry& entry) {
-  // Chunks of one parallel_for read the same inputs: the predictor sees each occurrence once.
-  auto& last = last_trained_occurrence_[entry.block];
-  if (last == entry.occurrence) return;
-  last = entry.occurrence;
-  for (const Speculation& s : program_.blocks[entry.block].speculate) {
-    const FieldInfo& f = field_at(program_, s.field);
-    if (f.scalar == ScalarKind::None) continue;
-    predictor(entry.block, s).train(scalar_from_bytes(f, field_bytes(s.field)));
-  }
-}
-
 void MasterEngine::apply_writes(Entry& entry, std::int64_t version) {
   const BlockInfo& block = program_.blocks[entry.block];
   Buffer& result = entry.result;
@@ -117,7 +120,7 @@ void MasterEngine::apply_writes(Entry& entry, std::int64_t version) {
                                       [&write](const Access& a) { return a.field == write.field && writes(a); });
     if (!declared) throw ProtocolError(std::string("write to field '") + f.name + "', which the block does not write");
     if (write.kind == WriteKind::TreePartial) {
-      keep_partial_here(entry, write.field, get_bytes(result));
+      reductions_.add_here(entry, write.field, get_bytes(result));
       versions_.commit(write.field, {0, f.size(state_)}, version, -1, entry.run);  // no slave holds the value
       bump_field_generation(write.field);
       continue;
@@ -138,10 +141,7 @@ void MasterEngine::apply_write(const Entry& entry, std::int64_t version, const F
       f.load(state_, data);
       versions_.resize(id, f.size(state_), version);
       versions_.commit(id, {0, f.size(state_)}, version, entry.slave, entry.run);
-      if (keeps_rows(id)) {
-        row_keepers_[id].assign_all(f.size(state_), -1);
-        rows_fetching_[id].assign_all(f.size(state_), 0);
-      }
+      kept_rows_.whole_written(id, f.size(state_));
       break;
     case WriteKind::Range:
       load_checked_range(f, state_, range.first, range.second, data);
@@ -154,16 +154,12 @@ void MasterEngine::apply_write(const Entry& entry, std::int64_t version, const F
       break;
     case WriteKind::KeptPartial:
       if (!f.add) throw ProtocolError(std::string("kept partial of field '") + f.name + "', which is not reducible");
-      add_to_tree(entry, id, {entry.slave, entry.run});
+      reductions_.add_kept(entry, id);
       versions_.commit(id, {0, f.size(state_)}, version, -1, entry.run);  // no slave holds the value
       break;
     case WriteKind::Kept:
-      if (!keeps_rows(id))
-        throw ProtocolError(std::string("kept rows of field '") + f.name + "', which no slave keeps");
-      if (range.first < 0 || range.first > range.second || range.second > versions_.size(id))
-        throw ProtocolError(std::string("kept rows outside field '") + f.name + "'");
+      kept_rows_.kept(id, range, entry.slave);
       versions_.commit(id, range, version, entry.slave, entry.run);
-      row_keepers_[id].assign(range, entry.slave);
       break;
     default:
       throw ProtocolError("unknown write kind " + std::to_string(static_cast<int>(write.kind)));
@@ -178,8 +174,8 @@ bool MasterEngine::commit_head() {
       // A sum its condition reads may still be on its way from the slaves that kept it, and
       // rows it reads may be kept by a slave (they are fetched).
       if (std::any_of(head.fields_read.begin(), head.fields_read.end(),
-                      [this](int field) { return awaiting_sum(field); }) ||
-          bring_home(head.fields_read))
+                      [this](int field) { return reductions_.awaiting_sum(field); }) ||
+          kept_rows_.bring_home(head.fields_read))
         break;
       const bool outcome = head.condition(state_, head.condition_frame.data());
       btb_.update(head.site, outcome);
@@ -192,19 +188,19 @@ bool MasterEngine::commit_head() {
       continue;
     }
     if (runs_here(head)) {
-      train_predictors(head);  // with the inputs, before the block writes over them
+      predictors_.train(head.block, head.occurrence, state_);  // with the inputs, before the block writes over them
       run_here(head, ++commit_version_);
     } else {
       if (head.status != InstanceStatus::Done) break;
       // A guess is checked against the committed value, which a sum on its way is not yet.
       if (std::any_of(head.predictions.begin(), head.predictions.end(),
-                      [this](const ConsumedPrediction& p) { return awaiting_sum(p.field); }))
+                      [this](const ConsumedPrediction& p) { return reductions_.awaiting_sum(p.field); }))
         break;
       if (!predictions_hold(head)) {
         squash_with_dependents(head);  // it is the oldest: it goes again with committed inputs
         return true;
       }
-      train_predictors(head);
+      predictors_.train(head.block, head.occurrence, state_);
       try {
         apply_writes(head, ++commit_version_);
         emit(head.printed);  // in program order; a squashed run's output is never printed
@@ -219,7 +215,7 @@ bool MasterEngine::commit_head() {
     ++stats_.instances_committed;
     const std::int64_t occurrence = head.occurrence;
     rob_.pop_head();
-    if (!open_reductions_.empty()) finish_reductions_after(occurrence);
+    if (reductions_.any_open()) finish_reductions_after(occurrence);
     ++readiness_epoch_;
     step_blocked_ = false;
     progressed = true;
@@ -241,7 +237,7 @@ void MasterEngine::abandon(Entry& entry) {
   ++readiness_epoch_;
   if (entry.kind != EntryKind::Instance || entry.status == InstanceStatus::Waiting) return;
   trace_run(entry, "squashed", entry.status == InstanceStatus::Done ? entry.done_at : session_.now());
-  drop_kept_partials(entry);
+  reductions_.drop(entry);
   ++stats_.instances_squashed;
   entry.status = InstanceStatus::Waiting;
   entry.predictions.clear();

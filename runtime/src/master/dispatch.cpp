@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "wire/instance_access.h"
-#include "mssp/cached.h"
 #include "master/engine.h"
 #include "wire/protocol.h"
 #include "wire/wire_messages.h"
@@ -15,7 +14,7 @@ namespace mssp {
 
 std::int64_t MasterEngine::older_writer(const Entry& entry, int field, ElementRange range) const {
   const std::int64_t size = versions_.size(field);
-  return oldest_older_access(entry, field, [&](const Access& a, const Entry& older) {
+  return rob_.oldest_older_access(entry, field, [&](const Access& a, const Entry& older) {
     if (!writes(a)) return false;
     // A whole write may give a vector field another length (an empty field filled by a
     // block reads as the empty range [0, 0) until it commits): it conflicts with any read.
@@ -26,7 +25,7 @@ std::int64_t MasterEngine::older_writer(const Entry& entry, int field, ElementRa
 
 std::int64_t MasterEngine::older_whole_writer(const Entry& entry, int field) const {
   if (program_.fields[field].shape == FieldShape::Whole) return 0;  // its length never changes
-  return oldest_older_access(entry, field, [](const Access& a, const Entry&) {
+  return rob_.oldest_older_access(entry, field, [](const Access& a, const Entry&) {
     return a.mode == Mode::Write && a.extent == Extent::Whole;
   });
 }
@@ -45,18 +44,11 @@ std::int64_t MasterEngine::prediction_distance(const Entry& entry) const {
   return distance;
 }
 
-ValuePredictor& MasterEngine::predictor(int block, const Speculation& speculation) {
-  auto& slot = predictors_[{block, speculation.field}];
-  if (!slot)
-    slot = make_predictor(speculation.predictor, field_at(program_, speculation.field).scalar, config_.context_order);
-  return *slot;
-}
-
 MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
   const BlockInfo& block = program_.blocks[entry.block];
   // A field whose sum is on its way is not committed: nothing may read or write it yet.
   for (const Access& a : block.accesses)
-    if (awaiting_sum(a.field)) return {false, {}};
+    if (reductions_.awaiting_sum(a.field)) return {false, {}};
   if (block.kind == BlockKind::SequentialFor) {
     for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it)
       if (it->kind == EntryKind::Instance && it->block == entry.block) return not_ready_until(it->sequence);
@@ -80,59 +72,36 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
     if (!config_.speculation || speculation == block.speculate.end() ||
         program_.fields[a.field].scalar == ScalarKind::None)
       return not_ready_until(writer);
-    if (!config_.predict_always && !predictor(entry.block, *speculation).confident()) return {false, {}};
+    if (!config_.predict_always && !predictors_.of(entry.block, *speculation).confident()) return {false, {}};
     to_predict.push_back(&*speculation);
   }
-  const Placement placement = kept_rows_placement(entry, !to_predict.empty());
+  const Placement placement = kept_rows_.placement(entry, !to_predict.empty());
   if (!placement.ready) return placement.waits_for != 0 ? not_ready_until(placement.waits_for) : Readiness{false, {}};
   Readiness r;
   r.keeper = placement.slave;
   const std::int64_t distance = to_predict.empty() ? 0 : prediction_distance(entry);
   for (const Speculation* speculation : to_predict) {
-    const auto guess = predictor(entry.block, *speculation).predict_ahead(distance);
+    const auto guess = predictors_.of(entry.block, *speculation).predict_ahead(distance);
     if (!guess) return {false, {}};
     r.predictions.push_back({speculation->field, scalar_to_bytes(program_.fields[speculation->field], *guess)});
   }
   return r;
 }
 
-bool MasterEngine::has_room(int s) const {
-  const auto queue = static_cast<std::size_t>(config_.slave_queue);
-  const std::vector<OutstandingRun>& runs = outstanding_[s];
-  if (runs.size() < queue) return true;
-  // With 3 ranks on 2 cores the master gets a core to take results and send more only when a
-  // slave stops: two 0.3 ms exchange chunks in flight left a slave idle 0.2 ms in every 0.8.
-  // A master with a core of its own answers at once (and on the simulated 128-slave cluster
-  // deeper queues were slower: 0.32 s against 0.34 to 0.37 s).
-  if (!master_shares_a_core_ || runs.size() >= kLongestQueue * queue) return false;
-  double seconds = 0;
-  for (const OutstandingRun& r : runs) {
-    if (block_seconds_[r.block] < 0) return false;  // not timed yet: maybe long
-    seconds += block_seconds_[r.block];
-  }
-  return seconds < kQueuedWorkSeconds;
-}
-
-int MasterEngine::slaves_with_room() const {
-  int count = 0;
-  for (std::size_t s = 0; s < outstanding_.size(); ++s) count += has_room(static_cast<int>(s)) ? 1 : 0;
-  return count;
-}
-
 int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
   const std::size_t n = session_.slaves.size();
   // Rows of a scratch field exist only where they were made: the instance goes there or waits.
   const int keeper = readiness.keeper;
-  if (keeper >= 0) return has_room(keeper) ? keeper : -1;
-  if (entry.home >= 0) return has_room(entry.home) ? entry.home : -1;
-  const int free_slaves = slaves_with_room();
+  if (keeper >= 0) return queues_.has_room(keeper) ? keeper : -1;
+  if (entry.home >= 0) return queues_.has_room(entry.home) ? entry.home : -1;
+  const int free_slaves = queues_.with_room();
   int best = -1;
   std::int64_t best_cost = 0;
   std::size_t best_load = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const int s = static_cast<int>((next_slave_ + k) % n);
-    const std::size_t load = outstanding_[s].size();
-    if (!has_room(s)) continue;
+    const std::size_t load = queues_.load(s);
+    if (!queues_.has_room(s)) continue;
     if (best < 0 && free_slaves == 1) {  // no choice to make: spare the affinity scan
       best = s;
       break;
@@ -158,7 +127,7 @@ int MasterEngine::choose_slave(const Entry& entry, const Readiness& readiness) {
 }
 
 bool MasterEngine::dispatch() {
-  int free_slaves = slaves_with_room();
+  int free_slaves = queues_.with_room();
   bool sent = false;
   for (Entry& entry : rob_) {
     if (free_slaves == 0) break;
@@ -175,32 +144,14 @@ bool MasterEngine::dispatch() {
     const int slave = choose_slave(entry, r);
     if (slave < 0) continue;  // the slave it needs is full
     send_run(entry, slave, std::move(r));
-    if (!has_room(slave)) --free_slaves;
+    if (!queues_.has_room(slave)) --free_slaves;
     sent = true;
   }
   return sent;
 }
 
-std::shared_ptr<const Buffer> MasterEngine::encoded_field(int field) {
-  EncodedField& cached = encoded_[field];
-  const std::uint64_t generation = detail::field_generation(field);
-  if (!cached.bytes || cached.generation != generation) {
-    const FieldInfo& f = program_.fields[field];
-    auto bytes = std::make_shared<Buffer>();
-    if (f.shape == FieldShape::Whole) {
-      f.save(state_, *bytes);
-    } else {
-      f.save_range(state_, 0, f.size(state_), *bytes);
-    }
-    cached.bytes = std::move(bytes);  // messages in flight keep the old encoding
-    cached.generation = generation;
-  }
-  return cached.bytes;
-}
-
-void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
+GatheredBody MasterEngine::encode_run(const Entry& entry, int slave, const Readiness& readiness, std::int64_t run) {
   const BlockInfo& block = program_.blocks[entry.block];
-  const std::int64_t run = next_run_++;
   GatheredBody body;
   Buffer& message = body.own();
   RunMessage header;
@@ -209,7 +160,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   header.lo = entry.lo;
   header.hi = entry.hi;
   header.locals = entry.locals;
-  header.keep_partials = partials_on_slaves_ ? 1 : 0;
+  header.keep_partials = reductions_.on_slaves() ? 1 : 0;
   header.leaf = entry.leaf;
   header.chunk = entry.chunk;
   header.keep_rows = config_.owner_residence ? 1 : 0;
@@ -243,7 +194,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
     // Kept rows of a scratch field are on this slave and nowhere else: never resend them, even
     // with the version cache off.
-    const bool only_stale = config_.version_cache || keeps_rows(a.field);
+    const bool only_stale = config_.version_cache || kept_rows_.keeps_rows(a.field);
     const std::vector<ElementRange> to_send =
         only_stale ? versions_.stale(slave, a.field, range) : std::vector<ElementRange>{range};
     for (const ElementRange& stale : to_send) {
@@ -255,7 +206,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
         add_update(a.field, UpdateKind::Range, stale.first, stale.second);
       }
       if (stale == ElementRange{0, versions_.size(a.field)}) {
-        body.put_shared_bytes(encoded_field(a.field));
+        body.put_shared_bytes(encoded_.get(a.field));
       } else {
         put_bytes_in_place(message, [&](Buffer& data) { f.save_range(state_, stale.first, stale.second, data); });
       }
@@ -267,7 +218,12 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
       versions_.mark_rewriting(slave, a.field, access_range(a, entry.lo, entry.hi, versions_.size(a.field)), run);
 
   std::memcpy(message.bytes().data() + count_at, &count, sizeof count);
+  return body;
+}
 
+void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
+  const std::int64_t run = next_run_++;
+  GatheredBody body = encode_run(entry, slave, readiness, run);
   entry.status = InstanceStatus::Running;
   entry.slave = slave;
   entry.run = run;
@@ -277,9 +233,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   ++stats_.instances_issued;
   stats_.bytes_sent += entry.bytes_sent;
   stats_.value_predictions += static_cast<std::int64_t>(entry.predictions.size());
-  if (outstanding_[slave].empty()) session_.slaves[slave].last_heard = entry.sent_at;  // silence counts from now
-  outstanding_[slave].push_back({run, entry.block, entry.lo, entry.hi});
-  if (outstanding_[slave].size() == 1) outstanding_[slave].front().started_at = entry.sent_at;
+  queues_.sent(slave, {run, entry.block, entry.lo, entry.hi}, entry.sent_at);
   session_.channel.send(session_.slaves[slave].rank, kRun, std::move(body));
 }
 

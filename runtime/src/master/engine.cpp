@@ -2,14 +2,12 @@
 #include "master/engine.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "versions/field_generation.h"
 #include "wire/instance_access.h"
 #include "wire/protocol.h"
-#include "wire/simulated_mpi.h"
+#include "wire/simulated_mpi.h"  // kSimulatedMpi
 
 namespace mssp {
 namespace {
@@ -48,22 +46,17 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       master_(*this),
       rob_(session.config.rob_entries(session.slaves.size())),
       versions_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
-      encoded_(session.program.fields.size()),
-      partials_on_slaves_(session.config.partials_on_slaves(session.slaves.size())),
-      scratch_state_(session.program.state.create(), session.program.state.destroy),
-      partials_here_([this](int field, Buffer& into, Buffer& from) {
-        return add_partials(program_.fields[field], scratch_state_.get(), into, from);
-      }),
+      encoded_(session.program, state),
+      kept_rows_(session, state, versions_, rob_),
+      reductions_(session, state),
       btb_(session.program.branch_sites.size()),
-      outstanding_(session.slaves.size()),
-      master_shares_a_core_(!kSimulatedMpi && session.world.idle_policy != IdlePolicy::Spin),
-      waiter_(session.world.idle_policy),
-      block_writes_field_(session.program.blocks.size(), std::vector<bool>(session.program.fields.size(), false)),
+      predictors_(session.program, session.config.context_order),
       block_seconds_(session.program.blocks.size(), -1.0),
+      queues_(session, block_seconds_),
+      waiter_(session.world.idle_policy),
       iteration_seconds_(session.program.blocks.size(), -1.0),
       block_is_homed_(session.program.blocks.size(), false),
       runs_chunks_(session.program.blocks.size(), false),
-      read_whole_(fields_read_whole(session.program)),
       sizer_(static_cast<int>(session.slaves.size()), session.config.instance_iterations) {
   for (std::size_t b = 0; b < program_.blocks.size(); ++b) {
     const BlockInfo& block = program_.blocks[b];
@@ -79,9 +72,8 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
                         return encoded.size() < kTreePartialBytes;
                       });
     for (const Access& a : block.accesses) {
-      if (writes(a)) block_writes_field_[b][a.field] = true;
       if (block.kind == BlockKind::ParallelFor && a.extent == Extent::Partitioned &&
-          program_.fields[a.field].residence != Residence::Slaves && keeps_rows(a.field))
+          program_.fields[a.field].residence != Residence::Slaves && kept_rows_.keeps_rows(a.field))
         block_is_homed_[b] = true;
     }
   }
@@ -96,16 +88,8 @@ Stats MasterEngine::run() {
     bump_field_generation(static_cast<int>(f));
   }
   versions_.reset(sizes, ++commit_version_);
-  row_keepers_.assign(program_.fields.size(), PiecewiseVersions());
-  reductions_.assign(program_.fields.size(), FieldReduction());
-  open_reductions_.clear();
-  sums_awaited_ = 0;
-  rows_fetching_.assign(program_.fields.size(), PiecewiseVersions());
-  for (std::size_t f = 0; f < program_.fields.size(); ++f) {
-    if (!keeps_rows(static_cast<int>(f))) continue;
-    row_keepers_[f].assign_all(sizes[f], -1);
-    rows_fetching_[f].assign_all(sizes[f], 0);
-  }
+  kept_rows_.reset(sizes);
+  reductions_.reset();
 
   bool changed = true;  // dispatch decisions change only with messages, commits and issues
   for (;;) {
@@ -114,7 +98,7 @@ Stats MasterEngine::run() {
       last_fault_check_ = now;
       session_.restart_silence_after_pause(now);  // a stopped master heard nothing: that is no silence
       changed |= receive_messages();              // what is waiting speaks for its slave
-      check_slaves();
+      queues_.check_alive();
     }
     changed |= receive_messages();
     changed |= commit_head();
@@ -129,9 +113,9 @@ Stats MasterEngine::run() {
       changed = true;
       continue;
     }
-    if (ended_ && !pending_.active && rob_.empty() && sums_awaited_ == 0) {
-      bring_everything_home();  // the caller sees the sequential state
-      if (fetches_in_flight_ == 0 && no_runs_outstanding()) break;
+    if (ended_ && !pending_.active && rob_.empty() && !reductions_.awaiting_any()) {
+      kept_rows_.bring_everything_home();  // the caller sees the sequential state
+      if (kept_rows_.fetches_in_flight() == 0 && queues_.all_answered()) break;
     }
     if (changed) {
       waiter_.progressed();
@@ -140,7 +124,7 @@ Stats MasterEngine::run() {
     }
     session_.channel.progress();
     const double idle_from = session_.now();
-    if (master_shares_a_core_) waiter_.expect_quiet(quiet_seconds());
+    if (queues_.master_shares_a_core()) waiter_.expect_quiet(quiet_seconds());
     session_.channel.idle(waiter_);
     stats_.master_idle_seconds += session_.now() - idle_from;
   }
@@ -166,33 +150,18 @@ Stats MasterEngine::run() {
 
 bool MasterEngine::can_step() const { return !ended_ && !pending_.active && !rob_.full() && !step_blocked_; }
 
-bool MasterEngine::no_runs_outstanding() const {
-  return std::all_of(outstanding_.begin(), outstanding_.end(), [](const auto& runs) { return runs.empty(); });
-}
-
 double MasterEngine::quiet_seconds() const {
-  if (fetches_in_flight_ != 0 || sums_awaited_ != 0) return 0;
-  double first_dry = std::numeric_limits<double>::infinity();
-  for (const std::vector<OutstandingRun>& runs : outstanding_) {
-    if (runs.empty()) continue;
-    double dry = runs.front().started_at;
-    for (const OutstandingRun& r : runs) {
-      if (block_seconds_[r.block] < 0) return 0;
-      dry += block_seconds_[r.block];
-    }
-    first_dry = std::min(first_dry, dry);
-  }
-  return std::isinf(first_dry) ? 0 : std::max(0.0, first_dry - session_.now());
+  // Something other than a result is awaited: it may come any time.
+  if (kept_rows_.fetches_in_flight() != 0 || reductions_.awaiting_any()) return 0;
+  return queues_.quiet_seconds();
 }
 
 void MasterEngine::call_step() {
   step_start_frame_ = frame_;
-  in_step_ = true;
-  step_not_ready_ = false;
-  step_entered_buffer_ = false;
+  call_ = {true, false, false};
   const bool more = step_(master_, state_, frame_.data());
-  in_step_ = false;
-  if (step_not_ready_) {
+  call_.active = false;
+  if (call_.not_ready) {
     frame_ = step_start_frame_;  // the state runs again from its start once a commit happened
     step_blocked_ = true;
   } else if (!more) {
@@ -201,16 +170,16 @@ void MasterEngine::call_step() {
 }
 
 void MasterEngine::begin_event(bool enters_buffer) {
-  if (!in_step_) throw std::logic_error("mssp: a Master event was raised outside the step function");
-  if (step_entered_buffer_ && enters_buffer)
+  if (!call_.active) throw std::logic_error("mssp: a Master event was raised outside the step function");
+  if (call_.entered_buffer && enters_buffer)
     throw std::logic_error("mssp: the step function raised two issue/branch events in one call");
-  if (enters_buffer) step_entered_buffer_ = true;
+  if (enters_buffer) call_.entered_buffer = true;
 }
 
 bool MasterEngine::fields_committed(const std::vector<int>& fields) const {
   for (int f : fields) {
     field_at(program_, f);  // checks the id
-    if (awaiting_sum(f)) return false;
+    if (reductions_.awaiting_sum(f)) return false;
   }
   for (auto it = rob_.begin(); it != rob_.end(); ++it) {
     if (it->kind != EntryKind::Instance) continue;
@@ -221,12 +190,12 @@ bool MasterEngine::fields_committed(const std::vector<int>& fields) const {
 }
 
 bool MasterEngine::readable_here(const std::vector<int>& fields) {
-  return fields_committed(fields) && !bring_home(fields);
+  return fields_committed(fields) && !kept_rows_.bring_home(fields);
 }
 
 void MasterEngine::issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals,
                          std::initializer_list<Halo> halos) {
-  if (step_not_ready_) return;  // this step call is being undone
+  if (call_.not_ready) return;  // this step call is being undone
   begin_event(true);
   const BlockInfo& info = block_at(program_, block);
   if (info.kind == BlockKind::ParallelFor && info.chunk < 0)
@@ -246,7 +215,7 @@ void MasterEngine::issue(int block, std::int64_t lo, std::int64_t hi, Buffer loc
 }
 
 bool MasterEngine::branch(int site, std::initializer_list<int> fields, Condition condition) {
-  if (step_not_ready_) return false;
+  if (call_.not_ready) return false;
   const std::vector<int> fields_read(fields);
   if (site < 0 || site >= static_cast<int>(program_.branch_sites.size()))
     throw std::logic_error("mssp: branch site " + std::to_string(site) + " is not in the program's tables");
@@ -262,7 +231,7 @@ bool MasterEngine::branch(int site, std::initializer_list<int> fields, Condition
     return outcome;
   }
   if (!config_.speculation) {
-    step_not_ready_ = true;
+    call_.not_ready = true;
     return false;
   }
   begin_event(true);
@@ -279,13 +248,13 @@ bool MasterEngine::branch(int site, std::initializer_list<int> fields, Condition
 }
 
 bool MasterEngine::wait_for(std::initializer_list<int> field_list) {
-  if (step_not_ready_) return false;
+  if (call_.not_ready) return false;
   const std::vector<int> fields(field_list);
-  if (!in_step_) throw std::logic_error("mssp: wait_for outside the step function");
+  if (!call_.active) throw std::logic_error("mssp: wait_for outside the step function");
   if (readable_here(fields)) return true;
-  if (step_entered_buffer_)
+  if (call_.entered_buffer)
     throw std::logic_error("mssp: the step function waited for fields after an issue/branch in the same call");
-  step_not_ready_ = true;
+  call_.not_ready = true;
   return false;
 }
 
@@ -332,29 +301,6 @@ bool MasterEngine::feed_pending() {
     fed = true;
   }
   return fed;
-}
-
-// ---- faults -------------------------------------------------------------------------------
-
-std::string MasterEngine::describe_runs_of(int slave) const {
-  if (outstanding_[slave].empty()) return "while idle";
-  const OutstandingRun& r = outstanding_[slave].front();
-  return "while running " + describe_instance(program_.blocks[r.block], r.lo, r.hi);
-}
-
-void MasterEngine::check_slaves() {
-  const double now = session_.now();
-  for (std::size_t s = 0; s < session_.slaves.size(); ++s) {
-    const SlaveProcess& slave = session_.slaves[s];
-    if (!session_.slave_alive(slave))
-      session_.fail("slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) + " on " +
-                    slave.host + ") died " + describe_runs_of(static_cast<int>(s)));
-    // Simulated time passes in jumps as long as a block's computation: silence means nothing.
-    if (!kSimulatedMpi && !outstanding_[s].empty() && now - slave.last_heard > config_.slave_timeout)
-      session_.fail("slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) + " on " +
-                    slave.host + ") stopped answering for " + std::to_string(now - slave.last_heard) + " s " +
-                    describe_runs_of(static_cast<int>(s)));
-  }
 }
 
 namespace detail {

@@ -18,8 +18,8 @@ bool MasterEngine::runs_here(const Entry& entry) const {
   const double last = block_seconds_[entry.block];
   if (block.kind != BlockKind::Block || last < 0 || last >= kTinyBlockSeconds) return false;
   for (const Access& a : *entry.accesses)
-    if (a.mode == Mode::Reduce || program_.fields[a.field].residence == Residence::Slaves || awaiting_sum(a.field) ||
-        any_kept(a.field, access_range(a, entry.lo, entry.hi, versions_.size(a.field))))
+    if (a.mode == Mode::Reduce || program_.fields[a.field].residence == Residence::Slaves ||
+        reductions_.awaiting_sum(a.field) || kept_rows_.any_kept(a.field, access_range(a, entry.lo, entry.hi, versions_.size(a.field))))
       return false;
   return true;
 }

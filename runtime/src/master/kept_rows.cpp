@@ -19,28 +19,60 @@
 
 #include "versions/field_generation.h"
 #include "wire/instance_access.h"
-#include "master/engine.h"
+#include "master/kept_rows.h"
 #include "wire/protocol.h"
 #include "wire/wire_messages.h"
 
 namespace mssp {
 
-bool MasterEngine::keeps_rows(int field) const {
+KeptRows::KeptRows(MasterSession& session, void* state, const FieldVersions& versions, const ReorderBuffer& rob)
+    : session_(session),
+      program_(session.program),
+      state_(state),
+      versions_(versions),
+      rob_(rob),
+      read_whole_(fields_read_whole(session.program)) {}
+
+void KeptRows::reset(const std::vector<std::int64_t>& sizes) {
+  keepers_.assign(program_.fields.size(), PiecewiseVersions());
+  fetching_.assign(program_.fields.size(), PiecewiseVersions());
+  for (std::size_t f = 0; f < program_.fields.size(); ++f) {
+    if (!keeps_rows(static_cast<int>(f))) continue;
+    keepers_[f].assign_all(sizes[f], -1);
+    fetching_[f].assign_all(sizes[f], 0);
+  }
+}
+
+void KeptRows::whole_written(int field, std::int64_t size) {
+  if (!keeps_rows(field)) return;
+  keepers_[field].assign_all(size, -1);
+  fetching_[field].assign_all(size, 0);
+}
+
+void KeptRows::kept(int field, ElementRange range, int slave) {
   const FieldInfo& f = program_.fields[field];
-  return f.residence == Residence::Slaves || (config_.owner_residence && f.shape != FieldShape::Whole &&
+  if (!keeps_rows(field)) throw ProtocolError(std::string("kept rows of field '") + f.name + "', which no slave keeps");
+  if (range.first < 0 || range.first > range.second || range.second > versions_.size(field))
+    throw ProtocolError(std::string("kept rows outside field '") + f.name + "'");
+  keepers_[field].assign(range, slave);
+}
+
+bool KeptRows::keeps_rows(int field) const {
+  const FieldInfo& f = program_.fields[field];
+  return f.residence == Residence::Slaves || (session_.config.owner_residence && f.shape != FieldShape::Whole &&
                                               !read_whole_[field]);
 }
 
-bool MasterEngine::any_kept(int field, ElementRange range) const {
+bool KeptRows::any_kept(int field, ElementRange range) const {
   if (!keeps_rows(field)) return false;
   bool kept = false;
-  row_keepers_[field].for_each(range, [&](std::int64_t, std::int64_t, std::int64_t slave) { kept = kept || slave >= 0; });
+  keepers_[field].for_each(range, [&](std::int64_t, std::int64_t, std::int64_t slave) { kept = kept || slave >= 0; });
   return kept;
 }
 
-std::int64_t MasterEngine::older_toucher(const Entry& entry, int field, ElementRange range, bool branches) const {
+std::int64_t KeptRows::older_toucher(const Entry& entry, int field, ElementRange range, bool branches) const {
   const std::int64_t size = versions_.size(field);
-  const std::int64_t toucher = oldest_older_access(entry, field, [&](const Access& a, const Entry& older) {
+  const std::int64_t toucher = rob_.oldest_older_access(entry, field, [&](const Access& a, const Entry& older) {
     const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
     return whole || overlaps(access_range(a, older.lo, older.hi, size), range);
   });
@@ -51,7 +83,7 @@ std::int64_t MasterEngine::older_toucher(const Entry& entry, int field, ElementR
   return toucher;
 }
 
-MasterEngine::Placement MasterEngine::kept_rows_placement(const Entry& entry, bool guesses) {
+Placement KeptRows::placement(const Entry& entry, bool guesses) {
   struct Kept {
     int field;
     ElementRange range;
@@ -73,7 +105,7 @@ MasterEngine::Placement MasterEngine::kept_rows_placement(const Entry& entry, bo
       if (const std::int64_t older = older_toucher(entry, a.field, range, kept)) return Placement::not_ready(older);
       continue;
     }
-    row_keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
+    keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
       if (slave < 0) return;
       reads.push_back({a.field, {first, last}, static_cast<int>(slave)});
       kept_by[static_cast<int>(slave)] += last - first;
@@ -85,36 +117,36 @@ MasterEngine::Placement MasterEngine::kept_rows_placement(const Entry& entry, bo
   bool fetching = false;
   for (const Kept& k : reads) {
     if (k.slave == keeper) continue;
-    fetch_kept_rows(k.field, k.range);
+    fetch(k.field, k.range);
     fetching = true;
   }
   return fetching ? Placement::not_ready(0) : Placement::on(keeper);
 }
 
-bool MasterEngine::bring_home(int field, ElementRange range) {
+bool KeptRows::bring_home(int field, ElementRange range) {
   if (!any_kept(field, range)) return false;
-  fetch_kept_rows(field, range);
+  fetch(field, range);
   return true;
 }
 
-bool MasterEngine::bring_home(const std::vector<int>& fields) {
+bool KeptRows::bring_home(const std::vector<int>& fields) {
   bool fetching = false;
   for (int field : fields) fetching |= bring_home(field, {0, versions_.size(field)});
   return fetching;
 }
 
-void MasterEngine::bring_everything_home() {
+void KeptRows::bring_everything_home() {
   // Scratch fields are the user's word that nothing outside the program function reads them.
   for (std::size_t f = 0; f < program_.fields.size(); ++f)
     if (program_.fields[f].residence != Residence::Slaves) bring_home(static_cast<int>(f), {0, versions_.size(f)});
 }
 
-void MasterEngine::fetch_kept_rows(int field, ElementRange range) {
+void KeptRows::fetch(int field, ElementRange range) {
   // One Fetch per keeper for the rows not already asked for.
   std::vector<std::pair<std::int64_t, ElementRange>> wanted;  // keeper, rows
-  row_keepers_[field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
+  keepers_[field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
     if (slave < 0) return;
-    rows_fetching_[field].for_each({first, last}, [&](std::int64_t a, std::int64_t b, std::int64_t asked) {
+    fetching_[field].for_each({first, last}, [&](std::int64_t a, std::int64_t b, std::int64_t asked) {
       if (!asked) wanted.push_back({slave, {a, b}});
     });
   });
@@ -123,31 +155,29 @@ void MasterEngine::fetch_kept_rows(int field, ElementRange range) {
     request.put<std::uint32_t>(1);
     put_message(request, RowRange{field, rows.first, rows.second});
     session_.channel.send(session_.slaves[slave].rank, kFetch, std::move(request));
-    rows_fetching_[field].assign(rows, 1);
+    fetching_[field].assign(rows, 1);
     ++fetches_in_flight_;
   }
 }
 
-void MasterEngine::receive_fetched(int slave, Buffer& body) {
+void KeptRows::receive_fetched(int slave, Buffer& body) {
   const auto count = body.get<std::uint32_t>();
   for (std::uint32_t i = 0; i < count; ++i) {
     const auto [field, lo, hi] = get_message<RowRange>(body);
     const FieldInfo& f = field_at(program_, field);
     if (!keeps_rows(field)) throw ProtocolError(std::string("fetched rows of field '") + f.name + "', which no slave keeps");
     bool asked = true;
-    row_keepers_[field].for_each({lo, hi}, [&](std::int64_t, std::int64_t, std::int64_t keeper) {
+    keepers_[field].for_each({lo, hi}, [&](std::int64_t, std::int64_t, std::int64_t keeper) {
       asked = asked && keeper == slave;
     });
     if (!asked) throw ProtocolError(std::string("fetched rows of field '") + f.name + "' that this slave does not keep");
     get_bytes_in_place(body, f, [&](Buffer& data) { load_checked_range(f, state_, lo, hi, data); });
     bump_field_generation(field);
-    row_keepers_[field].assign({lo, hi}, -1);  // the master's copy is the committed one again
-    rows_fetching_[field].assign({lo, hi}, 0);
+    keepers_[field].assign({lo, hi}, -1);  // the master's copy is the committed one again
+    fetching_[field].assign({lo, hi}, 0);
     --fetches_in_flight_;
   }
   if (body.remaining() != 0) throw ProtocolError("fetched rows have trailing bytes");
-  ++readiness_epoch_;  // instances waiting for these rows may go
-  step_blocked_ = false;  // and so may the master's own code
 }
 
 }  // namespace mssp

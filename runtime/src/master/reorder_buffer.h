@@ -89,6 +89,18 @@ class ReorderBuffer {
   bool holds(std::int64_t sequence) const { return !entries_.empty() && entries_.front().sequence <= sequence; }
   void pop_head() { entries_.pop_front(); }
 
+  // The oldest instance older than `entry` with an access to `field` for which
+  // matches(access, instance) holds, or 0: what every "older ..." query scans.
+  template <class Matches>
+  std::int64_t oldest_older_access(const Entry& entry, int field, Matches matches) const {
+    for (auto it = entries_.begin(); it != entries_.end() && it->sequence < entry.sequence; ++it) {
+      if (it->kind != EntryKind::Instance) continue;
+      for (const Access& a : *it->accesses)
+        if (a.field == field && matches(a, *it)) return it->sequence;
+    }
+    return 0;
+  }
+
   // Removes every entry younger than `sequence`, returning them oldest first.
   std::vector<Entry> drop_younger_than(std::int64_t sequence) {
     std::vector<Entry> dropped;

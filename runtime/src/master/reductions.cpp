@@ -7,23 +7,40 @@
 // of merges between slaves. Until the sum is in, the field is not committed.
 #include <algorithm>
 
-#include "versions/field_generation.h"
-#include "master/engine.h"
+#include "master/reductions.h"
+#include "master/instance_sizing.h"
 #include "wire/protocol.h"
 #include "wire/wire_messages.h"
 
 namespace mssp {
 
-void MasterEngine::keep_partial_here(const Entry& entry, int field, Buffer bytes) {
-  partials_here_.keep(field, entry.run, std::move(bytes));
-  add_to_tree(entry, field, {-1, entry.run});
+Reductions::Reductions(MasterSession& session, void* state)
+    : session_(session),
+      program_(session.program),
+      state_(state),
+      on_slaves_(session.config.partials_on_slaves(session.slaves.size())),
+      scratch_state_(session.program.state.create(), session.program.state.destroy),
+      here_([this](int field, Buffer& into, Buffer& from) {
+        return add_partials(program_.fields[field], scratch_state_.get(), into, from);
+      }) {}
+
+void Reductions::reset() {
+  reductions_.assign(program_.fields.size(), FieldReduction());
+  open_.clear();
+  sums_awaited_ = 0;
 }
 
-void MasterEngine::add_to_tree(const Entry& entry, int field, KeptPartial holder) {
+void Reductions::add_here(const Entry& entry, int field, Buffer bytes) {
+  here_.keep(field, entry.run, std::move(bytes));
+  add(entry, field, {-1, entry.run});
+}
+
+void Reductions::add_kept(const Entry& entry, int field) { add(entry, field, {entry.slave, entry.run}); }
+void Reductions::add(const Entry& entry, int field, KeptPartial holder) {
   FieldReduction& reduction = reductions_[field];
   if (reduction.tree.empty()) {
     reduction.occurrence = entry.occurrence;
-    open_reductions_.push_back(field);
+    open_.push_back(field);
   } else if (reduction.occurrence != entry.occurrence) {
     throw ProtocolError(std::string("partial of field '") + program_.fields[field].name +
                         "' from a new loop before the last one's sum");
@@ -31,12 +48,12 @@ void MasterEngine::add_to_tree(const Entry& entry, int field, KeptPartial holder
   order_merges(field, reduction.tree.add(holder, InstanceSizer::leaves_of(entry.leaf, entry.lo, entry.hi)));
 }
 
-void MasterEngine::order_merges(int field, const std::vector<PartialMerge>& merges) {
+void Reductions::order_merges(int field, const std::vector<PartialMerge>& merges) {
   for (const PartialMerge& m : merges) {
     if ((m.into.slave < 0) != (m.from.slave < 0))
       throw std::logic_error("mssp: a merge between the master's partials and a slave's");
     if (m.into.slave < 0) {
-      partials_here_.merge(field, m.into.run, m.step, m.from.run, true);
+      here_.merge(field, m.into.run, m.step, m.from.run, true);
       continue;
     }
     const bool here = m.into.slave == m.from.slave;
@@ -50,26 +67,24 @@ void MasterEngine::order_merges(int field, const std::vector<PartialMerge>& merg
   }
 }
 
-void MasterEngine::finish_reductions_after(std::int64_t occurrence) {
-  const bool continues = (!rob_.empty() && rob_.head().kind == EntryKind::Instance &&
-                          rob_.head().occurrence == occurrence) ||
-                         (pending_.active && pending_.occurrence == occurrence);
-  if (continues) return;
-  for (auto it = open_reductions_.begin(); it != open_reductions_.end();) {
+std::vector<int> Reductions::finish_after(std::int64_t occurrence, bool continues) {
+  std::vector<int> folded;
+  if (continues) return folded;
+  for (auto it = open_.begin(); it != open_.end();) {
     const int field = *it;
     FieldReduction& reduction = reductions_[field];
     if (reduction.occurrence != occurrence) {
       ++it;
       continue;
     }
-    it = open_reductions_.erase(it);
+    it = open_.erase(it);
     reduction.parts = reduction.tree.take_subtrees();
     reduction.part_sums.assign(reduction.parts.size(), Buffer());
     reduction.parts_missing = 0;
     for (std::size_t i = 0; i < reduction.parts.size(); ++i) {
       const KeptPartial& part = reduction.parts[i];
       if (part.slave < 0) {
-        auto sum = partials_here_.give_back(field, part.run);
+        auto sum = here_.give_back(field, part.run);
         if (sum.size() != 1) throw std::logic_error("mssp: a partial sum of the master's is incomplete");
         reduction.part_sums[i] = std::move(sum.front().bytes);
         continue;
@@ -80,14 +95,16 @@ void MasterEngine::finish_reductions_after(std::int64_t occurrence) {
       ++reduction.parts_missing;
     }
     if (reduction.parts_missing == 0) {
-      fold_and_commit(field);
+      fold(field);
+      folded.push_back(field);
     } else {
       ++sums_awaited_;
     }
   }
+  return folded;
 }
 
-void MasterEngine::fold_and_commit(int field) {
+void Reductions::fold(int field) {
   FieldReduction& reduction = reductions_[field];
   const FieldInfo& f = program_.fields[field];
   Buffer sum = std::move(reduction.part_sums.back());
@@ -101,11 +118,9 @@ void MasterEngine::fold_and_commit(int field) {
   if (sum.remaining() != 0) throw ProtocolError(std::string("sum of field '") + f.name + "' has trailing bytes");
   reduction.parts.clear();
   reduction.part_sums.clear();
-  versions_.commit(field, {0, f.size(state_)}, ++commit_version_, -1, 0);
-  bump_field_generation(field);
 }
 
-void MasterEngine::receive_sum(Buffer& body) {
+std::optional<int> Reductions::receive_sum(Buffer& body) {
   const auto [field, run] = get_message<GivenHeader>(body);
   const FieldInfo& f = field_at(program_, field);
   FieldReduction& reduction = reductions_[field];
@@ -117,18 +132,15 @@ void MasterEngine::receive_sum(Buffer& body) {
                         ", which nobody asked for");
   reduction.part_sums[i] = get_bytes(body);
   if (body.remaining() != 0) throw ProtocolError("sum message has trailing bytes");
-  if (--reduction.parts_missing > 0) return;
-  fold_and_commit(field);
+  if (--reduction.parts_missing > 0) return std::nullopt;
+  fold(field);
   --sums_awaited_;
-  ++readiness_epoch_;
-  step_blocked_ = false;
+  return field;
 }
 
-bool MasterEngine::awaiting_sum(int field) const { return reductions_[field].parts_missing > 0; }
-
-void MasterEngine::drop_kept_partials(const Entry& entry) {
+void Reductions::drop(const Entry& entry) {
   const auto& accesses = program_.blocks[entry.block].accesses;
-  if (!partials_on_slaves_ ||
+  if (!on_slaves_ ||
       std::none_of(accesses.begin(), accesses.end(), [](const Access& a) { return a.mode == Mode::Reduce; }))
     return;
   Buffer drop;
