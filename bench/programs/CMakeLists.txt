@@ -25,3 +25,10 @@ foreach(program cg jacobi kmeans sieve gravity forest)
   set_tests_properties(bench_programs_${program} PROPERTIES TIMEOUT 120
                        ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 endforeach()
+
+# CG's bytes through the master per iteration stay flat when the grid grows 16 times; the
+# halos go from slave to slave.
+add_test(NAME bench_programs_cg_halo_bytes
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/halo_bytes.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:cg>)
+set_tests_properties(bench_programs_cg_halo_bytes PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -93,7 +93,7 @@ void decode_writes(mssp::Buffer& message, FuzzState& state) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  const std::uint8_t which = data[0] % 8;
+  const std::uint8_t which = data[0] % 9;
   mssp::Buffer message(std::vector<std::uint8_t>(data + 1, data + size));
   FuzzState state;
   try {
@@ -135,7 +135,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 6:
         mssp::get_message<mssp::MergeOrder>(message);
         mssp::get_message<mssp::SendOrder>(message);
+        mssp::get_message<mssp::ForwardOrder>(message);
         break;
+      case 7: {  // kept rows from another slave, with their data
+        const auto rows = mssp::get_message<mssp::RowsHeader>(message);
+        mssp::Buffer bytes = mssp::get_bytes(message);
+        mssp::load_checked_range(mssp::field_at(program(), rows.field), &state, rows.lo, rows.hi, bytes);
+        break;
+      }
       default:
         mssp::get_message<mssp::GiveBackOrder>(message);
         mssp::get_message<mssp::DropOrder>(message);

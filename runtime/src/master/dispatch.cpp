@@ -48,7 +48,7 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
   const BlockInfo& block = program_.blocks[entry.block];
   // A field whose sum is on its way is not committed: nothing may read or write it yet.
   for (const Access& a : block.accesses)
-    if (reductions_.awaiting_sum(a.field)) return {false, {}};
+    if (reductions_.awaiting_sum(a.field)) return not_ready_until(0);
   if (block.kind == BlockKind::SequentialFor) {
     for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it)
       if (it->kind == EntryKind::Instance && it->block == entry.block) return not_ready_until(it->sequence);
@@ -72,17 +72,18 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
     if (!config_.speculation || speculation == block.speculate.end() ||
         program_.fields[a.field].scalar == ScalarKind::None)
       return not_ready_until(writer);
-    if (!config_.predict_always && !predictors_.of(entry.block, *speculation).confident()) return {false, {}};
+    if (!config_.predict_always && !predictors_.of(entry.block, *speculation).confident()) return not_ready_until(0);
     to_predict.push_back(&*speculation);
   }
-  const Placement placement = kept_rows_.placement(entry, !to_predict.empty());
-  if (!placement.ready) return placement.waits_for != 0 ? not_ready_until(placement.waits_for) : Readiness{false, {}};
+  Placement placement = kept_rows_.placement(entry, !to_predict.empty());
+  if (!placement.ready) return not_ready_until(placement.waits_for);
   Readiness r;
   r.keeper = placement.slave;
+  r.forwards = std::move(placement.forwards);
   const std::int64_t distance = to_predict.empty() ? 0 : prediction_distance(entry);
   for (const Speculation* speculation : to_predict) {
     const auto guess = predictors_.of(entry.block, *speculation).predict_ahead(distance);
-    if (!guess) return {false, {}};
+    if (!guess) return not_ready_until(0);
     r.predictions.push_back({speculation->field, scalar_to_bytes(program_.fields[speculation->field], *guess)});
   }
   return r;
@@ -164,7 +165,9 @@ GatheredBody MasterEngine::encode_run(const Entry& entry, int slave, const Readi
   header.leaf = entry.leaf;
   header.chunk = entry.chunk;
   header.keep_rows = config_.owner_residence ? 1 : 0;
+  header.rows_from_peers = static_cast<std::uint32_t>(readiness.forwards.size());
   put_message(message, header);
+  for (const Forward& f : readiness.forwards) versions_.mark_sent(slave, f.field, f.rows);  // not from here
   const std::size_t count_at = message.size();
   std::uint32_t count = 0;
   message.put(count);  // filled in below
@@ -224,6 +227,10 @@ GatheredBody MasterEngine::encode_run(const Entry& entry, int slave, const Readi
 void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   const std::int64_t run = next_run_++;
   GatheredBody body = encode_run(entry, slave, readiness, run);
+  for (const Forward& f : readiness.forwards) {
+    kept_rows_.forward(f, slave, run);
+    stats_.rows_between_slaves += f.rows.second - f.rows.first;
+  }
   entry.status = InstanceStatus::Running;
   entry.slave = slave;
   entry.run = run;

@@ -141,6 +141,7 @@ Stats MasterEngine::run() {
   t.branch_mispredictions += stats_.branch_mispredictions;
   t.bytes_sent += stats_.bytes_sent;
   t.bytes_received += stats_.bytes_received;
+  t.rows_between_slaves += stats_.rows_between_slaves;
   t.master_idle_seconds += stats_.master_idle_seconds;
   t.wall_seconds += stats_.wall_seconds;  // MSSP_STATS: written when the master ends (shutdown)
   return stats_;

@@ -59,9 +59,11 @@ class MasterEngine {
     bool ready = true;
     std::vector<ConsumedPrediction> predictions;
     int keeper = -1;  // the slave that keeps the scratch rows it reads, or -1: any slave
+    std::vector<Forward> forwards;  // rows other keepers send to it
     // Not ready until this older entry commits (no guess can stand in for what it writes), or 0.
     std::int64_t waits_for = 0;
   };
+  // Not ready until the older entry `sequence` leaves, or, with 0, until anything changes.
   static Readiness not_ready_until(std::int64_t sequence) {
     Readiness r;
     r.ready = false;

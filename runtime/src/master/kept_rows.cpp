@@ -5,9 +5,12 @@
 // trip after the writers committed and behind the keepers' queued blocks, made an n-body's
 // force loop 1.85 times slower than having it sent back as it was made. An instance that
 // reads kept rows runs where most of them are; the few kept elsewhere (the edge of another
-// slave's range) come back to the master first and go out from there. The master's own code (wait_for, a branch
-// condition, a block it runs itself) and the caller, when the program function returns, get
-// the rows fetched back.
+// slave's range: a stencil's halo) go there from their keeper on the master's order, sent at
+// the same time as the run, never through the master (fetching them first cost a round trip
+// before every halo loop). Their keeper sends its copy as soon as it is between blocks: that
+// copy is the committed one, since a writer of kept rows goes only once no older instance
+// reads them. The master's own code (wait_for, a branch condition, a block it runs itself)
+// and the caller, when the program function returns, get the rows fetched back.
 //
 // A kept row has one committed copy: the keeper's. An instance that writes kept rows, or rows
 // an older instance in flight writes, goes only once no older instance reads or writes them;
@@ -114,13 +117,17 @@ Placement KeptRows::placement(const Entry& entry, bool guesses) {
   if (kept_by.empty()) return Placement::anywhere();
   const int keeper = std::max_element(kept_by.begin(), kept_by.end(),
                                       [](const auto& x, const auto& y) { return x.second < y.second; })->first;
-  bool fetching = false;
-  for (const Kept& k : reads) {
-    if (k.slave == keeper) continue;
-    fetch(k.field, k.range);
-    fetching = true;
-  }
-  return fetching ? Placement::not_ready(0) : Placement::on(keeper);
+  std::vector<Forward> forwards;
+  for (const Kept& k : reads)
+    if (k.slave != keeper) forwards.push_back({k.field, k.range, k.slave});
+  return Placement::on(keeper, std::move(forwards));
+}
+
+void KeptRows::forward(const Forward& forward, int to, std::int64_t run) {
+  Buffer order;
+  const RowsHeader rows{forward.field, forward.rows.first, forward.rows.second, run};
+  put_message(order, ForwardOrder{rows, session_.slaves[to].rank});
+  session_.channel.send(session_.slaves[forward.from].rank, kForward, std::move(order));
 }
 
 bool KeptRows::bring_home(int field, ElementRange range) {
@@ -165,12 +172,14 @@ void KeptRows::receive_fetched(int slave, Buffer& body) {
   for (std::uint32_t i = 0; i < count; ++i) {
     const auto [field, lo, hi] = get_message<RowRange>(body);
     const FieldInfo& f = field_at(program_, field);
-    if (!keeps_rows(field)) throw ProtocolError(std::string("fetched rows of field '") + f.name + "', which no slave keeps");
+    if (!keeps_rows(field))
+      throw ProtocolError(std::string("fetched rows of field '") + f.name + "', which no slave keeps");
     bool asked = true;
     keepers_[field].for_each({lo, hi}, [&](std::int64_t, std::int64_t, std::int64_t keeper) {
       asked = asked && keeper == slave;
     });
-    if (!asked) throw ProtocolError(std::string("fetched rows of field '") + f.name + "' that this slave does not keep");
+    if (!asked)
+      throw ProtocolError(std::string("fetched rows of field '") + f.name + "' that this slave does not keep");
     get_bytes_in_place(body, f, [&](Buffer& data) { load_checked_range(f, state_, lo, hi, data); });
     bump_field_generation(field);
     keepers_[field].assign({lo, hi}, -1);  // the master's copy is the committed one again

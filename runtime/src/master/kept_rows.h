@@ -15,14 +15,22 @@
 
 namespace mssp {
 
+// Rows an instance reads that another slave keeps: that slave sends them to the instance's.
+struct Forward {
+  int field;
+  ElementRange rows;
+  int from;  // the keeper
+};
+
 // Where an instance may run as far as kept rows go.
 struct Placement {
   bool ready = true;
   int slave = -1;              // the slave that keeps most of what it reads, or -1: any
   std::int64_t waits_for = 0;  // not ready until this older entry leaves, or 0
+  std::vector<Forward> forwards;  // what the other keepers send to `slave`
   static Placement anywhere() { return {}; }
-  static Placement on(int slave) { return {true, slave, 0}; }
-  static Placement not_ready(std::int64_t sequence) { return {false, -1, sequence}; }
+  static Placement on(int slave, std::vector<Forward> forwards) { return {true, slave, 0, std::move(forwards)}; }
+  static Placement not_ready(std::int64_t sequence) { return {false, -1, sequence, {}}; }
 };
 
 class KeptRows {
@@ -34,14 +42,17 @@ class KeptRows {
 
   bool keeps_rows(int field) const;  // partitioned writes of the field stay on their slave
   bool any_kept(int field, ElementRange range) const;
-  // Where `entry` may run; rows it reads that are kept away from that slave are asked back.
-  // `guesses`: it would consume predictions (and so could be squashed).
+  // Where `entry` may run: on the slave keeping most of the rows it reads; the rows kept by
+  // others go to it slave to slave (forward()). `guesses`: it would consume predictions (and
+  // so could be squashed).
   Placement placement(const Entry& entry, bool guesses);
 
   // Fetches the kept rows of `range` (of every row of `fields`): whether any had to be asked for.
   bool bring_home(int field, ElementRange range);
   bool bring_home(const std::vector<int>& fields);
   void bring_everything_home();  // when the program function returns: all but scratch fields
+  // Orders the keeper to send the rows to `to` for its run `run`.
+  void forward(const Forward& forward, int to, std::int64_t run);
   int fetches_in_flight() const { return fetches_in_flight_; }
   // A Fetched message from `slave`: its rows are the master's committed copy again.
   void receive_fetched(int slave, Buffer& body);

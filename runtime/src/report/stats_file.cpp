@@ -14,6 +14,7 @@ std::string stats_json(const Stats& s, int slaves, bool speculation) {
                                {"branch_mispredictions", s.branch_mispredictions},
                                {"bytes_sent", s.bytes_sent},
                                {"bytes_received", s.bytes_received},
+                               {"rows_between_slaves", s.rows_between_slaves},
                                {"master_idle_seconds", s.master_idle_seconds},
                                {"wall_seconds", s.wall_seconds},
                                {"slaves", slaves},

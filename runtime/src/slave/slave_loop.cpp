@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -116,6 +117,7 @@ class Slave {
     keep_rows_ = header.keep_rows != 0;
     apply_updates(message);
     if (message.remaining() != 0) throw ProtocolError("run message has trailing bytes");
+    load_peer_rows(run_, header.rows_from_peers);
     heartbeat.set_busy(true);
     printed_.begin();
     const auto started = std::chrono::steady_clock::now();
@@ -139,6 +141,34 @@ class Slave {
   // After a block threw: its output goes to the slave's own stderr and stdout again.
   void stop_capturing() { printed_.abandon(); }
 
+  // A Forward order: the Rows message for the slave it names, from this slave's copy.
+  Buffer forwarded(Buffer& order, int& to_rank) {
+    const auto [header, to] = get_message<ForwardOrder>(order);
+    if (order.remaining() != 0) throw ProtocolError("forward order has trailing bytes");
+    const FieldInfo& field = field_at(program_, header.field);
+    check_rows(field, header.lo, header.hi, "forward");
+    to_rank = to;
+    Buffer rows;
+    put_message(rows, header);
+    put_bytes_in_place(rows, [&](Buffer& data) { field.save_range(state_.get(), header.lo, header.hi, data); });
+    return rows;
+  }
+  // Rows from another slave, kept until the run they are for starts.
+  void receive_rows(Buffer& body) {
+    auto header = get_message<RowsHeader>(body);
+    field_at(program_, header.field);  // checks the id
+    peer_rows_[header.run].push_back({header, get_bytes(body)});
+    if (body.remaining() != 0) throw ProtocolError("rows message has trailing bytes");
+  }
+  // Whether a Run may start: every Rows message it waits for is in.
+  bool can_start(Message& run_message) {
+    if (run_message.tag != kRun) return true;
+    const auto header = get_message<RunMessage>(run_message.body);
+    run_message.body.rewind();
+    const auto arrived = peer_rows_.find(header.run);
+    return header.rows_from_peers == (arrived == peer_rows_.end() ? 0 : arrived->second.size());
+  }
+
   // The kept rows the master asks back (a Fetch): what this slave's copy holds now.
   Buffer fetched(Buffer& request) {
     const auto count = request.get<std::uint32_t>();
@@ -147,8 +177,7 @@ class Slave {
     for (std::uint32_t i = 0; i < count; ++i) {
       const auto rows = get_message<RowRange>(request);
       const FieldInfo& f = field_at(program_, rows.field);
-      if (rows.lo < 0 || rows.lo > rows.hi || rows.hi > f.size(state_.get()))
-        throw ProtocolError(std::string("fetch of rows outside field '") + f.name + "'");
+      check_rows(f, rows.lo, rows.hi, "fetch");
       put_message(reply, rows);
       put_bytes_in_place(reply, [&](Buffer& data) { f.save_range(state_.get(), rows.lo, rows.hi, data); });
     }
@@ -157,6 +186,26 @@ class Slave {
   }
 
  private:
+  void check_rows(const FieldInfo& f, std::int64_t lo, std::int64_t hi, const char* what) const {
+    if (lo < 0 || lo > hi || hi > f.size(state_.get()))
+      throw ProtocolError(std::string(what) + " of rows outside field '" + f.name + "'");
+  }
+
+  // After the run's updates (a vector's length first): the rows other slaves sent for it.
+  void load_peer_rows(std::int64_t run, std::uint32_t expected) {
+    const auto arrived = peer_rows_.find(run);
+    if (expected == 0 && arrived == peer_rows_.end()) return;
+    if (arrived == peer_rows_.end() || arrived->second.size() != expected)
+      throw ProtocolError("run " + std::to_string(run) + " started without the rows other slaves send it");
+    for (PeerRows& rows : arrived->second) {
+      const FieldInfo& f = field_at(program_, rows.header.field);
+      load_checked_range(f, state_.get(), rows.header.lo, rows.header.hi, rows.bytes);
+      if (rows.bytes.remaining() != 0) throw ProtocolError("rows message has trailing bytes");
+      bump_field_generation(rows.header.field);
+    }
+    peer_rows_.erase(arrived);
+  }
+
   void zero_reduced(const BlockInfo& block) {
     for (const Access& a : block.accesses) {
       if (a.mode != Mode::Reduce) continue;
@@ -320,6 +369,11 @@ class Slave {
   BlockOutput printed_;         // what the current run prints
   std::vector<std::vector<Buffer>> chunk_partials_;  // [chunk][reduce access] of run_chunks
   bool keep_rows_ = false;      // the current run's partitioned writes stay here (MSSP_RESIDENCE=owner)
+  struct PeerRows {
+    RowsHeader header;
+    Buffer bytes;
+  };
+  std::map<std::int64_t, std::vector<PeerRows>> peer_rows_;  // run -> rows other slaves sent for it
 };
 
 }  // namespace
@@ -356,25 +410,37 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
   auto partial_traffic = [](const Message& m) {
     return m.tag == kMerge || m.tag == kSend || m.tag == kGiveBack || m.tag == kPartial;
   };
-  // Everything the master sends is handled in order, but partial-sum traffic at once: a merge
-  // queued behind a block would wait the block's whole run, and the sum the master waits for
-  // at the end of the loop with it.
+  // Everything the master sends is handled in order, but partial-sum traffic and forwards of
+  // kept rows at once: a merge queued behind a block would wait the block's whole run, and the
+  // sum the master waits for at the end of the loop with it; rows another slave waits for are
+  // committed here already (no writer of kept rows goes while an older reader is in flight).
   std::deque<Message> in_order;
   int status = 0;
   for (;;) {
     try {
       while (auto message = channel.try_receive()) {
         waiter.progressed();
-        if (message->source != kMaster && message->tag != kPartial)
+        if (message->source != kMaster && message->tag != kPartial && message->tag != kRows)
           throw ProtocolError("unexpected message tag " + std::to_string(message->tag) + " from rank " +
                               std::to_string(message->source));
         if (partial_traffic(*message)) {
           send_partials(slave.partial_message(message->tag, message->body));
+        } else if (message->tag == kRows) {
+          slave.receive_rows(message->body);
+        } else if (message->tag == kForward) {
+          int to_rank = 0;
+          Buffer rows = slave.forwarded(message->body, to_rank);
+          peers.send(to_rank, kRows, std::move(rows));
+          peers.progress();
         } else {
           in_order.push_back(std::move(*message));
         }
       }
-      if (in_order.empty()) {
+      // A run waiting for rows from another slave counts as busy: the master must not take the
+      // wait for silence.
+      const bool waiting_for_rows = !in_order.empty() && !slave.can_start(in_order.front());
+      heartbeat.set_busy(waiting_for_rows);
+      if (in_order.empty() || waiting_for_rows) {
         channel.progress();
         peers.progress();
         channel.idle(waiter);

@@ -32,9 +32,10 @@ struct RunMessage {
   std::int64_t leaf = 0;   // iterations per reduction leaf of a sized loop (master/instance_sizing.h); 0: one partial
   std::int64_t chunk = 0;  // iterations per chunk of a run of chunks: a Partial per chunk; 0: one partial
   std::uint8_t keep_rows = 0;  // partitioned writes stay here and come back as Kept
+  std::uint32_t rows_from_peers = 0;  // Rows messages from other slaves the run waits for
   template <class Io, class Self>
   static void fields(Io& io, Self& m) {
-    io(m.run, m.block, m.lo, m.hi, m.locals, m.keep_partials, m.leaf, m.chunk, m.keep_rows);
+    io(m.run, m.block, m.lo, m.hi, m.locals, m.keep_partials, m.leaf, m.chunk, m.keep_rows, m.rows_from_peers);
   }
 };
 
@@ -63,6 +64,24 @@ struct RowRange {
   std::int64_t lo = 0, hi = 0;
   template <class Io, class Self>
   static void fields(Io& io, Self& m) { io(m.field, m.lo, m.hi); }
+};
+
+// Kept rows that go from slave to slave (master/kept_rows.h).
+// slave -> slave: rows [lo, hi) of `field` for run `run`; followed by their data.
+struct RowsHeader {
+  std::int32_t field = 0;
+  std::int64_t lo = 0, hi = 0;
+  std::int64_t run = 0;
+  template <class Io, class Self>
+  static void fields(Io& io, Self& m) { io(m.field, m.lo, m.hi, m.run); }
+};
+// master -> slave: send the Rows message `rows` from your copy (you keep them) to the slave of
+// rank to_rank.
+struct ForwardOrder {
+  RowsHeader rows;
+  std::int32_t to_rank = 0;
+  template <class Io, class Self>
+  static void fields(Io& io, Self& m) { io(m.rows.field, m.rows.lo, m.rows.hi, m.rows.run, m.to_rank); }
 };
 
 // Kept partial sums (partials/kept_partials.h, partials/reduction_tree.h); a run's partial is named by (field, run).
