@@ -1,13 +1,5 @@
 # msspc: the library that does the work (msspc_lib) and the thin command-line tool.
-# Clang 14's CMake package. llvm-config (llvm-config-14 first) says where LLVM's is; elsewhere,
-# set MSSPC_LLVM_CONFIG, or LLVM_DIR and Clang_DIR, or CMAKE_PREFIX_PATH.
-find_program(MSSPC_LLVM_CONFIG NAMES llvm-config-14 llvm-config DOC "llvm-config of the LLVM msspc is built on")
-if(MSSPC_LLVM_CONFIG)
-  execute_process(COMMAND ${MSSPC_LLVM_CONFIG} --cmakedir OUTPUT_VARIABLE llvm_cmake_dir
-                  OUTPUT_STRIP_TRAILING_WHITESPACE)
-endif()
-find_package(LLVM 14 REQUIRED CONFIG HINTS ${llvm_cmake_dir})
-find_package(Clang REQUIRED CONFIG HINTS ${LLVM_DIR}/../clang)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ClangLibraries.cmake)
 # FileCheck, for the translator's tests.
 set(MSSPC_LLVM_TOOLS_DIR "${LLVM_TOOLS_BINARY_DIR}" CACHE INTERNAL "LLVM's tools")
 

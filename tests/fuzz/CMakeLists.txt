@@ -1,13 +1,13 @@
-# libFuzzer targets (clang only): the OBJ + MTL reader, the multipath command line and the
-# runtime's message decoding, each built from the few sources it fuzzes. Each runs as the test
+# libFuzzer targets (clang only): the OBJ + MTL reader, the multipath command line, the
+# runtime's message decoding and msspc's pragma front end, each built from the few sources it fuzzes. Each runs as the test
 # fuzz_NAME for a bounded number of runs from its seed corpus (corpus/NAME/), with its
 # dictionary NAME.dict if there is one. Two ways in:
 #   - the whole project with -DMSSP_FUZZ=ON (and clang as the compiler);
 #   - this folder alone, `cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14`,
-#     which configures in a second (no MPI, Embree or Clang libraries to find): scripts/test-fuzz.
+#     which configures in a few seconds (no MPI or Embree to find): scripts/test-fuzz.
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   cmake_minimum_required(VERSION 3.25)
-  project(mssp_fuzz LANGUAGES CXX)
+  project(mssp_fuzz LANGUAGES C CXX)  # C: LLVM's FindFFI needs it
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   set(CMAKE_CXX_EXTENSIONS OFF)
@@ -33,9 +33,15 @@ set(MSSP_FUZZ_RUNS 20000 CACHE STRING "runs of each fuzz target in its test (-1:
 set(MSSP_FUZZ_SECONDS 15 CACHE STRING "at most this long for each fuzz target in its test")
 set(radiosity ${root}/radiosity_src)
 
-# add_fuzzer(NAME SOURCES...): NAME_fuzzer and the test fuzz_NAME.
+# add_fuzzer(NAME [RUNS N] SOURCES...): NAME_fuzzer and the test fuzz_NAME, which runs it
+# MSSP_FUZZ_RUNS times, or N when fewer (a slow target), unless MSSP_FUZZ_RUNS is -1.
 function(add_fuzzer name)
-  add_executable(${name}_fuzzer ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 fuzzer "" "RUNS" "")
+  set(runs ${MSSP_FUZZ_RUNS})
+  if(fuzzer_RUNS AND NOT runs EQUAL -1 AND fuzzer_RUNS LESS runs)
+    set(runs ${fuzzer_RUNS})
+  endif()
+  add_executable(${name}_fuzzer ${fuzzer_UNPARSED_ARGUMENTS})
   target_compile_options(${name}_fuzzer PRIVATE ${fuzz_flags} -g -O1)
   target_link_options(${name}_fuzzer PRIVATE ${fuzz_flags})
   set(dictionary)
@@ -47,7 +53,7 @@ function(add_fuzzer name)
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
             ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:${name}_fuzzer>
             ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name}
-            -runs=${MSSP_FUZZ_RUNS} -max_total_time=${MSSP_FUZZ_SECONDS} ${dictionary})
+            -runs=${runs} -max_total_time=${MSSP_FUZZ_SECONDS} ${dictionary})
   set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT 900)
 endfunction()
 
@@ -64,3 +70,13 @@ endforeach()
 
 add_fuzzer(messages messages_fuzzer.cpp ${root}/runtime/src/wire/protocol.cpp)
 target_include_directories(messages_fuzzer PRIVATE ${root}/runtime/include ${root}/runtime/src)
+
+# The pragma parser on Clang's preprocessor: its own source instrumented, Clang's libraries
+# as they are (built without exceptions, like msspc_lib). A run preprocesses a file, about
+# 1 ms: 5000 runs in CI.
+include(${root}/translator/cmake/ClangLibraries.cmake)
+add_fuzzer(pragma RUNS 5000 pragma_fuzzer.cpp ${root}/translator/lib/PragmaHandler.cpp)
+target_include_directories(pragma_fuzzer PRIVATE ${root}/translator/lib ${root}/translator/include)
+target_include_directories(pragma_fuzzer SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
+target_compile_options(pragma_fuzzer PRIVATE -fno-exceptions)
+target_link_libraries(pragma_fuzzer PRIVATE clang-cpp LLVM)

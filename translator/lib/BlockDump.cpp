@@ -52,16 +52,6 @@ const char* kindName(BlockKind kind) {
   return "block";
 }
 
-const char* predictorName(Predictor predictor) {
-  switch (predictor) {
-    case Predictor::Last: return "last";
-    case Predictor::Stride: return "stride";
-    case Predictor::Fcm: return "fcm";
-    case Predictor::Dfcm: return "dfcm";
-  }
-  return "last";
-}
-
 const char* writeName(WriteAccess write) {
   switch (write) {
     case WriteAccess::None: return "none";
@@ -146,7 +136,7 @@ std::string dumpBlocks(const ProgramModel& model) {
     for (size_t s = 0; s < block.speculate.size(); ++s)
       out += std::string(s ? ", " : "") + "{\"field\": " +
              JsonWriter::quote(model.state.fields[block.speculate[s].field].name) + ", \"predictor\": \"" +
-             predictorName(block.speculate[s].predictor) + "\"}";
+             predictorSpelling(block.speculate[s].predictor) + "\"}";
     out += "],\n     \"depends_on\": [";
     bool first = true;
     for (const BlockModel& producer : model.blocks) {

@@ -51,6 +51,15 @@ struct StateModel {
 
 enum class BlockKind { Block, ParallelFor, SequentialFor };
 enum class Predictor { Last, Stride, Fcm, Dfcm };
+inline const char* predictorSpelling(Predictor predictor) {
+  switch (predictor) {
+    case Predictor::Last: return "last";
+    case Predictor::Stride: return "stride";
+    case Predictor::Fcm: return "fcm";
+    case Predictor::Dfcm: return "dfcm";
+  }
+  return "last";
+}
 enum class WriteAccess { None, Whole, Partitioned, Reduce };
 
 /// What one block does to one state field.
