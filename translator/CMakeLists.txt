@@ -18,7 +18,8 @@ add_library(msspc_lib STATIC
   lib/TranslateAction.cpp
   lib/Emitter.cpp
   lib/BlockDump.cpp
-  lib/DependencyFile.cpp)
+  lib/DependencyFile.cpp
+  lib/OutputFiles.cpp)
 target_include_directories(msspc_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(msspc_lib SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_compile_definitions(msspc_lib PRIVATE MSSPC_CLANG_RESOURCE_DIR="${MSSPC_CLANG_RESOURCE_DIR}")

@@ -54,6 +54,12 @@ add_test(NAME translator_cli_dependency_file_without_output
 set_tests_properties(translator_cli_dependency_file_without_output PROPERTIES
                      PASS_REGULAR_EXPRESSION "--dependency-file names what -o writes; give -o OUTDIR too")
 
+# Inputs that are no regular file and outputs that would overwrite an input or each other are
+# refused before anything is written; a failed write leaves every output as it was.
+add_test(NAME translator_cli_output_paths
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_paths.sh $<TARGET_FILE:msspc> ${CMAKE_CURRENT_SOURCE_DIR}/output_paths)
+set_tests_properties(translator_cli_output_paths PROPERTIES TIMEOUT 120)
+
 # cmake --install and the mssp package, used from a project outside this tree.
 if(TARGET mandelbrot_sequential)
   find_package(MPI REQUIRED COMPONENTS CXX)

@@ -4,7 +4,6 @@
 #include "msspc/Translator.h"
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <sys/stat.h>
@@ -33,17 +32,6 @@ const char* const kUsage =
 int usageError(const std::string& message) {
   std::cerr << "msspc: error: " << message << "\n" << "run 'msspc --help' for the usage\n";
   return 2;
-}
-
-bool writeFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) {
-    std::cerr << "msspc: error: cannot write " << path << "\n";
-    return false;
-  }
-  return true;
 }
 
 }  // namespace
@@ -83,6 +71,10 @@ int main(int argc, char** argv) {
   struct stat info;
   if (stat(options.source.c_str(), &info) != 0)
     return usageError("cannot read '" + options.source + "'");
+  // A folder or a device would reach Clang as a linker input; a pipe would be waited on forever.
+  if (!S_ISREG(info.st_mode))
+    return usageError("'" + options.source + "' is " + (S_ISDIR(info.st_mode) ? "a folder" : "not a regular file") +
+                      ": give the annotated C++ file");
 
   std::optional<msspc::ProgramModel> model = msspc::analyzeProgram(options);
   if (!model) return 1;
@@ -91,10 +83,21 @@ int main(int argc, char** argv) {
   if (stat(output_dir.c_str(), &info) != 0 || !S_ISDIR(info.st_mode))
     return usageError("output folder '" + output_dir + "' does not exist");
   msspc::GeneratedFiles files = msspc::emitProgram(*model);
-  std::string base = output_dir + "/" + model->stem;
-  if (!writeFile(base + "_master.cpp", files.master) || !writeFile(base + "_slave.cpp", files.slave)) return 1;
-  // Written last, so a build never sees a dependency file newer than the files it describes.
-  if (!dependency_file.empty() && !writeFile(dependency_file, msspc::dependencyFile(*model, base + "_master.cpp")))
+  const std::string base = output_dir + "/" + model->stem;
+  // The dependency file is renamed last, so a build never sees it newer than what it describes.
+  std::vector<msspc::OutputFile> outputs = {{"the master", base + "_master.cpp", files.master},
+                                            {"the slave", base + "_slave.cpp", files.slave}};
+  if (!dependency_file.empty())
+    outputs.push_back({"--dependency-file", dependency_file, msspc::dependencyFile(*model, base + "_master.cpp")});
+  const std::string refused = msspc::whyNotWritable(outputs, *model);
+  if (!refused.empty()) {
+    std::cerr << "msspc: error: " << refused << "\n";
+    return 2;
+  }
+  const std::string failed = msspc::writeTogether(outputs);
+  if (!failed.empty()) {
+    std::cerr << "msspc: error: " << failed << "\n";
     return 1;
+  }
   return 0;
 }

@@ -34,6 +34,24 @@ GeneratedFiles emitProgram(const ProgramModel& model);
 /// so a build (Ninja's or CMake's DEPFILE) translates again when one of them changes.
 std::string dependencyFile(const ProgramModel& model, const std::string& target);
 
+/// A file msspc writes: what it is (for messages: "the master", "--dependency-file"), where,
+/// and its text.
+struct OutputFile {
+  std::string what;
+  std::string path;
+  std::string text;
+};
+
+/// Why `outputs` cannot be written, "" when they can: one is a file the translation read (the
+/// program, a header it included), names the same file as another, is a folder, a device or a
+/// pipe, or its folder does not exist. Checked before anything is written.
+std::string whyNotWritable(const std::vector<OutputFile>& outputs, const ProgramModel& model);
+
+/// Writes each output to a temporary beside the file it names (through a symbolic link, beside
+/// its target), then renames them all into place. On a failure the temporaries are removed,
+/// every file is left as it was, and the result says why ("" on success).
+std::string writeTogether(const std::vector<OutputFile>& outputs);
+
 /// The analysis as JSON (--dump-blocks): state fields, blocks with their accesses,
 /// dependencies between blocks, speculated inputs and the branches the master predicts.
 std::string dumpBlocks(const ProgramModel& model);
