@@ -60,6 +60,11 @@ add_test(NAME translator_cli_output_paths
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_paths.sh $<TARGET_FILE:msspc> ${CMAKE_CURRENT_SOURCE_DIR}/output_paths)
 set_tests_properties(translator_cli_output_paths PROPERTIES TIMEOUT 120)
 
+# Inputs that were refused and are valid: their --dump-blocks says what they mean.
+add_test(NAME translator_accepted_chunk_digit_separators
+         COMMAND msspc ${CMAKE_CURRENT_SOURCE_DIR}/accepted/chunk_digit_separators.cpp --dump-blocks -- -std=c++17)
+set_tests_properties(translator_accepted_chunk_digit_separators PROPERTIES PASS_REGULAR_EXPRESSION "\"chunk\": 1000")
+
 # cmake --install and the mssp package, used from a project outside this tree.
 if(TARGET mandelbrot_sequential)
   find_package(MPI REQUIRED COMPONENTS CXX)

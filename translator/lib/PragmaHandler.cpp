@@ -139,10 +139,16 @@ class DirectiveParser {
     }
     clang::SourceLocation loc = here();
     std::string digits = spelling();
+    if (digits.size() > 1 && digits[0] == '0') {
+      reporter_.error(loc, "chunk(" + digits + "): C++ reads a number with a leading 0 as octal; write the "
+                           "number of iterations in decimal, without it");
+      return false;
+    }
     int64_t value = 0;
     bool digits_only = !digits.empty();
-    for (char c : digits) {
-      int64_t digit = c - '0';
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+      if (digits[i] == '\'' && i > 0 && i + 1 < digits.size()) continue;  // C++14's 1'000 (the lexer checked it)
+      int64_t digit = digits[i] - '0';
       if (digit < 0 || digit > 9 || value > (std::numeric_limits<int64_t>::max() - digit) / 10) {
         digits_only = false;
         break;
