@@ -183,9 +183,13 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& line) {
                  "how --lines is shared among subscenes: density (one density everywhere) or patches "
                  "(R sqrt(patches held) per subscene: least area-weighted error for the lines)")
       ->check(CLI::IsMember({"density", "patches"}))->capture_default_str();
-  app.add_option("--out-csv", line.csvPath, "per-patch radiosity (CSV)");
-  app.add_option("--out-png", line.pngPath, "image of the solution from the scene's camera (PNG)");
-  app.add_option("--out-json", line.jsonPath, "run summary (JSON)");
+  // An empty path would pass for the option not given: the output asked for, silently not written.
+  const CLI::Validator aFile(
+      [](std::string& path) { return path.empty() ? std::string("an empty path names no file") : std::string(); },
+      "FILE");
+  app.add_option("--out-csv", line.csvPath, "per-patch radiosity (CSV)")->check(aFile);
+  app.add_option("--out-png", line.pngPath, "image of the solution from the scene's camera (PNG)")->check(aFile);
+  app.add_option("--out-json", line.jsonPath, "run summary (JSON)")->check(aFile);
   app.add_option("--out-mesh", line.meshPaths,
                  "the solution as a mesh with vertex colours and radiosity, by extension: FILE.ply (binary PLY) or "
                  "FILE.glb (glTF 2.0); may be given more than once")

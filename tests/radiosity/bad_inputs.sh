@@ -67,6 +67,12 @@ expect image_huge "--image-size: expected WIDTHxHEIGHT, each from 1 to 16384, go
   -- --image-size 100000x100000
 expect image_trailing "--image-size: expected WIDTHxHEIGHT" -- --image-size 512x512x3
 expect camera_word "--camera: expected" -- --camera 1,2,3,4,5,6,x
+# An empty output path was taken for the option not given: exit 0, no CSV, not a word.
+"$multipath" --lines 1000 --out-csv "" 2> "$work/empty_path.err"
+status=$?
+if [ "$status" -ne 2 ] || [ "$(cat "$work/empty_path.err")" != "multipath: error: --out-csv: an empty path names no file (see --help)" ]; then
+  echo "FAIL empty_output_path: exit status $status:"; cat "$work/empty_path.err"; failures=$((failures + 1))
+fi
 
 # Runs too big for the machine: refused with the numbers in well under a second, where they
 # used to run into std::bad_alloc or the OOM killer after minutes.
