@@ -43,16 +43,18 @@ const mssp::Program& program() {
   return tables;
 }
 
-// A Run's updates, as the slave applies them. A Resize is capped here: the master states the
-// length, which a message cannot bound (the field is that long on the master).
+// A slave's memory here: a Resize beyond it must be refused before anything is allocated
+// (libFuzzer's -malloc_limit_mb, 2 GB, would catch an allocation that was not).
+constexpr std::uint64_t kNodeMemoryBytes = 1 << 20;
+
+// A Run's updates, as the slave applies them.
 void decode_updates(mssp::Buffer& message, FuzzState& state) {
   const auto count = message.get<std::uint32_t>();
   for (std::uint32_t i = 0; i < count; ++i) {
     const auto update = mssp::get_record<mssp::UpdateKind>(message);
     const mssp::FieldInfo& f = mssp::field_at(program(), update.field);
     if (update.kind == mssp::UpdateKind::Resize) {
-      if (update.a < 0) throw mssp::ProtocolError("negative length");
-      if (update.a <= 4096) f.resize(&state, update.a);
+      mssp::resize_checked(f, &state, update.a, kNodeMemoryBytes);
       continue;
     }
     mssp::get_bytes_in_place(message, f, [&](mssp::Buffer& data) {

@@ -14,6 +14,7 @@
 //       {"heat.cpp:28:3 (while)"}};
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -53,6 +54,9 @@ struct FieldInfo {
   void (*zero)(void* state);
   void (*add)(void* state, Buffer& partial);
   Residence residence;
+  // sizeof an element of a vector field (the field's own for a Whole one): what a length
+  // costs before any element holds data of its own.
+  std::size_t element_bytes;
 };
 
 enum class Mode : std::uint8_t { Read, Write, Reduce };
@@ -162,6 +166,7 @@ FieldInfo field(const char* name, Residence residence = Residence::Master) {
   if constexpr (is_vector) {
     using E = typename detail::VectorTraits<T>::Element;
     info.shape = detail::VectorTraits<E>::value ? FieldShape::Rows : FieldShape::Elements;
+    info.element_bytes = sizeof(E);
     info.size = [](const void* s) {
       return static_cast<std::int64_t>((static_cast<const State*>(s)->*Member).size());
     };
@@ -174,6 +179,7 @@ FieldInfo field(const char* name, Residence residence = Residence::Master) {
     };
   } else {
     info.shape = FieldShape::Whole;
+    info.element_bytes = sizeof(T);
     info.size = [](const void*) -> std::int64_t { return 1; };
     info.resize = [](void*, std::int64_t) {};
     info.save_range = [](const void* s, std::int64_t, std::int64_t, Buffer& b) {

@@ -1,11 +1,13 @@
 #include "slave/slave_loop.h"
 
+#include <sys/sysinfo.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <map>
@@ -65,6 +67,13 @@ class Heartbeat {
   std::atomic<bool> busy_{false};
   std::thread thread_;
 };
+
+// Memory and swap of this node: no field of the master's can need more here.
+std::uint64_t node_memory_bytes() {
+  struct sysinfo info {};
+  if (sysinfo(&info) != 0) return UINT64_MAX;
+  return (static_cast<std::uint64_t>(info.totalram) + info.totalswap) * info.mem_unit;
+}
 
 class Slave {
  public:
@@ -279,8 +288,7 @@ class Slave {
       const auto update = get_record<UpdateKind>(message);
       const FieldInfo& f = field_at(program_, update.field);
       if (update.kind == UpdateKind::Resize) {
-        if (update.a < 0) throw ProtocolError("negative length for field '" + std::string(f.name) + "'");
-        f.resize(state_.get(), update.a);
+        resize_checked(f, state_.get(), update.a, memory_bytes_);
         bump_field_generation(update.field);
         continue;
       }
@@ -357,6 +365,7 @@ class Slave {
 
   const Program& program_;
   const std::vector<bool> read_whole_;  // [field]: fields_read_whole(program_)
+  const std::uint64_t memory_bytes_ = node_memory_bytes();  // what no Resize may exceed
   std::unique_ptr<void, void (*)(void*)> state_;
   // Merges add in a state of their own: the slave's copy of a field must stay what the
   // master's version cache believes it is.

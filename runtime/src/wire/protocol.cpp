@@ -12,6 +12,15 @@ void load_checked_range(const FieldInfo& field, void* state, std::int64_t lo, st
   field.load_range(state, lo, hi, data);
 }
 
+void resize_checked(const FieldInfo& field, void* state, std::int64_t length, std::uint64_t memory_bytes) {
+  if (length < 0) throw ProtocolError("negative length for field '" + std::string(field.name) + "'");
+  if (static_cast<std::uint64_t>(length) > memory_bytes / std::max<std::size_t>(1, field.element_bytes))
+    throw ProtocolError("length " + std::to_string(length) + " for field '" + field.name + "': " +
+                        std::to_string(field.element_bytes) + " bytes an element, more than the node's " +
+                        std::to_string(memory_bytes) + " bytes of memory");
+  field.resize(state, length);
+}
+
 void put_bytes(Buffer& b, const Buffer& bytes) {
   b.put<std::uint64_t>(bytes.size());
   b.write(bytes.data(), bytes.size());

@@ -76,6 +76,11 @@ FieldRecord<Kind> get_record(Buffer& buffer) {
 // Loads elements [lo, hi) of a field from `data`; a range outside the field is a ProtocolError.
 void load_checked_range(const FieldInfo& field, void* state, std::int64_t lo, std::int64_t hi, Buffer& data);
 
+// Gives a vector field `length` elements, as a Run's Resize says. A length whose elements alone
+// would take more than `memory_bytes` (the node's memory: only a corrupt or hostile message
+// asks that) is a ProtocolError before anything is allocated.
+void resize_checked(const FieldInfo& field, void* state, std::int64_t length, std::uint64_t memory_bytes);
+
 void put_bytes(Buffer& b, const Buffer& bytes);
 Buffer get_bytes(Buffer& b);
 

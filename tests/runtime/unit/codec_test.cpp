@@ -149,5 +149,20 @@ TEST(Protocol, BadIdsAndRangesAreNamed) {
   EXPECT_EQ(access_range(shifted, 8, 10, 10), (ElementRange{7, 10}));
 }
 
+// A Run's Resize is the master's word for a field's length; a corrupt one asking for more than
+// the node holds must be refused before the vector allocates (it reached std::bad_alloc, or
+// the OOM killer when overcommit let the allocation through).
+TEST(Protocol, AResizeBeyondTheNodesMemoryIsRefusedBeforeAllocating) {
+  Program program{"p", state_type<Sample>(), {field<&Sample::points>("points"), field<&Sample::rows>("rows")}, {}, {}};
+  Sample sample;
+  resize_checked(program.fields[0], &sample, 64, 64 * sizeof(Point));
+  EXPECT_EQ(sample.points.size(), 64u);
+  EXPECT_THROW(resize_checked(program.fields[0], &sample, 65, 64 * sizeof(Point)), ProtocolError);
+  EXPECT_THROW(resize_checked(program.fields[1], &sample, std::int64_t{1} << 60, std::uint64_t{1} << 40), ProtocolError);
+  EXPECT_THROW(resize_checked(program.fields[1], &sample, -1, std::uint64_t{1} << 40), ProtocolError);
+  EXPECT_EQ(sample.points.size(), 64u);
+  EXPECT_TRUE(sample.rows.empty());
+}
+
 }  // namespace
 }  // namespace mssp
