@@ -84,6 +84,8 @@ set_tests_properties(runtime_mpi_no_slaves PROPERTIES PASS_REGULAR_EXPRESSION "m
 add_mpi_test(runtime_mpi_bad_setting 30
   ${MPIRUN_LIST} -x MSSP_ROB=zero -np 1 ${BIN}/walk_master : -np 1 ${BIN}/walk_slave)
 set_tests_properties(runtime_mpi_bad_setting PROPERTIES PASS_REGULAR_EXPRESSION "MSSP_ROB='zero': expected an integer")
+# ... and one line for the job, from the master, however many ranks refuse it.
+add_mpi_test(runtime_mpi_bad_setting_once 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/bad_setting_once.sh "${MPIRUN}" ${BIN})
 # A timeout of inf would turn the detection of a frozen slave off without a word.
 add_mpi_test(runtime_mpi_infinite_timeout_refused 30
   ${MPIRUN_LIST} -x MSSP_SLAVE_TIMEOUT=inf -np 1 ${BIN}/walk_master : -np 1 ${BIN}/walk_slave)

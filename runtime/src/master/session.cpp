@@ -95,6 +95,9 @@ void MasterSession::handshake() {
       continue;
     }
     try {
+      if (message->tag == kFailure)  // a setting the slave refused, instead of its hello (launch.cpp)
+        fail("slave rank " + std::to_string(message->source) + ": " +
+                 get_message<FailureMessage>(message->body).what, kRefusedStatus);
       if (message->tag != kHello)
         throw ProtocolError("expected a hello, got message tag " + std::to_string(message->tag));
       SlaveProcess& slave = slaves.at(slave_index(message->source));

@@ -6,10 +6,13 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "process/config.h"
 #include "master/session.h"
+#include "process/config.h"
+#include "process/idle_waiter.h"
 #include "process/process_world.h"
 #include "slave/slave_loop.h"
+#include "wire/mpi_channel.h"
+#include "wire/wire_messages.h"
 
 namespace mssp {
 namespace {
@@ -21,6 +24,18 @@ namespace {
   std::_Exit(2);
 }
 
+// A setting refused on a slave: the master prints it, once for the job (every rank usually
+// has the same environment, and each would print it), and ends the job.
+[[noreturn]] void report_to_master(const std::string& error) {
+  MpiChannel channel;
+  Buffer failure;
+  put_message(failure, FailureMessage{-1, error});
+  channel.send(0, kFailure, std::move(failure));
+  channel.flush();
+  IdleWaiter waiter(IdlePolicy::Sleep);
+  for (;;) channel.idle(waiter);  // until the master's abort ends this process
+}
+
 const ProcessWorld& start_world(int argc, char** argv) {
   Config config;
   std::string error;
@@ -28,9 +43,15 @@ const ProcessWorld& start_world(int argc, char** argv) {
     config = Config::from_environment();
   } catch (const std::exception& e) {
     error = e.what();
+    error.erase(0, error.find(' ') + 1);  // "mssp: " is the printer's
+    // One line: Open MPI's banner about MPI_Abort would only repeat it.
+    setenv("OMPI_MCA_orte_execute_quiet", "1", 0);
   }
   const ProcessWorld& world = init_process_world(argc, argv, config.wait);
-  if (!error.empty()) abort_job(error.substr(error.find(' ') + 1));
+  if (!error.empty()) {
+    if (world.rank == 0) abort_job(error);
+    report_to_master(error);
+  }
   return world;
 }
 

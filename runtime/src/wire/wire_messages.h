@@ -49,7 +49,7 @@ struct ResultMessage {
   static void fields(Io& io, Self& m) { io(m.run, m.seconds, m.out, m.err); }
 };
 
-// slave -> master: the block threw.
+// slave -> master: the block threw; or, instead of the hello, a setting it refused (run -1).
 struct FailureMessage {
   std::int64_t run = 0;
   std::string what;
