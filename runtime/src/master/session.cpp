@@ -85,10 +85,16 @@ void MasterSession::handshake() {
   const std::uint64_t mine = fingerprint(program);
   IdleWaiter waiter(IdlePolicy::Sleep);
   int greeted = 0;
+  // Only the time the master ran counts: a jump of its clock is the job (or the master)
+  // stopped, and a job suspended for minutes while it starts is no broken launch.
+  double waited = 0, checked = now();
   while (greeted < expected) {
     auto message = channel.try_receive();
     if (!message) {
-      if (now() > kHandshakeSeconds)
+      const double at = now();
+      waited += std::min(at - checked, kPausedSeconds);
+      checked = at;
+      if (waited > kHandshakeSeconds)
         fail("only " + std::to_string(greeted) + " of " + std::to_string(expected) +
              " slaves said hello within " + std::to_string(int(kHandshakeSeconds)) + " s");
       channel.idle(waiter);

@@ -96,8 +96,12 @@ std::size_t shared_memory_eager_limit() { return 0; }
 const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
   if (initialized) return world;
   if constexpr (!kSimulatedMpi) prefer_eager_shared_memory_sends();
+  // A program that started MPI itself keeps its MPI (it asked for MPI_THREAD_SERIALIZED, which
+  // the heartbeat thread needs, or more).
+  int started = 0;
+  MPI_Initialized(&started);
   int provided = 0;
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+  if (!started) MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
   initialized = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &world.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &world.size);

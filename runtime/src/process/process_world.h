@@ -20,7 +20,8 @@ struct ProcessWorld {
   std::size_t eager_bytes_to_master = 0;
 };
 
-// MPI_Init_thread (serialized) and the waiting policy; later calls return the same world.
+// MPI_Init_thread (serialized; not again if the program started MPI itself) and the waiting
+// policy; later calls return the same world.
 const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait);
 void finalize_process_world();
 

@@ -1,5 +1,6 @@
 #include "slave/slave_loop.h"
 
+#include <pthread.h>
 #include <sys/sysinfo.h>
 #include <unistd.h>
 
@@ -29,6 +30,7 @@ namespace mssp {
 namespace {
 
 constexpr int kMaster = 0;
+constexpr const char* kHeartbeatThreadName = "mssp-heartbeat";  // tests/faults waits for it
 // Open MPI's eager limit counts its own header too (16 bytes in ob1): a margin for it.
 constexpr std::size_t kEagerHeaderBytes = 64;
 
@@ -38,7 +40,11 @@ constexpr std::size_t kEagerHeaderBytes = 64;
 class Heartbeat {
  public:
   Heartbeat() : period_(Config::from_environment().heartbeat_period()) {
-    if constexpr (!kSimulatedMpi) thread_ = std::thread([this] { beat(); });
+    if constexpr (!kSimulatedMpi) {
+      thread_ = std::thread([this] { beat(); });
+      // Its name (top -H, gdb, /proc/PID/task/*/comm) says that this slave has said hello.
+      pthread_setname_np(thread_.native_handle(), kHeartbeatThreadName);
+    }
   }
   ~Heartbeat() {
     {

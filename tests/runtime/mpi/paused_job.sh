@@ -5,15 +5,15 @@
 # Usage: paused_job.sh MPIRUN MASTER SLAVE [ARGS...]: a translated example, or the walk program
 # (whose squash counts, which depend on timing, are not compared).
 set -uo pipefail
+# shellcheck source=/dev/null
+source "$(dirname "$0")/paused_jobs.sh"
 mpirun=$1
 master=$2
 slave=$3
 shift 3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
 run() { $mpirun -np 1 "$master" "$@" : -np 2 "$slave"; }
-kept() { grep -v '^committed .* squashed ' "$1"; }
 
 started=$(date +%s.%N)
 run "$@" >"$work/expected" 2>"$work/err" || fail "the undisturbed run failed: $(cat "$work/err")"
@@ -24,21 +24,9 @@ MSSP_SLAVE_TIMEOUT=1 run "$@" >"$work/out" 2>"$work/err" &
 job=$!
 # Stop it in its middle: half the undisturbed time in, but at least 0.5 s (the ranks have started).
 sleep "$(echo "x = $undisturbed / 2; if (x < 0.5) x = 0.5; x" | bc -l)"
-descendants() {
-  local pid
-  for pid in $(ps -o pid= --ppid "$1"); do
-    echo "$pid"
-    descendants "$pid"
-  done
-}
 job_pids="$job $(descendants "$job")"
 kill -STOP $job_pids || fail "the job ended before it could be stopped"
 echo "stopped $(echo $job_pids | wc -w) processes for 3 s"
 sleep 3
 kill -CONT $job_pids
-wait "$job"
-status=$?
-cat "$work/err"
-[ "$status" -eq 0 ] || fail "the paused job exited $status"
-kept "$work/out" | cmp -s - <(kept "$work/expected") || fail "other output: $(diff "$work/expected" "$work/out")"
-echo "ok"
+ends_undisturbed "$job" "$work"

@@ -4,6 +4,8 @@
 //   rogue_slave truncated-result answers its first run with a cut-off result
 //   rogue_slave unknown-tag      answers its first run with a message of an unknown tag
 //   rogue_slave foreign-run      answers its first run with the result of a run never sent
+//   rogue_slave late-hello FILE  a good slave that starts MPI, then says hello once FILE exists
+//                                (tests/faults/paused_handshake.sh: the handshake stopped)
 #include <mpi.h>
 #include <unistd.h>
 
@@ -15,8 +17,14 @@
 #include "wire/wire_messages.h"
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
   const std::string mode = argc > 1 ? argv[1] : "";
+  if (mode == "late-hello" && argc > 2) {
+    int provided = 0;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+    while (access(argv[2], F_OK) != 0) usleep(10000);
+    return mssp::run_slave(argc, argv, walk_generated::program());
+  }
+  MPI_Init(&argc, &argv);
   mssp::Buffer hello;
   mssp::put_message(hello, mssp::HelloMessage{static_cast<std::int32_t>(getpid()),
                                               mssp::fingerprint(walk_generated::program()) + (mode == "wrong-tables" ? 1 : 0),
