@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <string_view>
+#include <utility>
 
 #include "polygon_geometry.h"
 
@@ -420,6 +421,16 @@ void checkSceneSize(const Scene& scene) {
 }  // namespace
 
 Camera checkedCamera(Camera camera, bool upGiven, const std::string& where) {
+  // As the scene's vertices: the ray tracer works in float (--camera 1e39,... rendered nothing).
+  const std::pair<const char*, Vec3> points[] = {{"eye", camera.eye}, {"target", camera.target}};
+  for (const auto& [what, point] : points)
+    for (const double coordinate : {point.x, point.y, point.z})
+      if (!(std::abs(coordinate) <= kLargestCoordinate))
+        throw InputError(where + ": the camera's " + what + " coordinate " + shortNumber(coordinate) +
+                         " is beyond +-" + shortNumber(kLargestCoordinate));
+  for (const double component : {camera.up.x, camera.up.y, camera.up.z})
+    if (!(std::abs(component) <= FLT_MAX))
+      throw InputError(where + ": the camera's up vector " + shortNumber(component) + " is beyond the range of float");
   const Vec3 view = camera.target - camera.eye;
   if (length(view) == 0) throw InputError(where + ": the camera's eye and target are the same point");
   if (!(camera.verticalFovDegrees > 0 && camera.verticalFovDegrees < 180))

@@ -99,6 +99,10 @@ expect camera_fov "wide.obj:6: the camera's field of view must lie in (0, 180) d
 expect camera_option_up "--camera: the camera's up vector lies along its view direction" \
   -- --scene "$work/lamp.obj" --camera 0,5,0,0,0,0,0,-2,0,40
 expect camera_option_fov "--camera: the camera's field of view" -- --scene "$work/lamp.obj" --camera 0,0,5,0,0,0,0
+expect camera_option_far "--camera: the camera's eye coordinate 1e+39 is beyond +-1e+12" \
+  -- --scene "$work/lamp.obj" --camera 1e39,0,0,0,0,0,40
+expect camera_option_up_huge "--camera: the camera's up vector 1e+300 is beyond the range of float" \
+  -- --scene "$work/lamp.obj" --camera 0,0,5,0,0,0,0,1e300,0,40
 expect line_sharing "--line-sharing" -- --line-sharing evenly
 
 # Scene files: numbers the ray tracer cannot hold, faces the old reader cut, material errors
