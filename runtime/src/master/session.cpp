@@ -24,9 +24,10 @@ MasterSession::MasterSession(const Program& p, Config c, const ProcessWorld& w)
 
 MasterSession* MasterSession::current() { return session.get(); }
 
-void MasterSession::start(const Program& program, const ProcessWorld& world) {
+void MasterSession::start(const Program& program, const ProcessWorld& world,
+                          const std::vector<std::string>& arguments) {
   session = std::make_unique<MasterSession>(program, Config::from_environment(), world);
-  session->check_output_paths();
+  session->check_output_paths(arguments);
   session->handshake();
   // The program's main has returned and its outputs are written: a statistics or trace file
   // that cannot be written now only changes the exit status, after stdout is flushed.
@@ -54,7 +55,7 @@ void MasterSession::fail(const std::string& message, int status) {
   std::_Exit(status);
 }
 
-void MasterSession::check_output_paths() {
+void MasterSession::check_output_paths(const std::vector<std::string>& arguments) {
   const std::pair<const char*, const std::string&> outputs[] = {{"MSSP_STATS", config.stats_path},
                                                                 {"MSSP_TRACE", config.trace_path}};
   for (const auto& [variable, path] : outputs) {
@@ -65,6 +66,20 @@ void MasterSession::check_output_paths() {
   if (!config.stats_path.empty() && !config.trace_path.empty() &&
       resolved_path(config.stats_path) == resolved_path(config.trace_path))
     fail("MSSP_STATS and MSSP_TRACE name the same file '" + config.trace_path + "'", kRefusedStatus);
+  // The runtime cannot know the program's files, but a path on its command line (a word, or
+  // what follows '=' in --option=path) is one: MSSP_STATS=run.json beside --out-json run.json
+  // replaced the program's summary with the statistics, with exit status 0.
+  for (const auto& [variable, path] : outputs) {
+    if (path.empty()) continue;
+    const std::string target = resolved_path(path);
+    for (const std::string& argument : arguments) {
+      const std::size_t equals = argument.find('=');
+      for (const std::string& named : {argument, equals == std::string::npos ? "" : argument.substr(equals + 1)})
+        if (!named.empty() && named.back() != '/' && resolved_path(named) == target)
+          fail(std::string(variable) + "='" + path + "' is a file the program's command line names too ('" +
+                   argument + "'): name another", kRefusedStatus);
+    }
+  }
 }
 
 int MasterSession::slave_index(int rank) const {

@@ -29,8 +29,10 @@ class MasterSession {
   // Waits for every slave's hello and checks that it runs the same program tables.
   void handshake();
   // Refuses (fail, status 2) an MSSP_STATS or MSSP_TRACE path that could not be written at
-  // the end, before any work: see why_not_replaceable in report/output_file.h.
-  void check_output_paths();
+  // the end, before any work: see why_not_replaceable in report/output_file.h; or that names a
+  // file the program's command line names too (`--out-json run.json`, its input): the
+  // program's own file would be replaced.
+  void check_output_paths(const std::vector<std::string>& arguments);
   // Sends shutdown, writes the statistics and the trace, finalizes MPI. False when one of the
   // two could not be written (one line each on stderr; the other is written all the same).
   // Safe to call more than once.
@@ -63,7 +65,7 @@ class MasterSession {
   Stats totals;
 
   static MasterSession* current();
-  static void start(const Program& program, const ProcessWorld& world);
+  static void start(const Program& program, const ProcessWorld& world, const std::vector<std::string>& arguments);
 
  private:
   double clock_origin_;

@@ -5,6 +5,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "master/session.h"
 #include "process/config.h"
@@ -55,11 +57,11 @@ const ProcessWorld& start_world(int argc, char** argv) {
   return world;
 }
 
-void become_master(const Program& program, const ProcessWorld& world) {
+void become_master(const Program& program, const ProcessWorld& world, int argc, char** argv) {
   if (world.size < 2)
     abort_job(std::string("'") + program.name + "' has no slaves: start it with at least 2 ranks "
               "(mpirun -np 1 NAME_master : -np K NAME_slave, or mpirun -np K+1 NAME)");
-  MasterSession::start(program, world);
+  MasterSession::start(program, world, std::vector<std::string>(argv + 1, argv + argc));
 }
 
 int slave_life(const Program& program, const ProcessWorld& world) {
@@ -75,13 +77,13 @@ void start_master(int argc, char** argv, const Program& program) {
   if (world.rank != 0)
     abort_job("the master of '" + std::string(program.name) + "' is rank " + std::to_string(world.rank) +
               "; it must be rank 0: mpirun -np 1 NAME_master : -np K NAME_slave");
-  become_master(program, world);
+  become_master(program, world, argc, argv);
 }
 
 void start_combined(int argc, char** argv, const Program& program) {
   const ProcessWorld& world = start_world(argc, argv);
   if (world.rank == 0) {
-    become_master(program, world);
+    become_master(program, world, argc, argv);
     return;
   }
   std::exit(slave_life(program, world));

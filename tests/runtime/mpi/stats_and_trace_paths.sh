@@ -11,8 +11,13 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-walk() {  # walk [VAR=VALUE...]: the walk program with those settings; output in $work/out, $work/err
-  env "$@" $mpirun -np 1 "$bin/walk_master" --limit 10 --cells 16 : -np 2 "$bin/walk_slave" >"$work/out" 2>"$work/err"
+walk() {  # walk [VAR=VALUE...] [-- ARGS...]: the walk program with those settings and arguments;
+          # output in $work/out, $work/err
+  local settings=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do settings+=("$1"); shift; done
+  [ $# -gt 0 ] && shift
+  env "${settings[@]}" $mpirun -np 1 "$bin/walk_master" --limit 10 --cells 16 "$@" : -np 2 "$bin/walk_slave" \
+    >"$work/out" 2>"$work/err"
 }
 
 walk || fail "the undisturbed run failed: $(cat "$work/err")"
@@ -40,6 +45,12 @@ refused "MSSP_STATS='$work/plain/stats.json': cannot write it: $work/plain is no
 refused "MSSP_STATS and MSSP_TRACE name the same file" MSSP_STATS="$work/same.json" MSSP_TRACE="$work/./same.json"
 ln -s "$work/nowhere/file" "$work/dangling"
 refused "it is a symbolic link to a file that does not exist" MSSP_TRACE="$work/dangling"
+# A file the program's own command line names (an output of its, an input): the statistics
+# replaced the program's run summary, with exit status 0.
+refused "MSSP_STATS='$work/run.json' is a file the program's command line names too ('--out-json=$work/./run.json')" \
+  MSSP_STATS="$work/run.json" -- --out-json="$work/./run.json"
+refused "MSSP_TRACE='$work/plain' is a file the program's command line names too ('$work/plain')" \
+  MSSP_TRACE="$work/plain" -- "$work/plain"
 
 # Through a symbolic link: its target gets the file, the link stays.
 echo "old" >"$work/folder/linked.json"
