@@ -54,15 +54,17 @@ OUTCOME = {
     "pause-job": UNDISTURBED,
 }
 TRANSPORTS = {"shm": "self,vader,tcp", "tcp": "self,tcp"}
-# The programs: master, slave, arguments ({out}/NAME: an output file, in a folder of each run's).
-# Each runs a few seconds here, so that most points fall in its work, not in MPI's start.
+# The programs: master, slave, arguments ({out}/NAME: an output file, in a folder of each run's),
+# and whether every slave is needed to the end (the stencil's rows stay on the slaves until the
+# master fetches them when the program function returns; the solver's scratch rows never come
+# back). Each runs a second or two here, so that most points fall in its work.
 PROGRAMS = {
-    "stencil": ("stencil_master", "stencil_slave", ["64", "600"]),
+    "stencil": ("stencil_master", "stencil_slave", ["64", "600"], True),
     # A small image: the solve, not the rendering, is most of the run.
     "radiosity": ("multipath_master", "multipath_slave",
                   ["--scene", "cornell_box", "--lines", "300000", "--lines-per-bundle", "8192", "--patch-area", "0.01",
                    "--unshot", "deferred", "--image-size", "64x64", "--out-csv", "{out}/radiosity.csv",
-                   "--out-png", "{out}/radiosity.png", "--out-json", "{out}/radiosity.json"]),
+                   "--out-png", "{out}/radiosity.png", "--out-json", "{out}/radiosity.json"], False),
 }
 HEARTBEAT_THREAD = "mssp-heartbeat"  # runtime/src/slave_loop.cpp
 OLD_CONTENT = b"an output of an earlier run, which a failed run must leave as it is\n"
@@ -290,8 +292,10 @@ def inject(options, work, fault, seed, reference):
     stdout, stderr = run.outputs()
     files = folder_contents(out)
     # A slave stopped while it has no work (the rest of the run is the other slaves') is silent
-    # without being waited for: the job goes on once it is continued.
-    idle_stop = fault.startswith("stop-slave") and status == 0 and ended >= STOPPED_LONG
+    # without being waited for: the job goes on once it is continued. Not where every slave
+    # keeps rows the master fetches at the end (a stopped slave was waited for there, unjudged).
+    idle_stop = (fault.startswith("stop-slave") and status == 0 and ended >= STOPPED_LONG
+                 and not options.every_slave_needed)
     if OUTCOME[fault] == UNDISTURBED or idle_stop:
         if status != 0:
             fail(f"{label}: exited {status}:\n{stderr}")
@@ -346,7 +350,7 @@ def main():
     parser.add_argument("--seed", type=int, default=15)
     parser.add_argument("--rounds", type=int, default=1, help="seeds seed, seed + 1, ...")
     options = parser.parse_args()
-    master, slave, options.arguments = PROGRAMS[options.program]
+    master, slave, options.arguments, options.every_slave_needed = PROGRAMS[options.program]
     options.master, options.slave = (os.path.join(options.bin, name) for name in (master, slave))
     faults = options.faults.split(",")
     for fault in faults:

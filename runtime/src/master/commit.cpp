@@ -34,6 +34,7 @@ void MasterEngine::handle_message(Message& message) {
   const int slave = session_.slave_index(message.source);
   session_.slaves[slave].last_heard = session_.now();
   if (message.tag == kHeartbeat) return;
+  if (message.tag == kFetched || message.tag == kGiven) --session_.slaves[slave].replies_awaited;
   if (message.tag == kFetched) {
     stats_.bytes_received += static_cast<std::int64_t>(message.body.size());
     kept_rows_.receive_fetched(slave, message.body);

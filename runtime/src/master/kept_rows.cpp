@@ -162,6 +162,7 @@ void KeptRows::fetch(int field, ElementRange range) {
     request.put<std::uint32_t>(1);
     put_message(request, RowRange{field, rows.first, rows.second});
     session_.channel.send(session_.slaves[slave].rank, kFetch, std::move(request));
+    session_.await_reply(static_cast<int>(slave));
     fetching_[field].assign(rows, 1);
     ++fetches_in_flight_;
   }

@@ -92,6 +92,7 @@ std::vector<int> Reductions::finish_after(std::int64_t occurrence, bool continue
       Buffer give_back;
       put_message(give_back, GiveBackOrder{field, part.run});
       session_.channel.send(session_.slaves[part.slave].rank, kGiveBack, std::move(give_back));
+      session_.await_reply(part.slave);
       ++reduction.parts_missing;
     }
     if (reduction.parts_missing == 0) {

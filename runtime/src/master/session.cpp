@@ -48,6 +48,11 @@ bool MasterSession::restart_silence_after_pause(double now) {
   return paused;
 }
 
+void MasterSession::await_reply(int slave) {
+  SlaveProcess& s = slaves[slave];
+  if (s.replies_awaited++ == 0) s.last_heard = std::max(s.last_heard, now());
+}
+
 void MasterSession::fail(const std::string& message, int status) {
   std::fprintf(stderr, "mssp: %s\n", message.c_str());
   std::fflush(stderr);
@@ -95,7 +100,7 @@ bool MasterSession::slave_alive(const SlaveProcess& slave) const {
 
 void MasterSession::handshake() {
   const int expected = world.size - 1;
-  slaves.resize(expected, SlaveProcess{0, 0, "", 0});
+  slaves.resize(expected, SlaveProcess{0, 0, "", 0, 0});
   for (int i = 0; i < expected; ++i) slaves[i].rank = i + 1;
   const std::uint64_t mine = fingerprint(program);
   IdleWaiter waiter(IdlePolicy::Sleep);

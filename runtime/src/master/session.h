@@ -20,6 +20,7 @@ struct SlaveProcess {
   int pid;
   std::string host;
   double last_heard;  // session clock
+  int replies_awaited = 0;  // Fetched and Given messages the master waits for from it
 };
 
 class MasterSession {
@@ -52,6 +53,9 @@ class MasterSession {
   // was not running (the job stopped and continued, Ctrl-Z, a paused VM): every slave's silence
   // counts again from `now`, and true is returned.
   bool restart_silence_after_pause(double now);
+  // A Fetch or a GiveBack sent to slave index `slave`: it owes the master a reply, and its
+  // silence is judged until the reply comes (SlaveQueues::check_alive), from now on.
+  void await_reply(int slave);
   static constexpr double kPausedSeconds = 0.5;
   int slave_index(int rank) const;  // throws ProtocolError for a rank that is not a slave
   bool slave_alive(const SlaveProcess& slave) const;  // false once its process is gone

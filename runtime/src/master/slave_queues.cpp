@@ -77,7 +77,9 @@ double SlaveQueues::quiet_seconds() const {
 }
 
 std::string SlaveQueues::describe_runs_of(int slave) const {
-  if (queues_[slave].empty()) return "while idle";
+  if (queues_[slave].empty())
+    return session_.slaves[slave].replies_awaited > 0 ? "while the master waited for rows or a partial sum it keeps"
+                                                      : "while idle";
   const Run& r = queues_[slave].front();
   return "while running " + describe_instance(session_.program.blocks[r.block], r.lo, r.hi);
 }
@@ -90,7 +92,10 @@ void SlaveQueues::check_alive() const {
       session_.fail("slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) + " on " +
                     slave.host + ") died " + describe_runs_of(static_cast<int>(s)));
     // Simulated time passes in jumps as long as a block's computation: silence means nothing.
-    if (!kSimulatedMpi && !queues_[s].empty() && now - slave.last_heard > session_.config.slave_timeout)
+    // A slave is waited for while it runs blocks, and while it owes rows or a sum it keeps (a
+    // slave stopped then kept the master waiting for ever, unjudged).
+    const bool awaited = !queues_[s].empty() || slave.replies_awaited > 0;
+    if (!kSimulatedMpi && awaited && now - slave.last_heard > session_.config.slave_timeout)
       session_.fail("slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) + " on " +
                     slave.host + ") stopped answering for " + std::to_string(now - slave.last_heard) + " s " +
                     describe_runs_of(static_cast<int>(s)));
