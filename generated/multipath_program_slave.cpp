@@ -768,10 +768,8 @@ RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOp
     const HierarchySummary& h = summary.hierarchy;
     effects.push_back("hierarchy: " + plan.reason + "; " + std::to_string(h.virtualPatches) + " virtual patches, " +
                       std::to_string(h.regions) + " angular regions (" + std::to_string(h.regionsWithoutLines) +
-                      " crossed by no line: transmittance interpolated), lines shared " +
-                      (options.hierarchy.sharing == HierarchyRequest::Sharing::Density
-                           ? "at one density"
-                           : "by patches held (R sqrt(n) per subscene)"));
+                      " crossed by no line: transmittance interpolated), lines shared by " +
+                      sharingRule(options.hierarchy.sharing));
   } else {
     effects.push_back("flat multipath: " + plan.reason);
   }

@@ -181,7 +181,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& line) {
   std::string sharingArg = "density";
   app.add_option("--line-sharing", sharingArg,
                  "how --lines is shared among subscenes: density (one density everywhere) or patches "
-                 "(R sqrt(patches held) per subscene: least area-weighted error for the lines)")
+                 "(sqrt(half box surface x patches held) per subscene: least area-weighted error for the lines)")
       ->check(CLI::IsMember({"density", "patches"}))->capture_default_str();
   // An empty path would pass for the option not given: the output asked for, silently not written.
   const CLI::Validator aFile(

@@ -62,8 +62,4 @@ Line globalLine(const BoundingSphere& sphere, std::uint64_t seed, std::uint64_t 
   return lineFromUniforms(sphere, uniform4(seed, RandomStream::GlobalLines, index));
 }
 
-Line subsceneLine(const BoundingSphere& sphere, std::uint64_t seed, std::int32_t subscene, std::uint64_t index) {
-  return lineFromUniforms(sphere, uniform4(seed, subsceneStream(subscene), index));
-}
-
 }  // namespace radiosity

@@ -28,10 +28,6 @@ struct Line {
 
 Line globalLine(const BoundingSphere& sphere, std::uint64_t seed, std::uint64_t index);
 
-// Line `index` of subscene `subscene` of the hierarchy, drawn on that subscene's sphere from a
-// stream of its own: the same line whatever other subscenes exist or how lines are split.
-Line subsceneLine(const BoundingSphere& sphere, std::uint64_t seed, std::int32_t subscene, std::uint64_t index);
-
 // The number of the N lines expected to cross a patch of this area.
 inline double expectedCrossings(double lines, double area, const BoundingSphere& sphere) {
   constexpr double kTwoPi = 6.283185307179586;

@@ -5,7 +5,7 @@
 
 namespace radiosity {
 
-void mergeCoincident(std::vector<Crossing>& crossings, double tolerance) {
+void mergeCoincident(std::vector<Crossing>& crossings, const std::vector<Patch>& patches, double tolerance) {
   std::sort(crossings.begin(), crossings.end(),
             [](const Crossing& a, const Crossing& b) { return a.distance < b.distance; });
   size_t out = 0;
@@ -18,10 +18,13 @@ void mergeCoincident(std::vector<Crossing>& crossings, double tolerance) {
       const Crossing*& slot = crossings[k].leavesFront ? leaving : arriving;
       if (!slot) slot = &crossings[k];
     }
+    const bool leavingFirst = arriving && leaving && leaving->distance < arriving->distance &&
+                              dot(patches[arriving->patch].normal, patches[leaving->patch].normal) > -0.5;
     const Crossing keepArriving = arriving ? *arriving : Crossing{};
     const Crossing keepLeaving = leaving ? *leaving : Crossing{};
+    if (leaving && leavingFirst) crossings[out++] = keepLeaving;
     if (arriving) crossings[out++] = keepArriving;
-    if (leaving) crossings[out++] = keepLeaving;
+    if (leaving && !leavingFirst) crossings[out++] = keepLeaving;
     begin = end;
   }
   crossings.resize(out);
@@ -38,7 +41,7 @@ void appendTransfers(const EmbreeScene& bvh, const std::vector<Patch>& patches, 
     const double facing = dot(patches[hit.patch].normal, line.direction);
     if (facing != 0) crossings.push_back({hit.distance, hit.patch, facing > 0});
   }
-  mergeCoincident(crossings, tolerance);
+  mergeCoincident(crossings, patches, tolerance);
   for (size_t i = 0; i < crossings.size(); ++i) {
     const Crossing& c = crossings[i];
     std::int32_t to = kNowhere;

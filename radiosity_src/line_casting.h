@@ -26,9 +26,13 @@ struct Crossing {
 };
 
 // Sorts crossings by distance and merges coincident ones (closer than `tolerance`): within a
-// cluster, one of each facing survives, the arriving one first, so a line through an edge of
-// one surface counts once and two surfaces in contact (back to back) exchange nothing.
-void mergeCoincident(std::vector<Crossing>& crossings, double tolerance);
+// cluster, one of each facing survives, so a line through an edge of one surface counts once.
+// Two surfaces in contact (back to back: normals more than 120 degrees apart) exchange nothing:
+// the arriving one comes first. Otherwise the line passes an edge where two surfaces meet at
+// an angle, and the two keep their order along the line: a line cutting a room's corner from
+// outside leaves the first wall's front and lands on the second's (arriving first, the power
+// the first wall shot along it left the room).
+void mergeCoincident(std::vector<Crossing>& crossings, const std::vector<Patch>& patches, double tolerance);
 
 // Appends the transfers of one line. Coincident crossings (closer than `tolerance` along the line:
 // a line through a shared edge or vertex) count once.

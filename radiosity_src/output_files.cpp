@@ -73,9 +73,7 @@ std::string jsonSummaryText(const Solution& solution, const SolverOptions& optio
     hierarchy["angular_regions"] = h.regions;
     hierarchy["regions_without_lines"] = h.regionsWithoutLines;
     hierarchy["mean_transmittance"] = h.meanTransmittance;
-    hierarchy["line_sharing"] = options.hierarchy.sharing == HierarchyRequest::Sharing::Density
-                                    ? "density: lines per subscene in proportion to R^2 (one density everywhere)"
-                                    : "patches: lines per subscene in proportion to R sqrt(patches held)";
+    hierarchy["line_sharing"] = sharingRule(options.hierarchy.sharing);
     nlohmann::ordered_json subscenes = nlohmann::ordered_json::array();
     for (const auto& sub : h.subscenes)
       subscenes.push_back({{"level", sub.level},

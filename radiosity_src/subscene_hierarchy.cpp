@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "scene.h"
+#include "virtual_walls.h"
 
 namespace radiosity {
 namespace {
@@ -209,13 +210,8 @@ Bounds sceneBounds(const std::vector<Patch>& patches) {
   return b;
 }
 
-BoundingSphere sphereAround(const Vec3& lo, const Vec3& hi) {
-  // The same slack as the scene's sphere: no box corner touches it.
-  return {(lo + hi) * 0.5, 0.5 * length(hi - lo) * 1.001};
-}
-
 // Lays out boxes (given as parent-first specs) into a Hierarchy: box order, children
-// ranges, regions, spheres, the patches each holds, and which are empty.
+// ranges, regions, the patches each holds, and which are empty.
 Hierarchy layOut(const std::vector<Patch>& patches, const std::vector<BoxSpec>& specs, int vpGrid, int arGrid) {
   Hierarchy h;
   h.vpGrid = vpGrid;
@@ -241,19 +237,15 @@ Hierarchy layOut(const std::vector<Patch>& patches, const std::vector<BoxSpec>& 
   for (size_t b = 0; b < order.size(); ++b) {
     SubsceneBox& box = h.boxes[b];
     if (b == 0) {
-      box.lo = all.lo;
-      box.hi = all.hi;
-      std::vector<Patch> withCorners = patches;
-      Patch corners;
-      corners.corners = {all.lo, all.hi, all.lo, all.hi};
-      withCorners.push_back(corners);
-      box.sphere = boundingSphere(withCorners);
+      // The slack of the scene's sphere: a line starting on the box starts off every face.
+      const Bounds padded = all.padded(5e-4 * all.diagonal());
+      box.lo = padded.lo;
+      box.hi = padded.hi;
       continue;
     }
     const BoxSpec& spec = specs[order[b] - 1];
     box.lo = spec.lo;
     box.hi = spec.hi;
-    box.sphere = sphereAround(spec.lo, spec.hi);
     box.parent = newIndex[spec.parent];
     box.level = h.boxes[box.parent].level + 1;
     h.levels = std::max(h.levels, box.level + 1);
@@ -423,16 +415,15 @@ HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patche
 }
 
 void shareLines(Hierarchy& hierarchy, std::int64_t lines, HierarchyRequest::Sharing sharing) {
-  constexpr double kTwoPi = 6.283185307179586;
   const int virtualPatchesPerBox = 6 * hierarchy.vpGrid * hierarchy.vpGrid;
   std::vector<double> share(hierarchy.boxes.size(), 0.0);
   double total = 0;
   for (size_t b = 0; b < hierarchy.boxes.size(); ++b) {
     const SubsceneBox& box = hierarchy.boxes[b];
     if (box.empty) continue;
-    const double r = box.sphere.radius;
+    const double measure = lineMeasure(box.lo, box.hi);
     const double holds = double(box.patchCount) + double(box.childCount) * virtualPatchesPerBox;
-    share[b] = sharing == HierarchyRequest::Sharing::Density ? r * r : r * std::sqrt(holds);
+    share[b] = sharing == HierarchyRequest::Sharing::Density ? measure : std::sqrt(measure * holds);
     total += share[b];
   }
   std::int64_t given = 0;
@@ -446,9 +437,19 @@ void shareLines(Hierarchy& hierarchy, std::int64_t lines, HierarchyRequest::Shar
   for (SubsceneBox& box : hierarchy.boxes) {
     box.firstLine = first;
     first += box.lineCount;
-    box.lineWeight = box.lineCount > 0 ? kTwoPi * box.sphere.radius * box.sphere.radius / double(box.lineCount) : 0;
+    box.lineWeight = box.lineCount > 0 ? lineMeasure(box.lo, box.hi) / double(box.lineCount) : 0;
   }
   hierarchy.lineCount = first;
+}
+
+std::string sharingRule(HierarchyRequest::Sharing sharing) {
+  switch (sharing) {
+    case HierarchyRequest::Sharing::Density:
+      return "density: lines per subscene in proportion to half its box's surface M (one density everywhere)";
+    case HierarchyRequest::Sharing::Patches:
+      return "patches: lines per subscene in proportion to sqrt(M x patches held)";
+  }
+  return "";
 }
 
 }  // namespace radiosity

@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "global_lines.h"
 #include "patch.h"
 
 namespace radiosity {
@@ -17,14 +16,15 @@ namespace radiosity {
 struct Scene;
 
 struct SubsceneBox {
-  Vec3 lo, hi;               // the padded box (box 0: the scene's bounds)
-  BoundingSphere sphere;     // its lines are drawn on this sphere
+  // The padded box (box 0: the scene's bounds, padded so that no face lies on it); its lines
+  // are drawn on its surface.
+  Vec3 lo, hi;
   std::int32_t parent = -1;  // -1 for box 0
   std::int32_t level = 0;    // 0 for the whole scene, 1 for its inner boxes, ...
   std::int32_t firstChild = 0, childCount = 0;  // into Hierarchy::children
   std::int32_t firstRegion = 0, regionCount = 0;
   std::int64_t firstLine = 0, lineCount = 0;    // its lines in the global numbering
-  double lineWeight = 0;      // area measure one of its lines stands for: 2 pi R^2 / lineCount
+  double lineWeight = 0;      // area measure one of its lines stands for: lineMeasure(lo, hi) / lineCount
   std::int32_t patchCount = 0;  // patches whose centroid is in it and in none of its inner boxes
   std::int32_t empty = 0;       // nothing inside: transmittance 1, no line cast
 };
@@ -84,12 +84,15 @@ Hierarchy hierarchyFromBoxes(const std::vector<Patch>& patches, const std::vecto
                              int arGrid);
 
 // Shares `lines` among the non-empty subscenes (the top box takes the rounding remainder):
-//  - Density: in proportion to the cross-section pi R^2 of each one's sphere, so a patch is
-//    crossed by as many lines per unit area wherever it is;
-//  - Patches: in proportion to R sqrt(n), n the patches a subscene holds plus the virtual
+//  - Density: in proportion to the measure M of the lines crossing each box (half its
+//    surface, lineMeasure), so a patch is crossed by as many lines per unit area wherever it is;
+//  - Patches: in proportion to sqrt(M n), n the patches a subscene holds plus the virtual
 //    patches of its inner boxes. With a patch's relative variance 1 / (density x area), the
 //    area-weighted mean square error is sum n_S / d_S, and for a given number of lines
-//    (sum d_S R_S^2) it is least when d_S is proportional to sqrt(n_S) / R_S.
+//    (sum d_S M_S) it is least when d_S is proportional to sqrt(n_S / M_S).
 void shareLines(Hierarchy& hierarchy, std::int64_t lines, HierarchyRequest::Sharing sharing);
+
+// The rule in words, for the run summary: "density: ..." or "patches: ...".
+std::string sharingRule(HierarchyRequest::Sharing sharing);
 
 }  // namespace radiosity

@@ -26,6 +26,7 @@ void appendSubsceneLine(const EmbreeScene& bvh, const std::vector<Patch>& patche
                         std::vector<double>& entering, std::vector<double>& directWeight) {
   const SubsceneBox& box = h.boxes[s];
   BoxSpan own{0, line.length, 0, 0};
+  // The line starts on the box; a grazing one (measure zero) is dropped.
   if (s != 0 && !spanThroughBox(line.origin, line.direction, box.lo, box.hi, own)) return;
   auto at = [&](double t) { return line.origin + line.direction * t; };
 
@@ -54,7 +55,7 @@ void appendSubsceneLine(const EmbreeScene& bvh, const std::vector<Patch>& patche
     }
     if (i < inner.size()) from = inner[i].span.exit;
   }
-  mergeCoincident(crossings, tolerance);
+  mergeCoincident(crossings, patches, tolerance);
   if (crossings.empty() && inner.empty()) {
     // Meets nothing: it carries no power, only counts as a direct line, both ways.
     if (s != 0)
@@ -102,11 +103,12 @@ std::vector<LineElement> castSubsceneLines(const EmbreeScene& bvh, const std::ve
                                            std::int64_t count, std::vector<double>& entering,
                                            std::vector<double>& directWeight) {
   std::vector<LineElement> elements;
-  const double tolerance = 1e-6 * hierarchy.boxes[0].sphere.radius;
+  const SubsceneBox& top = hierarchy.boxes[0];
+  const double tolerance = 0.5e-6 * length(top.hi - top.lo);
   for (std::int64_t k = firstLine; k < firstLine + count; ++k) {
     const std::int32_t s = hierarchy.subsceneOfLine(k);
     const SubsceneBox& box = hierarchy.boxes[s];
-    const Line line = subsceneLine(box.sphere, seed, s, static_cast<std::uint64_t>(k - box.firstLine));
+    const Line line = subsceneLine(box.lo, box.hi, seed, s, static_cast<std::uint64_t>(k - box.firstLine));
     appendSubsceneLine(bvh, patches, hierarchy, s, line, tolerance, elements, entering, directWeight);
   }
   return elements;

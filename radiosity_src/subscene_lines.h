@@ -1,7 +1,7 @@
-// Locally global lines: each subscene casts its own lines on its own sphere, clipped to its
-// box. A line of subscene S is stored once as the sorted list of what it meets inside S: the
-// patches (outside S's inner boxes), the inner boxes as single elements (their interiors are
-// ignored: their own lines cover them), and S's own virtual walls at both ends.
+// Locally global lines: each subscene casts its own lines, drawn on its own box
+// (subsceneLine). A line of subscene S is stored once as the sorted list of what it meets
+// inside S: the patches (outside S's inner boxes), the inner boxes as single elements (their
+// interiors are ignored: their own lines cover them), and S's own virtual walls at both ends.
 #pragma once
 
 #include <cstdint>

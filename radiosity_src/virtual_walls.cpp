@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "random_stream.h"
+
 namespace radiosity {
 namespace {
 
@@ -27,6 +29,38 @@ Vec3 onAxes(int axis, double n, double a, double b) {
 }
 
 }  // namespace
+
+double lineMeasure(const Vec3& lo, const Vec3& hi) {
+  const Vec3 e = hi - lo;
+  return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+
+Line subsceneLine(const Vec3& lo, const Vec3& hi, std::uint64_t seed, std::int32_t subscene, std::uint64_t index) {
+  const std::array<double, 4> u = uniform4(seed, subsceneStream(subscene), index);
+  const Vec3 extent = hi - lo;
+  // u[0] picks the pair of walls normal to `axis` by their area, then the side, then the
+  // point's position along the first tangent axis (the rest of its 53 bits: about 50 left).
+  const double pairArea[3] = {extent.y * extent.z, extent.z * extent.x, extent.x * extent.y};
+  double pick = u[0] * lineMeasure(lo, hi);
+  int axis = 0;
+  while (axis < 2 && pick >= pairArea[axis]) pick -= pairArea[axis++];
+  const double alongPair = std::clamp(2 * pick / pairArea[axis], 0.0, 2.0);
+  const int side = alongPair < 1 ? 0 : 1;
+  const double alongU = side == 0 ? alongPair : alongPair - 1;
+  int tu = 0, tv = 0;
+  tangentAxes(axis, tu, tv);
+  const Vec3 origin = onAxes(axis, side == 0 ? lo[axis] : hi[axis], lo[tu] + alongU * extent[tu],
+                             lo[tv] + u[1] * extent[tv]);
+  // Cosine-distributed about the inward normal: sin^2 theta uniform.
+  const double sinTheta = std::sqrt(u[2]), cosTheta = std::sqrt(1 - u[2]);
+  const double azimuth = kTwoPi * u[3];
+  const Vec3 direction = onAxes(axis, side == 0 ? cosTheta : -cosTheta, sinTheta * std::cos(azimuth),
+                                sinTheta * std::sin(azimuth));
+  double chord = 1e300;
+  for (int a = 0; a < 3; ++a)
+    if (direction[a] != 0) chord = std::min(chord, ((direction[a] > 0 ? hi[a] : lo[a]) - origin[a]) / direction[a]);
+  return {origin, direction, chord};
+}
 
 bool spanThroughBox(const Vec3& origin, const Vec3& direction, const Vec3& lo, const Vec3& hi, BoxSpan& span) {
   double enter = -1e300, exit = 1e300;

@@ -1,6 +1,7 @@
 // Closed scenes with exact answers: the six-patch unit cube, the white world, energy balance.
 #include <gtest/gtest.h>
 
+#include "line_casting.h"
 #include "test_scenes.h"
 
 namespace radiosity::testing {
@@ -48,6 +49,38 @@ TEST(WhiteWorld, EveryPatchHasRadiosityOne) {
 // Closed, uniform rho: sum A B = emitted / (1 - rho). With shares split by the actual crossings
 // and nothing escaping, every watt shot lands, so the identity holds to rounding once the power
 // still to be reflected (rho/(1 - rho) of the unshot and stranded power) is added back.
+// Two crossings closer than the tolerance: the order they keep decides where the power goes.
+std::vector<Crossing> merged(const Vec3& leavingNormal, const Vec3& arrivingNormal) {
+  std::vector<Patch> patches(2);
+  patches[0].normal = leavingNormal;
+  patches[1].normal = arrivingNormal;
+  std::vector<Crossing> crossings = {{1.0 + 1e-7, 1, false}, {1.0, 0, true}};
+  mergeCoincident(crossings, patches, 1e-6);
+  return crossings;
+}
+
+// A line cutting a room's corner from outside leaves one wall's front and then lands on the
+// next wall's front, 1e-7 further: what the first wall shoots along it reaches the second
+// (the arriving one first, it left the room and a closed room lost power: 5e-6 of it over
+// 2e5 lines of the hierarchy's closed-scene test).
+TEST(EnergyBalance, ALineCuttingACornerKeepsItsOrder) {
+  const auto c = merged({-1, 0, 0}, {0, 0, 1});
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].patch, 0);
+  EXPECT_TRUE(c[0].leavesFront);
+  EXPECT_EQ(c[1].patch, 1);
+}
+
+// Two faces back to back (a box standing on the floor) exchange nothing, whichever Embree
+// found first: the arriving one comes first.
+TEST(EnergyBalance, FacesInContactExchangeNothing) {
+  const auto c = merged({0, -1, 0}, {0, 1, 0});
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].patch, 1);
+  EXPECT_FALSE(c[0].leavesFront);
+  EXPECT_EQ(c[1].patch, 0);
+}
+
 TEST(EnergyBalance, ClosedSceneKeepsEveryWatt) {
   Scene scene;
   scene.source = "closed room";

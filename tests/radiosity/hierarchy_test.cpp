@@ -9,6 +9,7 @@
 #include "subscene_lines.h"
 #include "test_scenes.h"
 #include "transmittance.h"
+#include "virtual_walls.h"
 
 namespace radiosity::testing {
 namespace {
@@ -226,6 +227,32 @@ TEST(Transmittance, OneSidedPlateBlocksFromItsFrontAndLineByLineFromBehind) {
   expectAllPass(t, 2, 0);
 }
 
+// The estimator's weights: a line of box S stands for lineMeasure(S) / N_S of area, so the
+// crossings of a patch weigh its area on average, whether it is seen by the top box's lines
+// (the room's walls) or by an inner box's (a plate inside it), and whatever the sharing.
+TEST(HierarchyLines, CrossingsOfAPatchWeighItsArea) {
+  Scene scene;
+  const int m = addMaterial(scene, "m", 0.5, 1);
+  addRoom(scene, {0, 0, 0}, {4, 3, 4}, m, m);
+  addFace(scene, {{1.5, 1, 1.5}, {2, 1, 1.5}, {2, 1, 2}, {1.5, 1, 2}}, {0, 1, 0}, m);
+  const std::vector<Patch> patches = patchesOf(scene, 4);
+  const EmbreeScene bvh(patches);
+  for (auto sharing : {HierarchyRequest::Sharing::Density, HierarchyRequest::Sharing::Patches}) {
+    Hierarchy h = hierarchyFromBoxes(patches, {{{1.4, 0.9, 1.4}, {2.1, 1.1, 2.1}, 0}}, 2, 4);
+    shareLines(h, 400000, sharing);
+    std::vector<double> entering(h.regionCount), direct(h.regionCount), leaving(h.regionCount);
+    std::vector<double> weight(patches.size());
+    countSubsceneCrossings(castSubsceneLines(bvh, patches, h, 5, 0, h.lineCount, entering, direct), h, weight,
+                           entering, leaving);
+    for (size_t p = 0; p < patches.size(); ++p) {
+      const bool inBox = patches[p].centroid.y == 1;
+      const double lineWeight = h.boxes[inBox ? 1 : 0].lineWeight;
+      const double crossings = patches[p].area / lineWeight;  // expected; Poisson spread
+      EXPECT_NEAR(weight[p], patches[p].area, 4 * lineWeight * std::sqrt(crossings)) << "patch " << p;
+    }
+  }
+}
+
 bool allFinite(const Solution& solution) {
   for (const auto& b : solution.radiosity)
     for (double v : b)
@@ -344,12 +371,13 @@ TEST(HierarchyLineSharing, EveryLineIsGivenAndTheRulesDiffer) {
   EXPECT_EQ(density.lineCount, 100000);
   EXPECT_EQ(byPatches.lineCount, 100000);
   const SubsceneBox &top = byPatches.boxes[0], &box = byPatches.boxes[1];
-  // Density: lines in proportion to R^2, to within the rounding of one line.
-  const double r2 = std::pow(density.boxes[1].sphere.radius / density.boxes[0].sphere.radius, 2);
-  EXPECT_NEAR(double(density.boxes[1].lineCount) / density.boxes[0].lineCount, r2, 1e-3);
-  // Patches: in proportion to R sqrt(n), the top box holding its patches and 4 boxes' walls.
+  // Density: lines in proportion to half the box's surface, to within the rounding of one line.
+  auto measure = [](const SubsceneBox& b) { return lineMeasure(b.lo, b.hi); };
+  const double ratio = measure(density.boxes[1]) / measure(density.boxes[0]);
+  EXPECT_NEAR(double(density.boxes[1].lineCount) / density.boxes[0].lineCount, ratio, 1e-3);
+  // Patches: in proportion to sqrt(M n), the top box holding its patches and 4 boxes' walls.
   const double topHolds = top.patchCount + 4 * 6 * 4;  // 4 boxes of 6 walls of 2 x 2 virtual patches
-  const double expected = box.sphere.radius * std::sqrt(box.patchCount) / (top.sphere.radius * std::sqrt(topHolds));
+  const double expected = std::sqrt(measure(box) * box.patchCount / (measure(top) * topHolds));
   EXPECT_NEAR(double(box.lineCount) / top.lineCount, expected, 1e-3);
   EXPECT_GT(box.lineCount, density.boxes[1].lineCount);  // small boxes full of patches get denser lines
 }
