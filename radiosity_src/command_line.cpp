@@ -178,11 +178,12 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& line) {
   app.add_option("--ar-grid", options.hierarchy.arGrid,
                  "the hemisphere over each virtual patch is cut into N x N angular regions")
       ->capture_default_str()->check(numberIn({1, 64, false, true}));
-  std::string sharingArg = "density";
+  std::string sharingArg = "need";
   app.add_option("--line-sharing", sharingArg,
-                 "how --lines is shared among subscenes: density (one density everywhere) or patches "
-                 "(sqrt(half box surface x patches held) per subscene: least area-weighted error for the lines)")
-      ->check(CLI::IsMember({"density", "patches"}))->capture_default_str();
+                 "how --lines is shared among subscenes: need (a box's density is the room's times the square root "
+                 "of how much smaller its patches are), density (one density everywhere) or patches (sqrt(half box "
+                 "surface x patches held) per subscene)")
+      ->check(CLI::IsMember({"density", "patches", "need"}))->capture_default_str();
   // An empty path would pass for the option not given: the output asked for, silently not written.
   const CLI::Validator aFile(
       [](std::string& path) { return path.empty() ? std::string("an empty path names no file") : std::string(); },
@@ -218,8 +219,9 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& line) {
     options.unshot = unshotArg == "deferred" ? UnshotMode::Deferred : UnshotMode::Immediate;
     options.shareBy = shareByArg == "expected" ? ShareBy::ExpectedCrossings : ShareBy::ActualCrossings;
     options.hierarchy.mode = parseHierarchyMode(hierarchyArg, options.hierarchy.levels);
-    options.hierarchy.sharing =
-        sharingArg == "patches" ? HierarchyRequest::Sharing::Patches : HierarchyRequest::Sharing::Density;
+    options.hierarchy.sharing = sharingArg == "patches" ? HierarchyRequest::Sharing::Patches
+                                : sharingArg == "need"  ? HierarchyRequest::Sharing::Need
+                                                        : HierarchyRequest::Sharing::Density;
     std::tie(line.width, line.height) = parseImageSize(imageSize);
     if (!cameraArg.empty()) line.camera = parseCamera(cameraArg);
   } catch (const InputError& e) {

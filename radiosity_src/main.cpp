@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "multipath: %lld patches, %d channel(s), %lld lines, %lld iterations, unshot left %.3g of emitted\n",
                  static_cast<long long>(s.patches), s.channels, static_cast<long long>(s.linesCast),
                  static_cast<long long>(s.iterations), s.unshotPowerLeft / s.emittedPower);
+    if (options.hierarchy.mode == HierarchyRequest::Mode::Auto)
+      std::fprintf(stderr, "multipath: hierarchy: %s\n", s.hierarchy.reason.c_str());
     const Stopwatch outputWatch;
     if (outputs.wanted("--out-csv")) outputs.write("--out-csv", csvText(solution, scene));
     if (rendered) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numeric>
 #include <tuple>
@@ -287,7 +288,10 @@ Hierarchy layOut(const std::vector<Patch>& patches, const std::vector<BoxSpec>& 
       }
     }
     h.boxes[at].patchCount += 1;
+    h.boxes[at].typicalPatchArea += p.area;
   }
+  for (SubsceneBox& box : h.boxes)
+    if (box.patchCount > 0) box.typicalPatchArea /= box.patchCount;
   return h;
 }
 
@@ -388,6 +392,26 @@ HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patche
     return plan;
   }
 
+  // Only patches much smaller inside the boxes than outside call for other densities there.
+  double areaIn = 0, areaOut = 0;
+  size_t countOut = 0;
+  for (const Patch& p : patches) {
+    const bool in = clusterable[unitOfPolygon[p.polygon]];
+    (in ? areaIn : areaOut) += p.area;
+    countOut += in ? 0 : 1;
+  }
+  const double typicalIn = areaIn / double(clusteredPatches);
+  const double typicalOut = countOut > 0 ? areaOut / double(countOut) : typicalIn;
+  constexpr double kSmallerPatches = 10;
+  if (request.mode == HierarchyRequest::Mode::Auto && typicalOut < kSmallerPatches * typicalIn) {
+    char sizes[200];
+    std::snprintf(sizes, sizeof sizes, "%.3g in the small %s against %.3g outside them, %.2g times smaller",
+                  typicalIn, units.c_str(), typicalOut, typicalOut / typicalIn);
+    plan.reason = std::string("patch sizes too alike for a hierarchy: typical patch area ") + sizes +
+                  " (auto needs " + std::to_string(int(kSmallerPatches)) + ")";
+    return plan;
+  }
+
   std::vector<int> roots = clustering.mergeTouching(leaves, true);
   // auto: one level of boxes. A middle level averages power over two sets of regions on its
   // way in and out: on the office (1e6 lines) it raised the error from 0.070 to 0.075.
@@ -410,20 +434,32 @@ HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patche
   if (request.mode == HierarchyRequest::Mode::Levels && got < wanted)
     plan.reason += " (" + std::to_string(wanted) + " levels asked: there were too few boxes to merge further)";
   else if (request.mode == HierarchyRequest::Mode::Auto)
-    plan.reason += " (auto takes one level of boxes: a middle level only adds averaging)";
+    plan.reason += ", " + std::to_string(int(std::lround(typicalOut / typicalIn))) +
+                   " times smaller on average than the others' (auto takes one level of boxes: a middle level only "
+                   "adds averaging)";
   return plan;
 }
 
 void shareLines(Hierarchy& hierarchy, std::int64_t lines, HierarchyRequest::Sharing sharing) {
   const int virtualPatchesPerBox = 6 * hierarchy.vpGrid * hierarchy.vpGrid;
   std::vector<double> share(hierarchy.boxes.size(), 0.0);
+  std::vector<double> relativeDensity(hierarchy.boxes.size(), 1.0);  // Need: against the top box's
   double total = 0;
   for (size_t b = 0; b < hierarchy.boxes.size(); ++b) {
     const SubsceneBox& box = hierarchy.boxes[b];
+    const double topArea = hierarchy.boxes[0].typicalPatchArea;
+    if (b > 0)
+      relativeDensity[b] = box.typicalPatchArea > 0 && topArea > 0
+                               ? std::sqrt(topArea / box.typicalPatchArea)
+                               : relativeDensity[box.parent];
     if (box.empty) continue;
     const double measure = lineMeasure(box.lo, box.hi);
     const double holds = double(box.patchCount) + double(box.childCount) * virtualPatchesPerBox;
-    share[b] = sharing == HierarchyRequest::Sharing::Density ? measure : std::sqrt(measure * holds);
+    switch (sharing) {
+      case HierarchyRequest::Sharing::Density: share[b] = measure; break;
+      case HierarchyRequest::Sharing::Patches: share[b] = std::sqrt(measure * holds); break;
+      case HierarchyRequest::Sharing::Need: share[b] = measure * relativeDensity[b]; break;
+    }
     total += share[b];
   }
   std::int64_t given = 0;
@@ -448,6 +484,8 @@ std::string sharingRule(HierarchyRequest::Sharing sharing) {
       return "density: lines per subscene in proportion to half its box's surface M (one density everywhere)";
     case HierarchyRequest::Sharing::Patches:
       return "patches: lines per subscene in proportion to sqrt(M x patches held)";
+    case HierarchyRequest::Sharing::Need:
+      return "need: a box's density is the top's times the square root of how much smaller its patches are";
   }
   return "";
 }

@@ -26,6 +26,7 @@ struct SubsceneBox {
   std::int64_t firstLine = 0, lineCount = 0;    // its lines in the global numbering
   double lineWeight = 0;      // area measure one of its lines stands for: lineMeasure(lo, hi) / lineCount
   std::int32_t patchCount = 0;  // patches whose centroid is in it and in none of its inner boxes
+  double typicalPatchArea = 0;  // of those patches: their mean area (0: none)
   std::int32_t empty = 0;       // nothing inside: transmittance 1, no line cast
 };
 
@@ -61,7 +62,7 @@ struct HierarchyRequest {
   int vpGrid = 4;
   int arGrid = 8;
   // How --lines is shared among subscenes (see shareLines).
-  enum class Sharing { Density, Patches } sharing = Sharing::Density;
+  enum class Sharing { Density, Patches, Need } sharing = Sharing::Need;
 };
 
 // The decision and the hierarchy it led to; flat when the scene does not call for one.
@@ -89,10 +90,17 @@ Hierarchy hierarchyFromBoxes(const std::vector<Patch>& patches, const std::vecto
 //  - Patches: in proportion to sqrt(M n), n the patches a subscene holds plus the virtual
 //    patches of its inner boxes. With a patch's relative variance 1 / (density x area), the
 //    area-weighted mean square error is sum n_S / d_S, and for a given number of lines
-//    (sum d_S M_S) it is least when d_S is proportional to sqrt(n_S / M_S).
+//    (sum d_S M_S) it is least when d_S is proportional to sqrt(n_S / M_S);
+//  - Need: each box's density d_S is the top's times sqrt(a_0 / a_S), a_S the mean area of the
+//    patches it holds (a box holding none takes its parent's). The area-weighted mean square
+//    error above is least for d_S ~ sqrt(n_S / M_S), and n_S ~ A_S / a_S where A_S, the area the
+//    box holds, grows with M_S; the room's walls, which hold their area in few patches, no
+//    longer count the boxes' virtual patches as patches of their own (on the gallery at 3e5
+//    lines: error on the objects' 5 cm cells 0.099, patches 0.100; with (a_0 / a_S)^0.75
+//    0.100, with a_0 / a_S 0.116: the room starves).
 void shareLines(Hierarchy& hierarchy, std::int64_t lines, HierarchyRequest::Sharing sharing);
 
-// The rule in words, for the run summary: "density: ..." or "patches: ...".
+// The rule in words, for the run summary: "density: ...", "patches: ...", "need: ...".
 std::string sharingRule(HierarchyRequest::Sharing sharing);
 
 }  // namespace radiosity

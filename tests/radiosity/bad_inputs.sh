@@ -85,7 +85,7 @@ expect_quickly() {
 expect_quickly tiny_patches "the solver indexes at most 2^31 - 1 patches" -- --scene "$work/lamp.obj" --patch-area 1e-12
 expect_quickly memory_patches "of memory (1.94e+09 patches" -- --patch-area 1e-9
 EXPECT_LINES=1e10 expect_quickly memory_lines "(59 patches, 1.33e+10 stored line crossings) but" --
-expect_quickly memory_regions "1.01e+09 angular regions) but" -- --scene office --hierarchy auto --vp-grid 64 --ar-grid 64
+expect_quickly memory_regions "1.01e+09 angular regions) but" -- --scene office --hierarchy 2 --vp-grid 64 --ar-grid 64
 
 # Cameras that cannot render: refused before the solve, where they used to abort in Embree
 # after the CSV was written.

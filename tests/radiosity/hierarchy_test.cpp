@@ -43,6 +43,44 @@ Scene separatedClusters(int perSide, double rho) {
   return scene;
 }
 
+// The solid box [lo, hi] with each face cut into n x n quads (one polygon each): a box of
+// small patches in a room of large ones, what lines shared by need are for.
+void addTessellatedSolidBox(Scene& scene, const Vec3& lo, const Vec3& hi, int n, int material) {
+  const size_t first = scene.polygons.size();
+  addSolidBox(scene, lo, hi, material);
+  const std::vector<Polygon> faces(scene.polygons.begin() + static_cast<long>(first), scene.polygons.end());
+  scene.polygons.resize(first);
+  for (const Polygon& face : faces) {
+    const auto& c = face.corners;
+    auto at = [&](double u, double v) { return c[0] + (c[1] - c[0]) * u + (c[3] - c[0]) * v; };
+    const Vec3 facing = cross(c[1] - c[0], c[2] - c[0]);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double u0 = double(i) / n, u1 = double(i + 1) / n, v0 = double(j) / n, v1 = double(j + 1) / n;
+        addFace(scene, {at(u0, v0), at(u1, v0), at(u1, v1), at(u0, v1)}, facing, material);
+      }
+  }
+}
+
+// A room lit by its floor with two finely cut solid boxes floating in it (patches about 30
+// times smaller than the room's at --patch-area 0.2).
+Scene finelyCutBoxes(double rho, double emission) {
+  Scene scene;
+  scene.source = "finely cut boxes";
+  const int wall = addMaterial(scene, "wall", rho, emission);
+  const int floor = addMaterial(scene, "floor", rho, emission > 0 ? emission : 1);
+  addRoom(scene, {0, 0, 0}, {4, 3, 4}, floor, wall);
+  addTessellatedSolidBox(scene, {0.8, 0.5, 0.8}, {1.6, 1.3, 1.6}, 10, wall);
+  addTessellatedSolidBox(scene, {2.4, 1.0, 2.2}, {3.2, 1.6, 3.0}, 10, wall);
+  return scene;
+}
+
+// Lines per unit of measure in box `box` against the top box's.
+double relativeDensity(const HierarchySummary& h, int box) {
+  auto density = [&](int b) { return double(h.subscenes[b].lines) / lineMeasure(h.subscenes[b].lo, h.subscenes[b].hi); };
+  return density(box) / density(0);
+}
+
 // Per polygon: area-weighted mean radiosity and area.
 std::vector<std::pair<double, double>> perPolygon(const Solution& solution, size_t polygons) {
   std::vector<std::pair<double, double>> sums(polygons);
@@ -109,8 +147,30 @@ TEST(Hierarchy, PowerIsConservedAcrossVirtualWalls) {
       SolverOptions options = hierarchical(levels, 200000);
       options.patchArea = 0.2;
       options.unshot = mode;
+      options.hierarchy.sharing = HierarchyRequest::Sharing::Density;
       expectPowerConserved(scene, rho, emitted, options);
     }
+}
+
+// Lines shared by need: the finely cut boxes get denser lines than the room, every watt is
+// still accounted for, and the white world stays white.
+TEST(Hierarchy, LinesSharedByNeedConservePowerAndKeepTheWhiteWorld) {
+  const double rho = 0.6;
+  for (UnshotMode mode : {UnshotMode::Immediate, UnshotMode::Deferred}) {
+    SolverOptions options = hierarchical(2, 200000);
+    options.patchArea = 0.2;
+    options.unshot = mode;
+    options.hierarchy.sharing = HierarchyRequest::Sharing::Need;
+    const Scene scene = finelyCutBoxes(rho, 0);
+    const HierarchySummary h = solve(scene, options).summary.hierarchy;
+    ASSERT_EQ(h.boxes, 2) << h.reason;
+    for (int box : {1, 2}) EXPECT_GT(relativeDensity(h, box), 4) << "box " << box;
+    expectPowerConserved(scene, rho, 4 * 4, options);
+
+    options.lines = 1000000;
+    options.tolerance = 1e-5;
+    expectRadiosityOneEverywhere(solve(finelyCutBoxes(rho, 1 - rho), options), options);
+  }
 }
 
 // Casts only the lines of box 1 of a two-level hierarchy and returns its transmittances.
@@ -237,7 +297,8 @@ TEST(HierarchyLines, CrossingsOfAPatchWeighItsArea) {
   addFace(scene, {{1.5, 1, 1.5}, {2, 1, 1.5}, {2, 1, 2}, {1.5, 1, 2}}, {0, 1, 0}, m);
   const std::vector<Patch> patches = patchesOf(scene, 4);
   const EmbreeScene bvh(patches);
-  for (auto sharing : {HierarchyRequest::Sharing::Density, HierarchyRequest::Sharing::Patches}) {
+  for (auto sharing : {HierarchyRequest::Sharing::Density, HierarchyRequest::Sharing::Patches,
+                       HierarchyRequest::Sharing::Need}) {
     Hierarchy h = hierarchyFromBoxes(patches, {{{1.4, 0.9, 1.4}, {2.1, 1.1, 2.1}, 0}}, 2, 4);
     shareLines(h, 400000, sharing);
     std::vector<double> entering(h.regionCount), direct(h.regionCount), leaving(h.regionCount);
@@ -338,10 +399,8 @@ TEST(HierarchyDecisions, AutoRunsSmallScenesFlat) { expectAutoRunsFlat(0.05, "to
 // Enough patches, but nothing to cluster: only the room.
 TEST(HierarchyDecisions, AutoRunsUniformScenesFlat) { expectAutoRunsFlat(0.002, "too uniform"); }
 
-TEST(HierarchyDecisions, AutoClustersTheOfficeFurniture) {
-  SolverOptions options;
-  options.lines = 50000;
-  options.hierarchy.mode = HierarchyRequest::Mode::Auto;
+TEST(HierarchyDecisions, TwoLevelsClusterTheOfficeFurniture) {
+  SolverOptions options = hierarchical(2, 50000);
   const Scene office = loadScene(resolveScenePath("office"));
   const Solution solution = solve(office, options);
   const HierarchySummary& h = solution.summary.hierarchy;
@@ -353,7 +412,35 @@ TEST(HierarchyDecisions, AutoClustersTheOfficeFurniture) {
   for (const auto& sub : h.subscenes) lines += sub.lines;
   EXPECT_EQ(lines, options.lines);
   EXPECT_EQ(solution.summary.linesCast, options.lines);
-  EXPECT_NE(solution.summary.effects.back().find("hierarchy: auto"), std::string::npos);
+  EXPECT_NE(solution.summary.effects.back().find("hierarchy: 2 levels"), std::string::npos);
+}
+
+// A built-in scene solved at 20000 lines, the hierarchy as `mode` says.
+Solution solveBuiltIn(const std::string& scene, HierarchyRequest::Mode mode) {
+  SolverOptions options;
+  options.lines = 20000;
+  options.hierarchy.mode = mode;
+  return solve(loadScene(resolveScenePath(scene)), options);
+}
+
+// The office's furniture has patches 2.3 times smaller than the room's on average: no box
+// needs another density, so auto runs flat and says why.
+TEST(HierarchyDecisions, AutoRunsTheOfficeFlat) {
+  const Solution solution = solveBuiltIn("office", HierarchyRequest::Mode::Auto);
+  EXPECT_FALSE(solution.summary.hierarchy.hierarchical);
+  EXPECT_NE(solution.summary.hierarchy.reason.find("patch sizes too alike"), std::string::npos)
+      << solution.summary.hierarchy.reason;
+  EXPECT_TRUE(sameBits(solution, solveBuiltIn("office", HierarchyRequest::Mode::Off)));
+}
+
+// The gallery's meshes and plinths have patches 86 times smaller than the room's: auto boxes
+// them, and lines shared by need (the default) make the boxes' lines denser than the room's.
+TEST(HierarchyDecisions, AutoBoxesTheGalleryMeshes) {
+  const Solution solution = solveBuiltIn("gallery", HierarchyRequest::Mode::Auto);
+  const HierarchySummary& h = solution.summary.hierarchy;
+  ASSERT_TRUE(h.hierarchical) << h.reason;
+  EXPECT_EQ(h.boxes, 2);  // each mesh with its plinth
+  for (int box : {1, 2}) EXPECT_GT(relativeDensity(h, box), 5) << "box " << box;
 }
 
 TEST(HierarchyLineSharing, EveryLineIsGivenAndTheRulesDiffer) {
@@ -380,6 +467,13 @@ TEST(HierarchyLineSharing, EveryLineIsGivenAndTheRulesDiffer) {
   const double expected = std::sqrt(measure(box) * box.patchCount / (measure(top) * topHolds));
   EXPECT_NEAR(double(box.lineCount) / top.lineCount, expected, 1e-3);
   EXPECT_GT(box.lineCount, density.boxes[1].lineCount);  // small boxes full of patches get denser lines
+  // Need: the box's density is the top's times sqrt(a_0 / a_S), a the mean patch area held.
+  Hierarchy byNeed = planHierarchy(scene, patches, request).hierarchy;
+  shareLines(byNeed, 100000, HierarchyRequest::Sharing::Need);
+  EXPECT_EQ(byNeed.lineCount, 100000);
+  auto densityOf = [&](const SubsceneBox& b) { return double(b.lineCount) / measure(b); };
+  EXPECT_NEAR(densityOf(byNeed.boxes[1]) / densityOf(byNeed.boxes[0]),
+              std::sqrt(byNeed.boxes[0].typicalPatchArea / byNeed.boxes[1].typicalPatchArea), 1e-3);
 }
 
 TEST(HierarchyDeterminism, OneLevelIsTheFlatSolverAndBundlesDoNotMatter) {

@@ -42,7 +42,8 @@ TEST(ResourceEstimate, RegionsAreThoseTheHierarchyLaysOut) {
   SolverOptions options;
   options.lines = 10000;
   options.maxIterations = 1;
-  options.hierarchy.mode = HierarchyRequest::Mode::Auto;
+  options.hierarchy.mode = HierarchyRequest::Mode::Levels;  // auto runs the office flat
+  options.hierarchy.levels = 2;
   ResourceEstimate need = estimateResources(office, options, 0);
   const double flatBytes = need.bytes;
   addHierarchyRegions(need, office, options);
