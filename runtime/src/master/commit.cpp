@@ -34,7 +34,12 @@ void MasterEngine::handle_message(Message& message) {
   const int slave = session_.slave_index(message.source);
   session_.slaves[slave].last_heard = session_.now();
   if (message.tag == kHeartbeat) return;
-  if (message.tag == kFetched || message.tag == kGiven) --session_.slaves[slave].replies_awaited;
+  if (message.tag == kFetched || message.tag == kGiven || message.tag == kForwarded)
+    --session_.slaves[slave].replies_awaited;
+  if (message.tag == kForwarded) {
+    if (message.body.size() != 0) throw ProtocolError("forwarded message has a body");
+    return;
+  }
   if (message.tag == kFetched) {
     stats_.bytes_received += static_cast<std::int64_t>(message.body.size());
     kept_rows_.receive_fetched(slave, message.body);

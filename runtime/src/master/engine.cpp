@@ -115,7 +115,10 @@ Stats MasterEngine::run() {
     }
     if (ended_ && !pending_.active && rob_.empty() && !reductions_.awaiting_any()) {
       kept_rows_.bring_everything_home();  // the caller sees the sequential state
-      if (kept_rows_.fetches_in_flight() == 0 && queues_.all_answered()) break;
+      // Every reply in too (a keeper's Forwarded comes after the run it sent rows for).
+      const bool replied = std::all_of(session_.slaves.begin(), session_.slaves.end(),
+                                       [](const SlaveProcess& slave) { return slave.replies_awaited == 0; });
+      if (kept_rows_.fetches_in_flight() == 0 && queues_.all_answered() && replied) break;
     }
     if (changed) {
       waiter_.progressed();

@@ -128,6 +128,9 @@ void KeptRows::forward(const Forward& forward, int to, std::int64_t run) {
   const RowsHeader rows{forward.field, forward.rows.first, forward.rows.second, run};
   put_message(order, ForwardOrder{rows, session_.slaves[to].rank});
   session_.channel.send(session_.slaves[forward.from].rank, kForward, std::move(order));
+  // The keeper says Forwarded once the rows are out: until then it is judged by its silence,
+  // as the slave waiting for them, busy, cannot be.
+  session_.await_reply(forward.from);
 }
 
 bool KeptRows::bring_home(int field, ElementRange range) {

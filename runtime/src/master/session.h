@@ -20,7 +20,7 @@ struct SlaveProcess {
   int pid;
   std::string host;
   double last_heard;  // session clock
-  int replies_awaited = 0;  // Fetched and Given messages the master waits for from it
+  int replies_awaited = 0;  // Fetched, Given and Forwarded messages the master waits for from it
 };
 
 class MasterSession {

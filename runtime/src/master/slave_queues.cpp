@@ -78,8 +78,7 @@ double SlaveQueues::quiet_seconds() const {
 
 std::string SlaveQueues::describe_runs_of(int slave) const {
   if (queues_[slave].empty())
-    return session_.slaves[slave].replies_awaited > 0 ? "while the master waited for rows or a partial sum it keeps"
-                                                      : "while idle";
+    return session_.slaves[slave].replies_awaited > 0 ? "while it owed rows or a partial sum it keeps" : "while idle";
   const Run& r = queues_[slave].front();
   return "while running " + describe_instance(session_.program.blocks[r.block], r.lo, r.hi);
 }

@@ -422,6 +422,15 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
       }
     }
   };
+  // Rows for other slaves go on a channel of their own too; each one sent is a Forwarded to
+  // the master, which judges this slave by its silence until then (the slave waiting for the
+  // rows counts as busy and cannot be judged).
+  MpiChannel rows_out;
+  std::size_t rows_unreported = 0;
+  auto report_rows_sent = [&] {
+    rows_out.progress();
+    for (; rows_unreported > rows_out.sends_in_flight(); --rows_unreported) channel.send(kMaster, kForwarded, Buffer());
+  };
   auto partial_traffic = [](const Message& m) {
     return m.tag == kMerge || m.tag == kSend || m.tag == kGiveBack || m.tag == kPartial;
   };
@@ -445,8 +454,9 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
         } else if (message->tag == kForward) {
           int to_rank = 0;
           Buffer rows = slave.forwarded(message->body, to_rank);
-          peers.send(to_rank, kRows, std::move(rows));
-          peers.progress();
+          rows_out.send(to_rank, kRows, std::move(rows));
+          ++rows_unreported;
+          report_rows_sent();
         } else {
           in_order.push_back(std::move(*message));
         }
@@ -458,6 +468,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
       if (in_order.empty() || waiting_for_rows) {
         channel.progress();
         peers.progress();
+      report_rows_sent();
         channel.idle(waiter);
         continue;
       }
@@ -488,6 +499,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
         channel.flush();
       }
       peers.progress();
+      report_rows_sent();
     } catch (const std::exception& e) {
       heartbeat.set_busy(false);
       slave.stop_capturing();
@@ -499,6 +511,8 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
       break;
     }
   }
+  rows_out.flush();
+  report_rows_sent();
   channel.flush();
   peers.flush();
   return status;

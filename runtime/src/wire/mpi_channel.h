@@ -32,6 +32,7 @@ class MpiChannel {
   // Completes what it can of the sends started; flush() waits for all of them.
   void progress();
   void flush();
+  std::size_t sends_in_flight() const { return outbox_.size(); }
   // Nothing to do until a message from `source` comes: pause (real MPI) or block in
   // MPI_Probe (simulated MPI).
   void idle(IdleWaiter& waiter, int source = MPI_ANY_SOURCE);

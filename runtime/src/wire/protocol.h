@@ -32,7 +32,7 @@ namespace mssp {
 
 enum Tag : int {
   kHello = 101, kRun, kResult, kFailure, kHeartbeat, kShutdown, kFetch, kFetched,
-  kMerge, kSend, kGiveBack, kDrop, kPartial, kGiven, kForward, kRows
+  kMerge, kSend, kGiveBack, kDrop, kPartial, kGiven, kForward, kRows, kForwarded
 };
 
 // Resize: the vector gets a elements. Whole: data is the field. Range: data holds elements [a, b).

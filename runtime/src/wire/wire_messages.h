@@ -67,7 +67,8 @@ struct RowRange {
 };
 
 // Kept rows that go from slave to slave (master/kept_rows.h).
-// slave -> slave: rows [lo, hi) of `field` for run `run`; followed by their data.
+// slave -> slave: rows [lo, hi) of `field` for run `run`; followed by their data. Then
+// Forwarded (slave -> master, no body): the rows are on their way.
 struct RowsHeader {
   std::int32_t field = 0;
   std::int64_t lo = 0, hi = 0;
