@@ -35,14 +35,22 @@ namespace mssp {
 // A branch condition: reads the state and the frame (the program's locals) and nothing else.
 using Condition = bool (*)(const void* state, const void* frame);
 
-// The first and last offset c of a partitioned read f[i + c] whose offsets are loop-invariant
-// values (Access::offsets_at_issue), as one issue of the block sees them.
+// The first and last offset c of a partitioned access f[i + c] whose offsets are loop-invariant
+// values (Access::offsets_at_issue), and its row length (f[i * n + c + j]), as one issue of the
+// block sees them.
 struct Halo {
   std::int64_t first_offset = 0;
   std::int64_t last_offset = 0;
+  std::int64_t row_length = 1;
   // The halo covering every one of `offsets`: the step function lists the offsets the
   // block's code uses (`f[i - n]`, `f[i + 1]`, ...) and their signs decide the ends.
   static Halo covering(std::initializer_list<std::int64_t> offsets);
+  // The same for rows of `row_length` elements: f[i * n + c + j] with 0 <= j < n, offsets c.
+  static Halo rows(std::int64_t row_length, std::initializer_list<std::int64_t> offsets) {
+    Halo halo = covering(offsets);
+    halo.row_length = row_length > 0 ? row_length : 0;  // j < n holds for no j >= 0: no elements
+    return halo;
+  }
 };
 
 class MasterEngine;  // the implementation (reorder buffer, predictors, slaves)

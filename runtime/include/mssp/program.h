@@ -60,9 +60,13 @@ struct FieldInfo {
 };
 
 enum class Mode : std::uint8_t { Read, Write, Reduce };
-// Whole: the entire field. Partitioned (vector fields only): the instance with iteration range
-// [lo, hi) touches f[i + c] for first_offset <= c <= last_offset, i.e. the elements
-// [lo + first_offset, hi + last_offset), clamped to the vector's bounds: a halo around its rows.
+// Whole: the entire field. Partitioned (vector fields only): iteration i touches the row of
+// row_length elements [i * row_length, (i + 1) * row_length) widened by the offsets, so the
+// instance with iteration range [lo, hi) touches the elements
+// [lo * row_length + first_offset, hi * row_length + last_offset), clamped to the vector's
+// bounds: a halo around its rows. With row_length 1 that is f[i + c] for
+// first_offset <= c <= last_offset; with row_length n, a flat 2-D array f[i * n + j] with
+// 0 <= j < n (first_offset = last_offset = c for f[i * n + c + j]).
 enum class Extent : std::uint8_t { Whole, Partitioned };
 
 // One inferred access; a read-modify-write of f[i] is two accesses (Read and Write).
@@ -74,10 +78,11 @@ struct Access {
   Extent extent = Extent::Whole;
   std::int64_t first_offset = 0;
   std::int64_t last_offset = 0;
-  // The offsets are loop-invariant values rather than constants (f[i - n], f[i + n]): the step
-  // function computes them at each issue and passes them to Master::issue, one Halo for each
-  // such access in the order of BlockInfo::accesses.
+  // The offsets (and the row length) are loop-invariant values rather than constants (f[i - n],
+  // f[i * n + j]): the step function computes them at each issue and passes them to
+  // Master::issue, one Halo for each such access in the order of BlockInfo::accesses.
   bool offsets_at_issue = false;
+  std::int64_t row_length = 1;  // elements per iteration
 };
 
 enum class Predictor : std::uint8_t { Last, Stride, Fcm, Dfcm };

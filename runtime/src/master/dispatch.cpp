@@ -161,6 +161,7 @@ GatheredBody MasterEngine::encode_run(const Entry& entry, int slave, const Readi
   header.lo = entry.lo;
   header.hi = entry.hi;
   header.locals = entry.locals;
+  header.halos = encode_halos(*entry.accesses);
   header.keep_partials = reductions_.on_slaves() ? 1 : 0;
   header.leaf = entry.leaf;
   header.chunk = entry.chunk;

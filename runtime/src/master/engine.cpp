@@ -276,8 +276,7 @@ std::shared_ptr<const std::vector<Access>> MasterEngine::accesses_with_halos(int
   const Halo* halo = halos.begin();
   for (Access& a : *resolved) {
     if (!a.offsets_at_issue) continue;
-    a.first_offset = halo->first_offset;
-    a.last_offset = halo->last_offset;
+    set_halo(a, *halo);
     ++halo;
   }
   return resolved;

@@ -124,6 +124,7 @@ class Slave {
     const BlockInfo& block = block_at(program_, header.block);
     const std::int64_t lo = header.lo, hi = header.hi;
     Buffer& locals = header.locals;
+    const std::vector<Access> accesses = decode_halos(block.accesses, header.halos);
     keep_partials_ = header.keep_partials != 0;
     leaf_ = header.leaf;
     if (leaf_ < 0) throw ProtocolError("negative reduction leaf");
@@ -149,7 +150,7 @@ class Slave {
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     heartbeat.set_busy(false);
-    return result(block, lo, hi, seconds, printed_.take());
+    return result(accesses, lo, hi, seconds, printed_.take());
   }
 
   std::int64_t current_run() const { return run_; }
@@ -311,17 +312,18 @@ class Slave {
     }
   }
 
-  Buffer result(const BlockInfo& block, std::int64_t lo, std::int64_t hi, double seconds, CapturedOutput printed) {
+  // `accesses`: the block's, with this halos (the rows its partitioned writes cover).
+  Buffer result(const std::vector<Access>& accesses, std::int64_t lo, std::int64_t hi, double seconds, CapturedOutput printed) {
     Buffer message;
     put_message(message, ResultMessage{run_, seconds, std::move(printed.out), std::move(printed.err)});
-    const auto writes = std::count_if(block.accesses.begin(), block.accesses.end(),
+    const auto writes = std::count_if(accesses.begin(), accesses.end(),
                                       [](const Access& a) { return a.mode != Mode::Read; });
-    const auto reduces = std::count_if(block.accesses.begin(), block.accesses.end(),
+    const auto reduces = std::count_if(accesses.begin(), accesses.end(),
                                        [](const Access& a) { return a.mode == Mode::Reduce; });
     const auto extra_partials = chunk_partials_.empty() ? 0 : reduces * (chunk_partials_.size() - 1);
     message.put(static_cast<std::uint32_t>(writes + extra_partials));
     std::size_t reduced = 0;  // index of the reduce access among the block's
-    for (const Access& a : block.accesses) {
+    for (const Access& a : accesses) {
       if (a.mode == Mode::Read) continue;
       const FieldInfo& f = field_at(program_, a.field);
       if (a.mode == Mode::Reduce && !chunk_partials_.empty()) {

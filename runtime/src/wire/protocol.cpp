@@ -68,6 +68,7 @@ std::uint64_t fingerprint(const Program& program) {
       mix(&a.extent, sizeof a.extent);
       mix(&a.first_offset, sizeof a.first_offset);
       mix(&a.last_offset, sizeof a.last_offset);
+      mix(&a.row_length, sizeof a.row_length);
     }
   }
   return h;
@@ -90,9 +91,27 @@ const BlockInfo& block_at(const Program& program, std::int64_t id) {
 ElementRange access_range(const Access& access, std::int64_t lo, std::int64_t hi,
                           std::int64_t size) {
   if (access.extent == Extent::Whole || access.mode == Mode::Reduce) return {0, size};
-  const std::int64_t first = std::clamp<std::int64_t>(lo + access.first_offset, 0, size);
-  const std::int64_t last = std::clamp<std::int64_t>(hi + access.last_offset, 0, size);
+  const std::int64_t first = std::clamp<std::int64_t>(lo * access.row_length + access.first_offset, 0, size);
+  const std::int64_t last = std::clamp<std::int64_t>(hi * access.row_length + access.last_offset, 0, size);
   return {first, std::max(first, last)};
+}
+
+Buffer encode_halos(const std::vector<Access>& issued) {
+  Buffer halos;
+  for (const Access& a : issued)
+    if (a.offsets_at_issue) halos.put(Halo{a.first_offset, a.last_offset, a.row_length});
+  return halos;
+}
+
+std::vector<Access> decode_halos(const std::vector<Access>& declared, Buffer& halos) {
+  std::vector<Access> issued = declared;
+  for (Access& a : issued) {
+    if (!a.offsets_at_issue) continue;
+    set_halo(a, halos.get<Halo>());
+    if (a.row_length < 0) throw ProtocolError("a run's halo has a negative row length");
+  }
+  if (halos.remaining() != 0) throw ProtocolError("a run carries more halos than its block's accesses take");
+  return issued;
 }
 
 std::vector<bool> fields_read_whole(const Program& program) {

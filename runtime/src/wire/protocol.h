@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "mssp/buffer.h"
+#include "mssp/master.h"
 #include "mssp/program.h"
 
 namespace mssp {
@@ -128,6 +129,18 @@ using ElementRange = std::pair<std::int64_t, std::int64_t>;
 
 // The elements a partitioned access touches for iterations [lo, hi), clamped to [0, size);
 // [0, size) for a whole access.
+// An access whose offsets are computed at issue (Access::offsets_at_issue), with one issue's values.
+inline void set_halo(Access& access, const Halo& halo) {
+  access.first_offset = halo.first_offset;
+  access.last_offset = halo.last_offset;
+  access.row_length = halo.row_length;
+}
+// The at-issue values of an issue's accesses, in order, for its Runs: a slave needs them to know
+// the rows its partitioned writes cover. decode_halos applies them to the block's declared
+// accesses; a count that does not match them is a ProtocolError.
+Buffer encode_halos(const std::vector<Access>& issued);
+std::vector<Access> decode_halos(const std::vector<Access>& declared, Buffer& halos);
+
 ElementRange access_range(const Access& access, std::int64_t lo, std::int64_t hi,
                                                    std::int64_t size);
 

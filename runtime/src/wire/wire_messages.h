@@ -28,6 +28,7 @@ struct RunMessage {
   std::int32_t block = 0;
   std::int64_t lo = 0, hi = 0;
   Buffer locals;
+  Buffer halos;  // encode_halos: the offsets and row lengths computed at issue
   std::uint8_t keep_partials = 0;  // big partial sums stay here (KeptPartial)
   std::int64_t leaf = 0;   // iterations per reduction leaf of a sized loop (master/instance_sizing.h); 0: one partial
   std::int64_t chunk = 0;  // iterations per chunk of a run of chunks: a Partial per chunk; 0: one partial
@@ -35,7 +36,7 @@ struct RunMessage {
   std::uint32_t rows_from_peers = 0;  // Rows messages from other slaves the run waits for
   template <class Io, class Self>
   static void fields(Io& io, Self& m) {
-    io(m.run, m.block, m.lo, m.hi, m.locals, m.keep_partials, m.leaf, m.chunk, m.keep_rows, m.rows_from_peers);
+    io(m.run, m.block, m.lo, m.hi, m.locals, m.halos, m.keep_partials, m.leaf, m.chunk, m.keep_rows, m.rows_from_peers);
   }
 };
 
