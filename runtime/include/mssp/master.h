@@ -79,8 +79,10 @@ class Master {
   MasterEngine& engine_;
 };
 
-// What one run of the program function did (also written as JSON with MSSP_STATS=FILE).
+// What one run of the program function did, as run_program returns it. MSSP_STATS=FILE writes
+// the sum over every run of the job (program_runs says how many), when the master ends.
 struct Stats {
+  std::int64_t program_runs = 0;  // runs of the program function counted: 1 here, N in MSSP_STATS
   std::int64_t instances_issued = 0;     // sent to a slave, re-issues included
   std::int64_t instances_committed = 0;
   std::int64_t instances_squashed = 0;

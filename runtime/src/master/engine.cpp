@@ -134,7 +134,9 @@ Stats MasterEngine::run() {
   session_.channel.flush();
   stats_.wall_seconds = session_.now() - started;
 
+  stats_.program_runs = 1;
   Stats& t = session_.totals;
+  t.program_runs += 1;
   t.instances_issued += stats_.instances_issued;
   t.instances_committed += stats_.instances_committed;
   t.instances_squashed += stats_.instances_squashed;

@@ -5,7 +5,8 @@
 namespace mssp {
 
 std::string stats_json(const Stats& s, int slaves, bool speculation) {
-  const nlohmann::json json = {{"instances_issued", s.instances_issued},
+  const nlohmann::json json = {{"program_runs", s.program_runs},
+                               {"instances_issued", s.instances_issued},
                                {"instances_committed", s.instances_committed},
                                {"instances_squashed", s.instances_squashed},
                                {"value_predictions", s.value_predictions},

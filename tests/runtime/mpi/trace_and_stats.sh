@@ -34,5 +34,18 @@ assert all(s["args"]["issued_us"] <= s["ts"] <= s["args"]["ended_us"] for s in s
 marks = [e["name"] for e in trace["traceEvents"] if e.get("ph") == "i"]
 assert sum(m.startswith("value misprediction: ") for m in marks) == stats["value_mispredictions"], marks
 assert sum(m.startswith("branch misprediction at walk_sequential.h:40:3") for m in marks) == stats["branch_mispredictions"], marks
+assert stats["program_runs"] == 1, stats
 print("stats and trace ok:", {k: stats[k] for k in keys[:7]})
+PY
+# The program function called three times: MSSP_STATS is the sum of the three runs, and says so.
+MSSP_STATS="$work/three.json" $mpirun -np 1 "$bin/walk_master" --limit 10 --cells 16 --runs 3 : -np 2 "$bin/walk_slave" \
+  > "$work/three.out"
+python3 - "$work/three.json" "$work/three.out" <<'PY'
+import json, re, sys
+stats = json.load(open(sys.argv[1]))
+summed_by_walk = int(re.search(r"^committed (\d+)", open(sys.argv[2]).read(), re.M).group(1))
+assert stats["program_runs"] == 3, stats
+# each call commits what one call does (34); the walk adds up what each run_program returned
+assert stats["instances_committed"] == 3 * 34 == summed_by_walk, (stats, summed_by_walk)
+print("three runs summed:", stats["program_runs"], stats["instances_committed"])
 PY
