@@ -3,8 +3,10 @@
 #include "Directive.h"
 #include "Reporter.h"
 
+#include "clang/Lex/LexDiagnostic.h"
 #include "clang/Lex/Lexer.h"
 #include "clang/Lex/Preprocessor.h"
+#include "llvm/ADT/ArrayRef.h"
 
 #include <limits>
 #include <set>
@@ -25,6 +27,33 @@ const char* directiveSpelling(Directive::Kind kind) {
 }
 
 namespace {
+
+constexpr const char* kDirectives[] = {"state", "program", "block", "parallel_for", "sequential_for", "cached", "pure"};
+constexpr const char* kClauses[] = {"chunk", "reduce", "speculate", "scratch"};
+constexpr const char* kPredictors[] = {"last", "stride", "fcm", "dfcm"};
+
+/// The candidate `word` is most plausibly a misspelling of (letters left out, doubled,
+/// swapped or replaced, capitals aside: at most a third of the candidate's letters), or "".
+std::string closestSpelling(llvm::StringRef word, llvm::ArrayRef<const char*> candidates) {
+  const std::string lower = word.lower();
+  std::string best;
+  unsigned best_distance = std::numeric_limits<unsigned>::max();
+  for (llvm::StringRef candidate : candidates) {
+    const unsigned allowed = std::max<unsigned>(1, (candidate.size() + 2) / 3);
+    const unsigned distance = llvm::StringRef(lower).edit_distance(candidate, /*AllowReplacements=*/true, allowed);
+    if (distance <= allowed && distance < best_distance) {
+      best = candidate.str();
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+/// "; did you mean 'X'?" when `word` looks like a misspelling of X, else "".
+std::string didYouMean(llvm::StringRef word, llvm::ArrayRef<const char*> candidates) {
+  const std::string closest = closestSpelling(word, candidates);
+  return closest.empty() ? std::string() : " (did you mean '" + closest + "'?)";
+}
 
 /// A recursive-descent reader over the tokens of one directive line.
 class DirectiveParser {
@@ -86,8 +115,8 @@ class DirectiveParser {
       clang::SourceLocation clause_loc = here();
       if (!isIdentifier() || (clause != "chunk" && clause != "reduce" && clause != "speculate" &&
                               clause != "scratch")) {
-        reporter_.error(clause_loc, "unknown clause '" + clause + "' on '" + directive +
-                                        "'; " + allowedClauses(out.kind));
+        reporter_.error(clause_loc, "unknown clause '" + clause + "' on '" + directive + "'" +
+                                        didYouMean(clause, kClauses) + "; " + allowedClauses(out.kind));
         return false;
       }
       if (!clauseAllowed(out.kind, clause)) {
@@ -216,8 +245,8 @@ class DirectiveParser {
       else if (predictor == "fcm") clause.predictor = Predictor::Fcm;
       else if (predictor == "dfcm") clause.predictor = Predictor::Dfcm;
       else {
-        reporter_.error(here(), "unknown predictor '" + predictor +
-                                    "'; the predictors are last, stride, fcm and dfcm");
+        reporter_.error(here(), "unknown predictor '" + predictor + "'" + didYouMean(predictor, kPredictors) +
+                                    "; the predictors are last, stride, fcm and dfcm");
         return false;
       }
       advance();
@@ -241,9 +270,9 @@ class DirectiveParser {
   }
 
   bool unknownDirective(const std::string& word, clang::SourceLocation where) {
-    reporter_.error(where, "unknown mssp directive '" + word +
-                                "'; the directives are state, program, block, parallel_for, "
-                                "sequential_for, cached and pure");
+    reporter_.error(where, "unknown mssp directive '" + word + "'" + didYouMean(word, kDirectives) +
+                               "; the directives are state, program, block, parallel_for, "
+                               "sequential_for, cached and pure");
     return false;
   }
 
@@ -302,17 +331,22 @@ class MsspPragmaHandler : public clang::PragmaHandler {
   Reporter& reporter_;
 };
 
-// `#pragma msp`, `#pragma MSSP` and the like: clang ignores an unknown pragma without a word,
-// and the block it was meant to mark would silently become part of another.
-class MisspelledPragmaHandler : public clang::PragmaHandler {
+// Every pragma no other handler takes. `#pragma msp`, `#pragma MSSP` and the like are named:
+// clang ignores an unknown pragma (with -Wunknown-pragmas, among many), and the block it was
+// meant to mark would silently become part of another. The others get clang's own warning.
+class UnknownPragmaHandler : public clang::PragmaHandler {
  public:
-  MisspelledPragmaHandler(llvm::StringRef name, Reporter& reporter)
-      : clang::PragmaHandler(name), reporter_(reporter) {}
+  explicit UnknownPragmaHandler(Reporter& reporter) : clang::PragmaHandler(llvm::StringRef()), reporter_(reporter) {}
 
   void HandlePragma(clang::Preprocessor& pp, clang::PragmaIntroducer, clang::Token& name) override {
-    reporter_.warning(name.getLocation(), "'#pragma " + getName().str() +
-                                              "' is not an msspc directive, and is ignored; did you mean "
-                                              "'#pragma mssp'?");
+    const clang::IdentifierInfo* identifier = name.getIdentifierInfo();
+    static constexpr const char* kMssp[] = {"mssp"};
+    if (identifier && !closestSpelling(identifier->getName(), kMssp).empty())
+      reporter_.warning(name.getLocation(), "'#pragma " + identifier->getName().str() +
+                                                "' is not an msspc directive, and is ignored; did you mean "
+                                                "'#pragma mssp'?");
+    else
+      pp.Diag(name, clang::diag::warn_pragma_ignored);
     pp.DiscardUntilEndOfDirective();
   }
 
@@ -320,17 +354,12 @@ class MisspelledPragmaHandler : public clang::PragmaHandler {
   Reporter& reporter_;
 };
 
-// One letter off from "mssp" (left out, doubled, swapped) or in capitals.
-constexpr const char* kMisspellings[] = {"msp", "mss", "ssp", "msssp", "mmssp", "smsp", "msps",
-                                         "MSSP", "Mssp", "MSP"};
-
 }  // namespace
 
 void installPragmaHandler(clang::Preprocessor& preprocessor,
                           std::vector<Directive>& directives, Reporter& reporter) {
   preprocessor.AddPragmaHandler(new MsspPragmaHandler(directives, reporter));
-  for (const char* misspelling : kMisspellings)
-    preprocessor.AddPragmaHandler(new MisspelledPragmaHandler(misspelling, reporter));
+  preprocessor.AddPragmaHandler(new UnknownPragmaHandler(reporter));
 }
 
 }  // namespace msspc

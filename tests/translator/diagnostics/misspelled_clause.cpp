@@ -14,4 +14,4 @@ int main() {
   run(s);
 }
 
-// CHECK: {{.*}}misspelled_clause.cpp:8:26: error: unknown clause 'speculat' on 'block'; a block takes only speculate(FIELD: PREDICTOR, ...)
+// CHECK: {{.*}}misspelled_clause.cpp:8:26: error: unknown clause 'speculat' on 'block' (did you mean 'speculate'?); a block takes only speculate(FIELD: PREDICTOR, ...)

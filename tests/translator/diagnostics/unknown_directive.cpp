@@ -14,4 +14,4 @@ int main() {
   run(s);
 }
 
-// CHECK: {{.*}}unknown_directive.cpp:8:14: error: unknown mssp directive 'blok'; the directives are state, program, block, parallel_for, sequential_for, cached and pure
+// CHECK: {{.*}}unknown_directive.cpp:8:14: error: unknown mssp directive 'blok' (did you mean 'block'?); the directives are state, program, block, parallel_for, sequential_for, cached and pure

@@ -17,6 +17,10 @@ void run(S& s) {
 #pragma MSSP block second
 #pragma mssp block twice
   s.total *= 2;
+// CHECK: misspelled_pragma.cpp:[[@LINE+1]]:9: warning: '#pragma mpss' is not an msspc directive, and is ignored; did you mean '#pragma mssp'?
+#pragma mpss block third
+#pragma mssp block once_more
+  s.total += 0;
 }
 
 int main() {
