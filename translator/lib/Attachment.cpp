@@ -151,7 +151,8 @@ class Attacher {
     }
     const clang::Stmt* statement = placed.statement;
     bool right_kind = true;
-    if (llvm::isa<clang::DeclStmt>(statement) || llvm::isa<clang::NullStmt>(statement))
+    if (llvm::isa<clang::DeclStmt>(statement) || llvm::isa<clang::NullStmt>(statement) ||
+        llvm::isa<clang::SwitchCase>(statement))
       right_kind = false;
     if (directive.kind == Directive::ParallelFor && !llvm::isa<clang::ForStmt>(statement))
       right_kind = false;
@@ -160,7 +161,7 @@ class Attacher {
       right_kind = false;
     if (!right_kind) {
       reporter_.error(directive.target, spelled + " must annotate " + expected + ", not a " +
-                                            describe(statement));
+                                            describe(statement) + fixFor(directive.kind, statement));
       return;
     }
     context_.block_directives[statement] = &directive;
@@ -184,7 +185,16 @@ class Attacher {
     if (llvm::isa<clang::CXXForRangeStmt>(statement)) return "range-based for loop";
     if (llvm::isa<clang::IfStmt>(statement)) return "if statement";
     if (llvm::isa<clang::CompoundStmt>(statement)) return "compound statement";
+    if (llvm::isa<clang::SwitchCase>(statement)) return "case label";
     return "statement";
+  }
+
+  static std::string fixFor(Directive::Kind kind, const clang::Stmt* statement) {
+    if (llvm::isa<clang::SwitchCase>(statement))
+      return ": put the directive on the line after the label, before the statement it marks";
+    if (kind != Directive::Block && llvm::isa<clang::CXXForRangeStmt>(statement))
+      return ": count an index, 'for (std::size_t i = 0; i < s.v.size(); ++i)', and use s.v[i] in the body";
+    return "";
   }
 
   void wrongDeclaration(const Directive& directive) {
