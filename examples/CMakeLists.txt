@@ -15,11 +15,13 @@ set(example_arguments_fill 5000 4)
 set(example_arguments_stencil 48 12)
 set(example_arguments_extremes 30000 4)
 set(example_arguments_progress 20000 4)
+set(example_arguments_plate 96 120)
+set(example_arguments_phases 3000 200)
 
 # The n-body example spans files: its state is in a header, its main in main.cpp.
 set(example_sources_nbody nbody/main.cpp)
 
-foreach(example heat nbody mandelbrot shares rows sized fill stencil extremes progress)
+foreach(example heat nbody mandelbrot shares rows sized fill stencil extremes progress plate phases)
   add_executable(${example}_sequential ${example}/${example}.cpp ${example_sources_${example}})
   target_compile_options(${example}_sequential PRIVATE -Wno-unknown-pragmas)
   if(example_sources_${example})
@@ -95,4 +97,11 @@ add_test(NAME translator_example_nbody_paused
                  "${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe"
                  $<TARGET_FILE:nbody_master> $<TARGET_FILE:nbody_slave> 96 40)
 set_tests_properties(translator_example_nbody_paused PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+
+# The plate's flat grid t[i * n + j] partitioned by rows: per sweep, far less than a grid moves
+# (the rows next to each slave's own), for 2 and 4 slaves (MSSP_STATS).
+add_test(NAME translator_example_plate_moves_rows
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/plate/moves_rows.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:plate> 96 120)
+set_tests_properties(translator_example_plate_moves_rows PROPERTIES TIMEOUT 300
                      ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -46,8 +46,10 @@ bool matchCountedLoop(const clang::ForStmt* loop, CountedLoop& out) {
 namespace {
 
 /// How an lvalue expression is used by what contains it. Assign is a plain `=` (or
-/// operator=) of the whole lvalue: it leaves nothing of the old value.
-enum class Use { Read, Write, Assign, Add, PassedMutable };
+/// operator=) of the whole lvalue: it leaves nothing of the old value. Bind: a non-const
+/// reference bound to it or its address taken for a pointer to non-const, a write msspc does
+/// not follow through the alias.
+enum class Use { Read, Write, Assign, Add, PassedMutable, Bind };
 
 class UseClassifier {
  public:
@@ -82,7 +84,7 @@ class UseClassifier {
     clang::DynTypedNode up = parent(clang::DynTypedNode::create(*expression));
     if (auto* variable = up.get<clang::VarDecl>()) {
       if (variable->isImplicit() && variable->getType()->isReferenceType()) return rangeForUse(variable);
-      return bindsMutableReference(variable->getType()) ? Use::Write : Use::Read;
+      return bindsMutableReference(variable->getType()) ? Use::Bind : Use::Read;
     }
     const clang::Stmt* statement = up.get<clang::Stmt>();
     if (!statement) return Use::Read;
@@ -94,12 +96,21 @@ class UseClassifier {
     }
     if (auto* unary = llvm::dyn_cast<clang::UnaryOperator>(statement)) {
       if (unary->isIncrementDecrementOp()) return Use::Write;
-      if (unary->getOpcode() == clang::UO_AddrOf) return Use::Write;
+      if (unary->getOpcode() == clang::UO_AddrOf) return becomesPointerToConst(unary) ? Use::Read : Use::Bind;
       return Use::Read;
     }
     if (auto* member = llvm::dyn_cast<clang::MemberExpr>(statement)) {
       auto* method = llvm::dyn_cast<clang::CXXMethodDecl>(member->getMemberDecl());
-      return method && !method->isConst() && !method->isStatic() ? Use::Write : Use::Read;
+      if (!method || method->isConst() || method->isStatic()) return Use::Read;
+      // data(), front(), operator* on a non-const object have const twins: what the result is
+      // used for decides (`const double* p = s.f.data();` reads).
+      auto* call = llvm::dyn_cast_or_null<clang::CXXMemberCallExpr>(parentStatement(member));
+      if (call && hasConstTwin(method)) {
+        const clang::QualType result = method->getReturnType();
+        if (result->isReferenceType()) return classify(call, context) == Use::Read ? Use::Read : Use::Write;
+        if (result->isPointerType()) return becomesPointerToConst(call) ? Use::Read : Use::Write;
+      }
+      return Use::Write;
     }
     if (auto* call = llvm::dyn_cast<clang::CXXOperatorCallExpr>(statement)) {
       const clang::FunctionDecl* callee = call->getDirectCallee();
@@ -128,6 +139,32 @@ class UseClassifier {
     return type->isReferenceType() && !type->getPointeeType().isConstQualified();
   }
 
+  /// A pointer that is only ever a pointer to const: converted to one where it is used
+  /// (`const double* p = &s.f[0];`, or passed to a `const double*` parameter).
+  bool becomesPointerToConst(const clang::Expr* pointer) const {
+    for (const clang::Expr* at = pointer;;) {
+      const clang::Stmt* up = parentStatement(at);
+      if (auto* paren = llvm::dyn_cast_or_null<clang::ParenExpr>(up)) {
+        at = paren;
+        continue;
+      }
+      auto* cast = llvm::dyn_cast_or_null<clang::ImplicitCastExpr>(up);
+      if (!cast) return false;
+      const clang::QualType type = cast->getType();
+      if (type->isPointerType() && type->getPointeeType().isConstQualified()) return true;
+      at = cast;
+    }
+  }
+
+  /// A const method of the same class with the same name and number of parameters.
+  static bool hasConstTwin(const clang::CXXMethodDecl* method) {
+    for (const clang::NamedDecl* found : method->getParent()->lookup(method->getDeclName())) {
+      auto* twin = llvm::dyn_cast<clang::CXXMethodDecl>(found);
+      if (twin && twin->isConst() && twin->getNumParams() == method->getNumParams()) return true;
+    }
+    return false;
+  }
+
   /// `for (auto& x : s.f)`: the implicit __range variable binds s.f; the loop variable says
   /// whether the elements are written.
   Use rangeForUse(const clang::VarDecl* range) const {
@@ -154,15 +191,6 @@ class UseClassifier {
 
   clang::ASTContext& ast_;
 };
-
-const char* kindWord(BlockKind kind) {
-  switch (kind) {
-    case BlockKind::Block: return "block";
-    case BlockKind::ParallelFor: return "parallel_for";
-    case BlockKind::SequentialFor: return "sequential_for";
-  }
-  return "block";
-}
 
 class BlockAnalyzer {
  public:
@@ -257,7 +285,7 @@ class BlockAnalyzer {
     locals_.insert(slot->second);
     if (uses_.classify(reference, context_) != Use::Read)
       context_.reporter.error(reference->getLocation(),
-                              std::string(kindWord(block_.kind)) + " '" + block_.name + "' writes local '" +
+                              std::string(blockKindSpelling(block_.kind)) + " '" + block_.name + "' writes local '" +
                                   variable->getNameAsString() + "' of the program function; blocks may "
                                   "read locals (their values travel with the instance) but never write "
                                   "them: make it a state field, or declare it inside the block");
@@ -282,11 +310,13 @@ class BlockAnalyzer {
   /// subscripts of that.
   void fieldUse(int field, const clang::Expr* named) {
     const clang::Expr* path = uses_.climbTransparent(named);
-    std::optional<Offset> offset;
+    std::optional<PartitionedIndex> partition;
+    std::string not_a_row;  // why an index shaped f[i * n + j] is not a row after all
     bool indexed = false;
     if (const clang::Expr* index = subscriptIndex(path)) {
       indexed = true;
-      offset = inductionOffset(index);
+      if (auto offset = inductionOffset(index)) partition = PartitionedIndex{Offset{1}, *offset, true, nullptr, "1"};
+      else partition = rowIndex(index, not_a_row);
       path = uses_.climbTransparent(subscriptOf(path));
     }
     bool deeper = false;  // a member, element or row inside f or f[index]
@@ -309,8 +339,11 @@ class BlockAnalyzer {
     Use use = uses_.classify(path, context_);
     // Only an unconditional `s.f = ...` (or `s.f[i] = ...` in a parallel_for) replaces all
     // of what the block sends back; any other assignment leaves some of the old value.
-    if (use == Use::Assign && (deeper || !unconditional(path))) use = Use::Write;
-    record(field, use, indexed, offset, path->getExprLoc(), path);
+    if (use == Use::Assign &&
+        (deeper || !unconditional(path, partition ? partition->column_loop : nullptr) ||
+         (partition && !partition->covers_row)))
+      use = Use::Write;
+    record(field, use, indexed, partition, path->getExprLoc(), path, not_a_row);
   }
 
   /// `laplacian(s.p, n, i)`: a field passed by reference to a helper msspc can see is followed
@@ -364,7 +397,7 @@ class BlockAnalyzer {
         std::string what = llvm::isa<clang::ReturnStmt>(statement) ? "return" : llvm::isa<clang::GotoStmt>(statement) ? "goto"
                            : is_break ? "break" : "continue";
         context_.reporter.error(statement->getBeginLoc(),
-                                std::string(kindWord(block_.kind)) + " '" + block_.name + "' " +
+                                std::string(blockKindSpelling(block_.kind)) + " '" + block_.name + "' " +
                                     (what == "return" || what == "goto" ? "uses '" + what + "'" : "has a '" + what + "' that leaves it") +
                                     "; a block runs to its end on a slave, so control cannot leave it early: set a state "
                                     "field and test it in the program function's control flow");
@@ -373,26 +406,32 @@ class BlockAnalyzer {
     for (const clang::Stmt* child : statement->children()) checkJumps(child);
   }
 
-  /// A break or continue whose loop (or, for break, switch) is outside the region.
+  /// A break or continue whose loop (or, for break, switch) is outside the region. The region
+  /// itself counts: a block that is a loop or a switch holds what its break leaves.
   bool escapesRegion(const clang::Stmt* jump, bool is_break) const {
-    for (const clang::Stmt* at = uses_.parentStatement(jump); at && at != region_; at = uses_.parentStatement(at)) {
+    for (const clang::Stmt* at = uses_.parentStatement(jump); at; at = uses_.parentStatement(at)) {
       if (llvm::isa<clang::ForStmt>(at) || llvm::isa<clang::WhileStmt>(at) || llvm::isa<clang::DoStmt>(at) ||
           llvm::isa<clang::CXXForRangeStmt>(at))
         return false;
       if (is_break && llvm::isa<clang::SwitchStmt>(at)) return false;
+      if (at == region_) break;
     }
     return true;
   }
 
   /// The assignment whose left side is `target` runs whenever the block runs: it is a
-  /// statement of the block's region itself, not inside a branch, loop or lambda.
-  bool unconditional(const clang::Expr* target) const {
+  /// statement of the block's region itself, not inside a branch, loop or lambda, except
+  /// `column_loop`, the loop over a row's elements that `target` indexes (f[i * n + j]).
+  bool unconditional(const clang::Expr* target, const clang::ForStmt* column_loop) const {
     const clang::Stmt* assignment = uses_.parentStatement(target);
     for (const clang::Stmt* at = assignment; at;) {
       if (at == region_) return true;
       const clang::Stmt* up = uses_.parentStatement(at);
       if (up == region_) return true;
-      if (!up || !(llvm::isa<clang::CompoundStmt>(up) || llvm::isa<clang::ExprWithCleanups>(up))) return false;
+      const bool through = llvm::isa_and_nonnull<clang::CompoundStmt>(up) ||
+                           llvm::isa_and_nonnull<clang::ExprWithCleanups>(up) ||
+                           (up && up == column_loop && at == column_loop->getBody());
+      if (!through) return false;
       at = up;
     }
     return false;
@@ -444,11 +483,121 @@ class BlockAnalyzer {
       sum.fields.insert(other.fields.begin(), other.fields.end());
       return sum;
     }
+    Offset times(const Offset& other) const {
+      const bool zero = (invariant.empty() && constant == 0) || (other.invariant.empty() && other.constant == 0);
+      if (zero) return Offset{};
+      if (invariant.empty() && other.invariant.empty()) return Offset{constant * other.constant};
+      Offset product{0, "+ ((" + text() + ") * (" + other.text() + "))", fields};
+      product.fields.insert(other.fields.begin(), other.fields.end());
+      return product;
+    }
+    bool sameInvariant(const Offset& other) const { return invariant == other.invariant; }
     // Terms as an expression of their own: "+ (a) - (b)" is "(a) - (b)".
     static std::string standalone(const std::string& terms) {
       return terms.rfind("+ ", 0) == 0 ? terms.substr(2) : terms;
     }
   };
+
+  /// A partitioned index: iteration i touches f[i * row_length + offset + j] for the j of a
+  /// column loop that keeps 0 <= j < row_length (a flat 2-D array), or f[i + offset] (row_length
+  /// 1, no column loop).
+  struct PartitionedIndex {
+    Offset row_length{1};
+    Offset offset;
+    bool covers_row = true;  // j takes every value of [0, row_length)
+    const clang::ForStmt* column_loop = nullptr;
+    std::string spelled_length = "1";  // the row length as the source writes it, for messages
+  };
+
+  /// The terms of a flat index i * n + c + j as rowIndex gathers them.
+  struct FlatTerms {
+    std::optional<Offset> row_length;  // n, from the term (i + a) * n
+    const clang::Expr* length = nullptr;  // n as written
+    Offset offset;                     // c, a * n included
+    const clang::VarDecl* column = nullptr;
+    const clang::ForStmt* column_loop = nullptr;
+  };
+
+  /// `f[i * n + j]`, `f[(i - 1) * n + j]`, `f[k + n]` with `const int k = i * n + j;`: rows of a
+  /// flat array, when n is loop-invariant and j is the variable of a counted loop (that does
+  /// not change it) with 0 <= j < n (its bound n, or n minus a constant). `not_a_row` says why
+  /// an index of that shape does not qualify.
+  std::optional<PartitionedIndex> rowIndex(const clang::Expr* index, std::string& not_a_row) const {
+    FlatTerms terms;
+    if (!collectFlat(index, false, terms) || !terms.row_length || !terms.column) return std::nullopt;
+    const std::string column = terms.column->getNameAsString();
+    const std::string length = text(terms.length);
+    CountedLoop loop;
+    matchCountedLoop(terms.column_loop, loop);
+    auto first = invariantOffset(loop.first);
+    auto bound = invariantOffset(loop.bound);
+    if (bound && loop.inclusive) bound = bound->plus(Offset{1}, false);
+    if (!first || !first->invariant.empty() || first->constant < 0) {
+      not_a_row = "the loop over '" + column + "' must start at a constant 0 or more, so that the row of i is "
+                  "its elements [i * " + length + ", i * " + length + " + " + length + ")";
+      return std::nullopt;
+    }
+    if (!bound || !bound->sameInvariant(*terms.row_length) || bound->constant > terms.row_length->constant) {
+      not_a_row = "the loop over '" + column + "' must end at the row length '" + length + "' (or before it: '" +
+                  column + " < " + length + " - 1'), written the same way, so that the row of i is its elements "
+                  "[i * " + length + ", i * " + length + " + " + length + ")";
+      return std::nullopt;
+    }
+    const bool covers_row = first->constant == 0 && bound->constant == terms.row_length->constant;
+    return PartitionedIndex{*terms.row_length, terms.offset, covers_row, terms.column_loop, length};
+  }
+
+  bool collectFlat(const clang::Expr* expression, bool negative, FlatTerms& terms) const {
+    expression = expression->IgnoreParenImpCasts();
+    if (auto invariant = invariantOffset(expression)) {
+      terms.offset = terms.offset.plus(*invariant, negative);
+      return true;
+    }
+    if (auto* binary = llvm::dyn_cast<clang::BinaryOperator>(expression)) {
+      const clang::Expr* left = binary->getLHS();
+      const clang::Expr* right = binary->getRHS();
+      switch (binary->getOpcode()) {
+        case clang::BO_Add: return collectFlat(left, negative, terms) && collectFlat(right, negative, terms);
+        case clang::BO_Sub: return collectFlat(left, negative, terms) && collectFlat(right, !negative, terms);
+        case clang::BO_Mul:
+          if (negative || terms.row_length) return false;
+          for (auto [row, length] : {std::pair{left, right}, std::pair{right, left}}) {
+            auto start = inductionOffset(row);  // i + a
+            auto invariant = start ? invariantOffset(length) : std::nullopt;
+            if (!invariant) continue;
+            terms.row_length = *invariant;
+            terms.length = length;
+            terms.offset = terms.offset.plus(start->times(*invariant), false);
+            return true;
+          }
+          return false;
+        default: return false;
+      }
+    }
+    auto* reference = llvm::dyn_cast<clang::DeclRefExpr>(expression);
+    auto* variable = reference ? llvm::dyn_cast<clang::VarDecl>(reference->getDecl()) : nullptr;
+    if (!variable) return false;
+    if (const clang::ForStmt* loop = columnLoop(variable)) {
+      if (negative || terms.column) return false;
+      terms.column = variable;
+      terms.column_loop = loop;
+      return true;
+    }
+    if (const clang::Expr* value = fixedValue(variable)) return collectFlat(value, negative, terms);
+    return false;
+  }
+
+  /// The counted loop that declares `variable` and never changes it in its body.
+  const clang::ForStmt* columnLoop(const clang::VarDecl* variable) const {
+    if (variable == induction_) return nullptr;
+    auto* declaration = uses_.parent(clang::DynTypedNode::create(*variable)).get<clang::DeclStmt>();
+    auto* loop = declaration ? llvm::dyn_cast_or_null<clang::ForStmt>(uses_.parentStatement(declaration)) : nullptr;
+    CountedLoop counted;
+    if (!loop || loop->getInit() != declaration || !matchCountedLoop(loop, counted) || counted.variable != variable ||
+        assignedIn(variable, loop->getBody()))
+      return nullptr;
+    return loop;
+  }
 
   /// The induction variable plus an offset: `i`, `i + c`, `c + i`, `i - c`, and sums of those
   /// (`i - 1 + n`), where c is a constant or a loop-invariant value (invariantOffset).
@@ -480,7 +629,8 @@ class BlockAnalyzer {
   }
 
   /// What a variable of the block or of a helper it calls stands for throughout: the argument
-  /// a parameter is bound to (when the helper never assigns it), or a const local's initializer.
+  /// a parameter is bound to (when the helper never assigns it), or the initializer of a local
+  /// that is const or never assigned after it (`int k = i * n + j;`).
   const clang::Expr* fixedValue(const clang::VarDecl* variable) const {
     if (auto* parameter = llvm::dyn_cast<clang::ParmVarDecl>(variable)) {
       auto bound = bindings_.find(parameter);
@@ -490,10 +640,12 @@ class BlockAnalyzer {
       auto* function = llvm::dyn_cast<clang::FunctionDecl>(parameter->getDeclContext());
       return function && !assignedIn(parameter, function->getBody()) ? bound->second : nullptr;
     }
-    if (variable->hasLocalStorage() && variable->getType().isConstQualified() && variable->getInit() &&
-        !context_.frame_slots.count(variable))
-      return variable->getInit();
-    return nullptr;
+    if (!variable->hasLocalStorage() || !variable->getInit() || context_.frame_slots.count(variable) ||
+        variable->getType()->isReferenceType())
+      return nullptr;
+    if (variable->getType().isConstQualified()) return variable->getInit();
+    auto* function = llvm::dyn_cast<clang::FunctionDecl>(variable->getDeclContext());
+    return function && function->getBody() && !assignedIn(variable, function->getBody()) ? variable->getInit() : nullptr;
   }
 
   bool assignedIn(const clang::VarDecl* variable, const clang::Stmt* body) const {
@@ -553,9 +705,7 @@ class BlockAnalyzer {
     auto right = left ? invariantOffset(binary->getRHS()) : std::nullopt;
     if (!right) return std::nullopt;
     if (opcode != clang::BO_Mul) return left->plus(*right, opcode == clang::BO_Sub);
-    Offset product{0, "+ ((" + left->text() + ") * (" + right->text() + "))", left->fields};
-    product.fields.insert(right->fields.begin(), right->fields.end());
-    return product;
+    return left->times(*right);
   }
 
   void wholeStateUse(const clang::DeclRefExpr* reference, const clang::Expr* base) {
@@ -593,19 +743,32 @@ class BlockAnalyzer {
 
   void everyField(Use use, clang::SourceLocation where) {
     for (size_t field = 0; field < context_.fields.size(); ++field)
-      record(static_cast<int>(field), use, false, std::nullopt, where, nullptr);
+      record(static_cast<int>(field), use, false, std::nullopt, where, nullptr, {});
   }
 
   /// `target` is the expression used (the field, or an element or member of it), or null when
   /// the use is of the whole state.
-  void record(int field, Use use, bool indexed, const std::optional<Offset>& offset, clang::SourceLocation where,
-              const clang::Expr* target) {
+  /// `not_a_row`: why the index, shaped as a row of a flat array, is not one (for the error).
+  void record(int field, Use use, bool indexed, const std::optional<PartitionedIndex>& partition,
+              clang::SourceLocation where, const clang::Expr* target, std::string not_a_row) {
     FieldAccess& access = accesses_[field];
     access.field = field;
     const StateField& model = context_.model.state.fields[field];
     bool vector_field = model.shape != FieldShape::Whole;
-    bool partitioned = indexed && offset.has_value() && vector_field;
-    bool own_element = partitioned && offset->constant == 0 && offset->invariant.empty();  // f[i]
+    bool partitioned = indexed && partition.has_value() && vector_field;
+    if (partitioned) {  // one row length per field and block: the runtime's access has one
+      auto [earlier, first] = row_lengths_.emplace(field, *partition);
+      const Offset& length = earlier->second.row_length;
+      if (!first && !(length.sameInvariant(partition->row_length) && length.constant == partition->row_length.constant)) {
+        not_a_row = "the block indexes '" + model.name + "' both as rows of " + earlier->second.spelled_length +
+                    " and of " + partition->spelled_length + " elements";
+        partitioned = false;
+      } else if (first) {
+        setRowLength(access, partition->row_length);
+      }
+    }
+    const Offset* offset = partitioned ? &partition->offset : nullptr;
+    bool own_element = partitioned && offset->constant == 0 && offset->invariant.empty();  // f[i], f[i * n + j]
     if (auto reduced = reduced_.find(field); reduced != reduced_.end()) {
       const ReduceOp op = reduced->second;
       const bool allowed = op == ReduceOp::Sum ? use == Use::Add || use == Use::PassedMutable
@@ -616,12 +779,17 @@ class BlockAnalyzer {
         if (use != Use::Read) access.write = WriteAccess::Reduce;
         return;
       }
-      const std::string verb = use == Use::Read ? "reads" : "assigns";
+      const std::string verb = use == Use::Read   ? "reads"
+                               : use == Use::Bind ? "binds a non-const reference or pointer to"
+                                                  : "assigns";
+      const std::string alias = use == Use::Bind ? "; msspc does not follow what is done through the alias, so "
+                                                   "work on the field itself"
+                                                 : "";
       if (op == ReduceOp::Sum) {
         error(where, "parallel_for '" + block_.name + "' " + verb + " reduce(+) field '" + model.name +
                          "'; inside the loop a reduced field may only be added to ('" + model.name + " += x' or '" +
                          model.name + "[k] += x'), because each chunk starts from zero and the partial sums are "
-                         "added at commit");
+                         "added at commit" + alias);
       } else {
         const bool max = op == ReduceOp::Max;
         error(where, std::string("parallel_for '") + block_.name + "' " + verb + " reduce(" + reduceOpSpelling(op) +
@@ -630,7 +798,7 @@ class BlockAnalyzer {
                          reduceOpSpelling(op) + "(" + model.name + ", x)' or 'if (x " + (max ? ">" : "<") + " " +
                          model.name + ") " + model.name + " = x' (also element by element), because each chunk "
                          "starts from the " + (max ? "lowest" : "highest") + " value and the master keeps the " +
-                         (max ? "largest" : "smallest") + " of the partials");
+                         (max ? "largest" : "smallest") + " of the partials" + alias);
       }
       return;
     }
@@ -638,7 +806,7 @@ class BlockAnalyzer {
     // what the block wrote, so it must hold the current value of what the block may leave.
     bool replaces_all = use == Use::Assign && (!indexed || own_element);
     if (!replaces_all && partitioned) {
-      if (offset->invariant.empty()) {
+      if (offset->invariant.empty() && access.row_length_at_issue.empty()) {
         if (!constant_offsets_.insert(field).second) {
           access.offset_min = std::min(access.offset_min, offset->constant);
           access.offset_max = std::max(access.offset_max, offset->constant);
@@ -657,7 +825,7 @@ class BlockAnalyzer {
     if (use == Use::Read) return;
     if (block_.kind != BlockKind::ParallelFor) {
       if (model.scratch && scratch_reported_.insert(field).second)
-        error(where, std::string(kindWord(block_.kind)) + " '" + block_.name + "' writes scratch field '" +
+        error(where, std::string(blockKindSpelling(block_.kind)) + " '" + block_.name + "' writes scratch field '" +
                          model.name + "' as a whole; the rows of a scratch field stay on the slaves that "
                          "wrote them, and a whole write would have to come back to the master: write " +
                          model.name + "[i] in a parallel_for over its rows, or remove '" + model.name +
@@ -670,16 +838,36 @@ class BlockAnalyzer {
       return;
     }
     std::string index = induction_ ? induction_->getNameAsString() : "i";
-    error(where, "parallel_for '" + block_.name + "' writes state field '" + model.name + "' " +
-                     (partitioned ? "at an element other than [" + index + "]"
-                      : indexed   ? "at an index that is not its induction variable '" + index + "'"
-                                  : "as a whole") +
+    const bool rows = partitioned && !(partition->row_length.invariant.empty() && partition->row_length.constant == 1);
+    error(where, "parallel_for '" + block_.name + "' " +
+                     (use == Use::Bind ? "binds a non-const reference or pointer to" : "writes") + " state field '" +
+                     model.name + "' " +
+                     (rows          ? "outside row " + index + " of " + partition->spelled_length + " elements"
+                      : partitioned ? "at an element other than [" + index + "]"
+                      : indexed     ? "at an index that is not its induction variable '" + index + "'" +
+                                      (not_a_row.empty() ? "" : " (" + not_a_row + ")")
+                                    : "as a whole") +
                      "; iterations run at once on different nodes, so a write must go to " + model.name +
-                     "[" + index + "] (or a member or row of it), or the field must be listed in "
+                     "[" + index + "] (or a member or row of it" +
+                     (indexed && !partitioned ? ", or row " + index + " of a flat array, " + model.name + "[" + index +
+                                                    " * n + j] in a loop keeping 0 <= j < n"
+                                              : "") +
+                     "), or the field must be listed in "
                      "reduce(" + reduceOpSpelling(target && extremumUpdate(target, ReduceOp::Max)   ? ReduceOp::Max
                                                   : target && extremumUpdate(target, ReduceOp::Min) ? ReduceOp::Min
                                                                                                      : ReduceOp::Sum) +
                      ": " + model.name + ")");
+  }
+
+  /// The row length the runtime's access gets: a constant, or computed by the master at issue,
+  /// which then computes every offset of the field too (its halo holds both).
+  void setRowLength(FieldAccess& access, const Offset& length) {
+    if (length.invariant.empty()) {
+      access.row_length = length.constant;
+      return;
+    }
+    access.row_length_at_issue = length.text();
+    offset_fields_.insert(length.fields.begin(), length.fields.end());
   }
 
   /// `target = std::max(target, x)` (std::fmax, fmax, either argument order) for Max, min alike,
@@ -783,7 +971,7 @@ class BlockAnalyzer {
           if (in_cycle) cycle += function->getNameAsString() + " -> ";
         }
         cycle += definition->getNameAsString();
-        context_.reporter.error(where, std::string(kindWord(block_.kind)) + " '" + block_.name +
+        context_.reporter.error(where, std::string(blockKindSpelling(block_.kind)) + " '" + block_.name +
                                            "' reaches recursion (" + cycle + "); the master restarts work "
                                            "from stable points and blocks run to completion on a slave, so "
                                            "code reachable from a block may not recurse: rewrite it as a loop");
@@ -816,6 +1004,7 @@ class BlockAnalyzer {
   std::set<const clang::FunctionDecl*> following_;  // the helpers being walked
   std::vector<const clang::CallExpr*> call_sites_;
   std::map<int, FieldAccess> accesses_;
+  std::map<int, PartitionedIndex> row_lengths_;  // fields indexed as rows of a flat array (or f[i]: 1)
   std::set<int> locals_;
   bool uses_state_ = false;
   std::vector<const clang::FunctionDecl*> chain_;
@@ -904,7 +1093,7 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
                                                    context.model.state.fields[field].type +
                                                    "; only arithmetic scalar fields can be predicted");
     } else {
-      block.speculate.push_back({field, clause.predictor});
+      block.speculate.push_back({field, clause.predictor, {}});
     }
   }
   if (context.reporter.failed()) return false;
@@ -923,7 +1112,7 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
             return c.field.name == context.model.state.fields[speculation.field].name;
           });
       context.reporter.error(clause.field.loc, "speculate() names '" + clause.field.name + "', which " +
-                                                   std::string(kindWord(block.kind)) + " '" + block.name +
+                                                   std::string(blockKindSpelling(block.kind)) + " '" + block.name +
                                                    "' never reads; speculate() lists inputs of the block");
     }
   }

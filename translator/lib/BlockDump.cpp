@@ -43,15 +43,6 @@ const char* shapeName(FieldShape shape) {
   return "whole";
 }
 
-const char* kindName(BlockKind kind) {
-  switch (kind) {
-    case BlockKind::Block: return "block";
-    case BlockKind::ParallelFor: return "parallel_for";
-    case BlockKind::SequentialFor: return "sequential_for";
-  }
-  return "block";
-}
-
 const char* writeName(WriteAccess write) {
   switch (write) {
     case WriteAccess::None: return "none";
@@ -83,6 +74,8 @@ std::string access(const ProgramModel& model, const FieldAccess& a) {
   } else if (!a.read_whole && a.read_partitioned) {
     out += ", \"offsets\": [" + std::to_string(a.offset_min) + ", " + std::to_string(a.offset_max) + "]";
   }
+  if (!a.row_length_at_issue.empty()) out += ", \"row_length_at_issue\": " + JsonWriter::quote(a.row_length_at_issue);
+  else if (a.row_length != 1) out += ", \"row_length\": " + std::to_string(a.row_length);
   return out + ", \"write\": \"" + writeName(a.write) + "\"}";
 }
 
@@ -122,7 +115,7 @@ std::string dumpBlocks(const ProgramModel& model) {
   for (size_t b = 0; b < model.blocks.size(); ++b) {
     const BlockModel& block = model.blocks[b];
     out += "    {\"id\": " + std::to_string(block.id) + ", \"name\": " + JsonWriter::quote(block.name) +
-           ", \"kind\": \"" + kindName(block.kind) + "\", \"at\": " + place(block.place);
+           ", \"kind\": \"" + blockKindSpelling(block.kind) + "\", \"at\": " + place(block.place);
     if (block.kind == BlockKind::ParallelFor)
       out += ", \"induction\": " + JsonWriter::quote(block.induction_variable) + ", \"chunk\": " +
              (block.chunk > 0 ? std::to_string(block.chunk) : std::string("\"auto\""));
@@ -136,7 +129,9 @@ std::string dumpBlocks(const ProgramModel& model) {
     for (size_t s = 0; s < block.speculate.size(); ++s)
       out += std::string(s ? ", " : "") + "{\"field\": " +
              JsonWriter::quote(model.state.fields[block.speculate[s].field].name) + ", \"predictor\": \"" +
-             predictorSpelling(block.speculate[s].predictor) + "\"}";
+             predictorSpelling(block.speculate[s].predictor) + "\"" +
+             (block.speculate[s].never_fires.empty() ? "" : ", \"never_fires\": " + JsonWriter::quote(block.speculate[s].never_fires)) +
+             "}";
     out += "],\n     \"depends_on\": [";
     bool first = true;
     for (const BlockModel& producer : model.blocks) {

@@ -202,7 +202,7 @@ class ProgramEmitter {
 
   std::string blockEntry(const BlockModel& block) const {
     bool ranged = block.kind == BlockKind::ParallelFor;
-    std::string out = "// " + kindName(block.kind) + " " + block.name + ", from " + block.place.str() + "\n";
+    std::string out = "// " + std::string(blockKindSpelling(block.kind)) + " " + block.name + ", from " + block.place.str() + "\n";
     out += "static void mssp_run_" + block.name + "(void*" + (block.uses_state ? " mssp_state" : "") +
            ", mssp::Buffer&" + (block.locals.empty() ? "" : " mssp_locals") + ", std::int64_t" +
            (ranged ? " mssp_lo" : "") + ", std::int64_t" + (ranged ? " mssp_hi" : "") + ") {\n";
@@ -233,15 +233,6 @@ class ProgramEmitter {
     return out;
   }
 
-  static std::string kindName(BlockKind kind) {
-    switch (kind) {
-      case BlockKind::Block: return "block";
-      case BlockKind::ParallelFor: return "parallel_for";
-      case BlockKind::SequentialFor: return "sequential_for";
-    }
-    return "block";
-  }
-
   static std::string kindEnum(BlockKind kind) {
     switch (kind) {
       case BlockKind::Block: return "mssp::BlockKind::Block";
@@ -263,25 +254,57 @@ class ProgramEmitter {
 
   std::string fieldId(int field) const { return "mssp_field::" + model_.state.fields[field].name; }
 
-  std::string accessList(const BlockModel& block) const {
-    std::vector<std::string> entries;
+  /// One mssp::Access of the tables, and the mssp::Halo the master computes for it at issue
+  /// (empty when its offsets and row length are constants).
+  struct AccessEntry {
+    std::string access;
+    std::string halo;
+  };
+
+  /// The runtime's accesses of a block, in the order of its tables: per field a read (whole or
+  /// partitioned) and a write (whole, partitioned or reduce).
+  std::vector<AccessEntry> accessEntries(const BlockModel& block) const {
+    std::vector<AccessEntry> entries;
     for (const FieldAccess& access : block.accesses) {
       std::string id = fieldId(access.field);
       if (access.write == WriteAccess::Reduce) {
-        entries.push_back("{" + id + ", mssp::Mode::Reduce}");
+        entries.push_back({"{" + id + ", mssp::Mode::Reduce}", ""});
         continue;
       }
-      if (access.read_whole) entries.push_back("{" + id + ", mssp::Mode::Read}");
-      else if (!access.issue_offsets.empty())
-        entries.push_back("{" + id + ", mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0, /*offsets_at_issue=*/true}");
-      else if (access.read_partitioned)
-        entries.push_back("{" + id + ", mssp::Mode::Read, mssp::Extent::Partitioned, " +
-                          std::to_string(access.offset_min) + ", " + std::to_string(access.offset_max) + "}");
-      if (access.write == WriteAccess::Whole) entries.push_back("{" + id + ", mssp::Mode::Write}");
-      if (access.write == WriteAccess::Partitioned)
-        entries.push_back("{" + id + ", mssp::Mode::Write, mssp::Extent::Partitioned}");
+      const std::string rows = access.row_length == 1 ? "" : ", /*offsets_at_issue=*/false, /*row_length=*/" +
+                                                                 std::to_string(access.row_length);
+      if (access.read_whole) {
+        entries.push_back({"{" + id + ", mssp::Mode::Read}", ""});
+      } else if (!access.issue_offsets.empty()) {
+        entries.push_back({"{" + id + ", mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0, /*offsets_at_issue=*/true}",
+                           haloAtIssue(access, access.issue_offsets)});
+      } else if (access.read_partitioned) {
+        entries.push_back({"{" + id + ", mssp::Mode::Read, mssp::Extent::Partitioned, " +
+                               std::to_string(access.offset_min) + ", " + std::to_string(access.offset_max) + rows + "}",
+                           ""});
+      }
+      if (access.write == WriteAccess::Whole) entries.push_back({"{" + id + ", mssp::Mode::Write}", ""});
+      if (access.write == WriteAccess::Partitioned && access.row_length_at_issue.empty())
+        entries.push_back({"{" + id + ", mssp::Mode::Write, mssp::Extent::Partitioned" + (rows.empty() ? "" : ", 0, 0" + rows) + "}", ""});
+      if (access.write == WriteAccess::Partitioned && !access.row_length_at_issue.empty())
+        entries.push_back({"{" + id + ", mssp::Mode::Write, mssp::Extent::Partitioned, 0, 0, /*offsets_at_issue=*/true}",
+                           haloAtIssue(access, {"0"})});
     }
-    return join(entries, ",\n         ");
+    return entries;
+  }
+
+  static std::string haloAtIssue(const FieldAccess& access, const std::vector<std::string>& offsets) {
+    std::vector<std::string> values;
+    for (const std::string& offset : offsets) values.push_back("static_cast<std::int64_t>(" + offset + ")");
+    const std::string list = "{" + join(values, ", ") + "}";
+    if (access.row_length_at_issue.empty()) return "mssp::Halo::covering(" + list + ")";
+    return "mssp::Halo::rows(static_cast<std::int64_t>(" + access.row_length_at_issue + "), " + list + ")";
+  }
+
+  std::string accessList(const BlockModel& block) const {
+    std::vector<std::string> accesses;
+    for (const AccessEntry& entry : accessEntries(block)) accesses.push_back(entry.access);
+    return join(accesses, ",\n         ");
   }
 
   static std::string join(const std::vector<std::string>& items, const std::string& separator) {
@@ -369,17 +392,13 @@ class ProgramEmitter {
     return "mssp::pack(" + join(values, ", ") + ")";
   }
 
-  /// The halos of the reads whose offsets are loop-invariant values, in the order of the
-  /// block's access list: the master computes them from the frame and the state at issue.
+  /// The halos of the accesses whose offsets or row length are loop-invariant values, in the
+  /// order of the block's access list: the master computes them from the frame and the state
+  /// at issue.
   std::string halos(const BlockModel& block) const {
     std::vector<std::string> halos;
-    for (const FieldAccess& access : block.accesses) {
-      if (access.issue_offsets.empty()) continue;
-      std::vector<std::string> offsets;
-      for (const std::string& offset : access.issue_offsets)
-        offsets.push_back("static_cast<std::int64_t>(" + offset + ")");
-      halos.push_back("mssp::Halo::covering({" + join(offsets, ", ") + "})");
-    }
+    for (const AccessEntry& entry : accessEntries(block))
+      if (!entry.halo.empty()) halos.push_back(entry.halo);
     return halos.empty() ? std::string() : ", {" + join(halos, ", ") + "}";
   }
 

@@ -6,6 +6,8 @@
 
 #include "clang/AST/RecursiveASTVisitor.h"
 
+#include <algorithm>
+
 namespace msspc {
 namespace {
 
@@ -21,6 +23,7 @@ class Lowering {
     transfer(done);
     simplifyMachine();
     markPredictedBranches();
+    warnSpeculationsThatCannotFire();
     return !context_.reporter.failed();
   }
 
@@ -82,6 +85,8 @@ class Lowering {
     if (auto* compound = llvm::dyn_cast<clang::CompoundStmt>(statement)) {
       for (const clang::Stmt* child : compound->body()) lowerStatement(child);
     } else if (llvm::isa<clang::NullStmt>(statement)) {
+    } else if (auto* attributed = llvm::dyn_cast<clang::AttributedStmt>(statement)) {
+      lowerStatement(attributed->getSubStmt());  // [[fallthrough]];
     } else if (auto* declaration = llvm::dyn_cast<clang::DeclStmt>(statement)) {
       lowerDeclaration(declaration);
     } else if (auto* expression = llvm::dyn_cast<clang::Expr>(statement)) {
@@ -95,8 +100,17 @@ class Lowering {
                 loop->getConditionVariable());
     } else if (auto* loop = llvm::dyn_cast<clang::DoStmt>(statement)) {
       lowerDo(loop);
+    } else if (auto* selection = llvm::dyn_cast<clang::SwitchStmt>(statement)) {
+      lowerSwitch(selection);
+    } else if (llvm::isa<clang::CXXForRangeStmt>(statement)) {
+      context_.reporter.error(statement->getBeginLoc(),
+                              "a range-for in the program function, outside any block; the master keeps the "
+                              "program function's locals as values it can checkpoint, and a range-for's "
+                              "variable and iterators point into the container: put the whole loop in a "
+                              "'#pragma mssp block' (inside a block it is an ordinary loop), or, to issue "
+                              "blocks from it, count an index: 'for (std::size_t k = 0; k < s.v.size(); ++k)'");
     } else if (llvm::isa<clang::BreakStmt>(statement) || llvm::isa<clang::ContinueStmt>(statement)) {
-      const Loop& loop = loops_.back();  // clang guarantees an enclosing loop (no switch here)
+      const Loop& loop = loops_.back();  // clang guarantees an enclosing loop or switch
       jumpTo(llvm::isa<clang::BreakStmt>(statement) ? loop.break_target : loop.continue_target);
     } else if (auto* exit = llvm::dyn_cast<clang::ReturnStmt>(statement)) {
       if (exit->getRetValue()) {
@@ -306,13 +320,20 @@ class Lowering {
   /// Ends the current state with a transfer on `condition`: a runtime branch when it reads
   /// state (the BTB may predict it), a plain test when it reads only locals.
   void branchOn(const clang::Expr* condition, const char* statement, int when_true, int when_false) {
+    branchOnText(condition, context_.frameText(condition), condition->getBeginLoc(), statement, when_true, when_false);
+  }
+
+  /// The same for a condition the master evaluates as `text`, which reads what `condition`
+  /// reads (a switch's `(selector) == (case value)` at the case label `where`).
+  void branchOnText(const clang::Expr* condition, const std::string& text, clang::SourceLocation where,
+                    const char* statement, int when_true, int when_false) {
     if (!checkMasterExpression(condition)) {
       jumpTo(when_false);
       return;
     }
     MasterOp op;
-    op.place = context_.places.place(condition->getBeginLoc());
-    op.text = context_.frameText(condition);
+    op.place = context_.places.place(where);
+    op.text = text;
     op.fields = fieldsReadBy(context_, condition);
     if (!checkNoScratch(condition, op.fields)) {
       jumpTo(when_false);
@@ -381,6 +402,73 @@ class Lowering {
     current_ = exit;
   }
 
+  /// `switch (x) { case A: ...; break; case B: case C: ...; default: ... }`: the master tests
+  /// `x == A`, `x == B`, ... in the order of the labels (each test a branch site, like an
+  /// if/else chain), then runs the body from the label it chose, falling through as C++ does;
+  /// `break` leaves the switch.
+  void lowerSwitch(const clang::SwitchStmt* selection) {
+    if (selection->getInit() || selection->getConditionVariable()) {
+      outsideBlock(selection, "a switch with an initialiser or a declaration");
+      return;
+    }
+    auto* body = llvm::dyn_cast<clang::CompoundStmt>(selection->getBody());
+    std::vector<const clang::SwitchCase*> labels;  // in source order
+    if (body)
+      for (const clang::Stmt* child : body->body())
+        for (auto* label = llvm::dyn_cast<clang::SwitchCase>(child); label;
+             label = llvm::dyn_cast<clang::SwitchCase>(label->getSubStmt()))
+          labels.push_back(label);
+    size_t label_count = 0;
+    for (const clang::SwitchCase* label = selection->getSwitchCaseList(); label; label = label->getNextSwitchCase()) {
+      ++label_count;
+      auto* range = llvm::dyn_cast<clang::CaseStmt>(label);
+      if (range && range->caseStmtIsGNURange()) {
+        context_.reporter.error(label->getBeginLoc(), "a case range 'case A ... B:' in the program function's "
+                                                      "switch; write one label per value, or test the range "
+                                                      "with an if");
+        return;
+      }
+    }
+    if (!body || label_count != labels.size()) {
+      context_.reporter.error(selection->getBeginLoc(),
+                              "a switch in the program function whose case labels are not statements of its "
+                              "braced body (a label inside a nested statement, or no braces); the master "
+                              "runs a switch as a chain of tests: put every label directly in the switch's "
+                              "{ }, or write the switch inside a block");
+      return;
+    }
+    const clang::Expr* selector = selection->getCond();
+    const int exit = newState();
+    std::map<const clang::SwitchCase*, int> label_pc;
+    const clang::SwitchCase* default_label = nullptr;
+    for (const clang::SwitchCase* label : labels) {
+      label_pc[label] = newState();
+      if (llvm::isa<clang::DefaultStmt>(label)) default_label = label;
+    }
+    for (const clang::SwitchCase* label : labels) {
+      auto* value = llvm::dyn_cast<clang::CaseStmt>(label);
+      if (!value) continue;
+      const int next = newState();
+      branchOnText(selector, "(" + context_.frameText(selector) + ") == (" + context_.frameText(value->getLHS()) + ")",
+                   value->getBeginLoc(), "switch", label_pc[label], next);
+      current_ = next;
+    }
+    jumpTo(default_label ? label_pc[default_label] : exit);
+    loops_.push_back({exit, loops_.empty() ? -1 : loops_.back().continue_target});
+    for (const clang::Stmt* child : body->body()) {
+      const clang::Stmt* statement = child;
+      while (auto* label = llvm::dyn_cast<clang::SwitchCase>(statement)) {
+        if (current_ >= 0) jumpTo(label_pc[label]);  // falls through into the next label
+        current_ = label_pc[label];
+        statement = label->getSubStmt();
+      }
+      lowerStatement(statement);
+    }
+    loops_.pop_back();
+    if (current_ >= 0) jumpTo(exit);
+    current_ = exit;
+  }
+
   void lowerDo(const clang::DoStmt* loop) {
     int body_pc = newState();
     int next = newState();
@@ -401,7 +489,7 @@ class Lowering {
       if (!child) continue;
       auto nested = context_.block_directives.find(child);
       if (nested != context_.block_directives.end()) {
-        const char* outer = block.kind == BlockKind::SequentialFor ? "sequential_for" : block.kind == BlockKind::ParallelFor ? "parallel_for" : "block";
+        const char* outer = blockKindSpelling(block.kind);
         context_.reporter.error(nested->second->loc,
                                 std::string("'") + directiveSpelling(nested->second->kind) + " " +
                                     nested->second->name.name + "' is inside " + outer + " '" + block.name +
@@ -460,6 +548,7 @@ class Lowering {
       issue.hi = context_.frameText(loop.bound);
       if (loop.inclusive) issue.hi = "(" + issue.hi + ") + 1";
     }
+    block_directives_.push_back(&directive);
     model_.blocks.push_back(std::move(block));
     add(issue);
   }
@@ -510,6 +599,7 @@ class Lowering {
     issue.kind = MasterOp::Issue;
     issue.block = block.id;
     issue.place = block.place;
+    block_directives_.push_back(context_.block_directives.at(statement));
     model_.blocks.push_back(std::move(block));
     add(issue);
     if (increment) lowerLocalUpdate(increment);
@@ -573,8 +663,60 @@ class Lowering {
             if (access.field == field && access.write != WriteAccess::None) site.predicted = true;
   }
 
+  /// A speculate() input the master always holds committed when it issues the block: it
+  /// waited for the field in the straight line of states just before the issue (a loop bound,
+  /// a halo offset or a local's initialiser read it), or the issue comes first in the program.
+  void warnSpeculationsThatCannotFire() {
+    const std::vector<PcState>& machine = model_.machine;
+    std::vector<std::vector<int>> predecessors(machine.size());
+    for (const PcState& state : machine)
+      for (const MasterOp& op : state.ops)
+        for (int next : {op.target, op.otherwise})
+          if (next >= 0) predecessors[next].push_back(state.pc);
+    for (const PcState& state : machine)
+      for (const MasterOp& op : state.ops) {
+        if (op.kind != MasterOp::Issue || model_.blocks[op.block].speculate.empty()) continue;
+        std::map<int, SourcePlace> waited;  // field -> where the master waits for it
+        bool first_thing = false;
+        for (int pc = state.pc;;) {
+          if (pc == 0 && predecessors[pc].empty()) {
+            first_thing = true;
+            break;
+          }
+          if (predecessors[pc].size() != 1) break;
+          const PcState& before = machine[predecessors[pc][0]];
+          if (before.ops.empty() || before.ops.back().kind != MasterOp::Jump) break;
+          auto event = std::find_if(before.ops.begin(), before.ops.end(), [](const MasterOp& o) { return o.isEvent(); });
+          if (event != before.ops.end()) {
+            if (event->kind != MasterOp::WaitFor) break;
+            for (int field : event->fields) waited.emplace(field, event->place);
+          }
+          pc = before.pc;
+        }
+        BlockModel& block = model_.blocks[op.block];
+        for (Speculation& speculation : block.speculate) {
+          const std::string& name = model_.state.fields[speculation.field].name;
+          auto wait = waited.find(speculation.field);
+          if (wait != waited.end())
+            speculation.never_fires = "the master waits for '" + name + "' to commit at " + wait->second.str() +
+                                      ", just before it issues the block (a loop bound, a halo offset or an "
+                                      "initialiser reads it), so the block always reads the committed value";
+          else if (first_thing)
+            speculation.never_fires = "the block is issued first thing in the program function, when no block has "
+                                      "run yet, so its inputs are committed";
+          if (speculation.never_fires.empty()) continue;
+          for (const SpeculateClause& clause : block_directives_[block.id]->speculate)
+            if (clause.field.name == name)
+              context_.reporter.warning(clause.field.loc, std::string(blockKindSpelling(block.kind)) + " '" + block.name +
+                                                              "' speculates '" + name + "', which can never fire: " +
+                                                              speculation.never_fires + "; remove it from speculate()");
+        }
+      }
+  }
+
   ProgramContext& context_;
   ProgramModel& model_;
+  std::vector<const Directive*> block_directives_;  // by block id
   int current_ = -1;
   std::vector<Loop> loops_;
   const clang::Stmt* block_statement_ = nullptr;

@@ -50,6 +50,10 @@ struct StateModel {
 };
 
 enum class BlockKind { Block, ParallelFor, SequentialFor };
+/// The directive that declares a block of this kind, as messages and --dump-blocks name it.
+inline const char* blockKindSpelling(BlockKind kind) {
+  return kind == BlockKind::ParallelFor ? "parallel_for" : kind == BlockKind::SequentialFor ? "sequential_for" : "block";
+}
 enum class Predictor { Last, Stride, Fcm, Dfcm };
 inline const char* predictorSpelling(Predictor predictor) {
   switch (predictor) {
@@ -72,6 +76,12 @@ struct FieldAccess {
   // Set when some c is loop-invariant but not a constant (f[i - n]): every offset c, constant
   // or not, as the master's step function computes it at issue; offset_min/max do not apply.
   std::vector<std::string> issue_offsets;
+  // Rows of a flat array, f[i * n + c + j] with 0 <= j < n (for f[i + c], 1): iteration i touches
+  // the elements [i * n + c, (i + 1) * n + c), c the offsets above. A constant, or, when n is
+  // loop-invariant but not constant, as the master computes it at issue (row_length_at_issue;
+  // then the offsets are all in issue_offsets, and the write's range is computed at issue too).
+  int64_t row_length = 1;
+  std::string row_length_at_issue;
   WriteAccess write = WriteAccess::None;
   bool reads() const { return read_whole || read_partitioned; }
 };
@@ -79,6 +89,10 @@ struct FieldAccess {
 struct Speculation {
   int field = -1;
   Predictor predictor = Predictor::Last;
+  // Why the field is always committed when the master issues the block, so the prediction can
+  // never be used (it waits for the field just before, or issues the block first thing); empty
+  // when it may fire.
+  std::string never_fires;
 };
 
 /// A variable of the program function as the master keeps it (a member of the Frame).
