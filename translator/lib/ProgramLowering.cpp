@@ -129,7 +129,7 @@ class Lowering {
   void outsideBlock(const clang::Stmt* statement, const std::string& what) {
     context_.reporter.error(statement->getBeginLoc(),
                             what + " is outside any block in the program function; the program function "
-                            "holds only control flow (if, for, while, do over locals and state scalars), "
+                            "holds only control flow (if, switch, for, while, do over locals and state scalars), "
                             "locals and blocks: put it in a '#pragma mssp block', or move it out of the "
                             "program function");
   }
@@ -208,10 +208,16 @@ class Lowering {
       if (binary->isAssignmentOp()) target = binary->getLHS();
     if (auto* unary = llvm::dyn_cast<clang::UnaryOperator>(expression->IgnoreParens()))
       if (unary->isIncrementDecrementOp()) target = unary->getSubExpr();
+    auto* assigned = llvm::dyn_cast<clang::CXXOperatorCallExpr>(expression->IgnoreParenImpCasts());
+    if (assigned && assigned->isAssignmentOp()) target = assigned->getArg(0);  // s.v = ... of a class type
     if (!target || !isLocal(target)) {
-      auto* call = llvm::dyn_cast<clang::CallExpr>(expression->IgnoreParenImpCasts());
+      auto* call = assigned && assigned->isAssignmentOp() ? nullptr : llvm::dyn_cast<clang::CallExpr>(expression->IgnoreParenImpCasts());
       const clang::FunctionDecl* callee = call ? call->getDirectCallee() : nullptr;
-      outsideBlock(expression, callee ? "this call of '" + callee->getNameAsString() + "'" : "this expression");
+      const std::vector<int> written = target ? fieldsReadBy(context_, target) : std::vector<int>{};
+      outsideBlock(expression, callee ? "this call of '" + callee->getNameAsString() + "'"
+                               : written.size() == 1 ? "this write of state field '" + model_.state.fields[written[0]].name +
+                                                           "' (state is written only by blocks)"
+                                                     : "this expression");
       return;
     }
     if (!checkMasterExpression(expression)) return;

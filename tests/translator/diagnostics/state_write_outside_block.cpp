@@ -15,4 +15,4 @@ int main() {
   run(s);
 }
 
-// CHECK: {{.*}}state_write_outside_block.cpp:8:3: error: this expression is outside any block in the program function; the program function holds only control flow (if, for, while, do over locals and state scalars), locals and blocks: put it in a '#pragma mssp block', or move it out of the program function
+// CHECK: {{.*}}state_write_outside_block.cpp:8:3: error: this write of state field 'x' (state is written only by blocks) is outside any block in the program function; the program function holds only control flow (if, switch, for, while, do over locals and state scalars), locals and blocks: put it in a '#pragma mssp block', or move it out of the program function

@@ -17,4 +17,4 @@ int main() {
   run(s);
 }
 
-// CHECK: {{.*}}statement_outside_block.cpp:12:3: error: this call of 'printf' is outside any block in the program function; the program function holds only control flow (if, for, while, do over locals and state scalars), locals and blocks: put it in a '#pragma mssp block', or move it out of the program function
+// CHECK: {{.*}}statement_outside_block.cpp:12:3: error: this call of 'printf' is outside any block in the program function; the program function holds only control flow (if, switch, for, while, do over locals and state scalars), locals and blocks: put it in a '#pragma mssp block', or move it out of the program function
