@@ -35,8 +35,10 @@ void relax(Plate& s) {
       }
     }
 #pragma mssp parallel_for copy_back
-    for (int i = 1; i < n - 1; ++i)
-      for (int j = 1; j < n - 1; ++j) s.t[i * n + j] = s.next[i * n + j];
+    for (int i = 0; i < n; ++i) {
+      if (i == 0 || i == n - 1) continue;  // the edges stay as they are
+      for (int j = 0; j < n; ++j) s.t[i * n + j] = s.next[i * n + j];
+    }
 #pragma mssp block count
     {
       s.sweeps += 1;

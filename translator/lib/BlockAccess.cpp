@@ -421,8 +421,11 @@ class BlockAnalyzer {
 
   /// The assignment whose left side is `target` runs whenever the block runs: it is a
   /// statement of the block's region itself, not inside a branch, loop or lambda, except
-  /// `column_loop`, the loop over a row's elements that `target` indexes (f[i * n + j]).
+  /// `column_loop`, the loop over a row's elements that `target` indexes (f[i * n + j]), and
+  /// no `continue` (or break of the column loop) can skip it.
   bool unconditional(const clang::Expr* target, const clang::ForStmt* column_loop) const {
+    if (block_.continues) return false;
+    if (column_loop && containsJump(column_loop->getBody())) column_loop = nullptr;
     const clang::Stmt* assignment = uses_.parentStatement(target);
     for (const clang::Stmt* at = assignment; at;) {
       if (at == region_) return true;
@@ -434,6 +437,14 @@ class BlockAnalyzer {
       if (!through) return false;
       at = up;
     }
+    return false;
+  }
+
+  static bool containsJump(const clang::Stmt* statement) {
+    if (!statement) return false;
+    if (llvm::isa<clang::BreakStmt>(statement) || llvm::isa<clang::ContinueStmt>(statement)) return true;
+    for (const clang::Stmt* child : statement->children())
+      if (containsJump(child)) return true;
     return false;
   }
 
@@ -842,7 +853,8 @@ class BlockAnalyzer {
     error(where, "parallel_for '" + block_.name + "' " +
                      (use == Use::Bind ? "binds a non-const reference or pointer to" : "writes") + " state field '" +
                      model.name + "' " +
-                     (rows          ? "outside row " + index + " of " + partition->spelled_length + " elements"
+                     (rows          ? "at a place other than its own row " + index + " (" + model.name + "[" + index +
+                                          " * " + partition->spelled_length + " + j])"
                       : partitioned ? "at an element other than [" + index + "]"
                       : indexed     ? "at an index that is not its induction variable '" + index + "'" +
                                       (not_a_row.empty() ? "" : " (" + not_a_row + ")")

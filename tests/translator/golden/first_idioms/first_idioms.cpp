@@ -1,7 +1,8 @@
 // What people write first: a switch in the program body (the master runs it as a chain of
 // tests, falling through as C++ does), range-for and switch inside blocks (ordinary code),
 // pointers to const and const references into fields (reads), and a speculate() that can
-// never fire (the loop's bound reads the field: the master waits for it before issuing).
+// never fire (the loop's bound reads the field: the master waits for it before issuing), and
+// an assignment a 'continue' may skip, which reads what it writes.
 #include <vector>
 
 enum class Phase { Warm, Run, Cool };
@@ -42,6 +43,12 @@ void run(Sim& s) {
       case 0: s.mode = 1; break;
       default: s.mode = 0;
     }
+  }
+  // An element a 'continue' may skip keeps its value: the write reads it too.
+#pragma mssp parallel_for mark_even
+  for (int i = 0; i < 4; ++i) {
+    if (i % 2) continue;
+    s.out[i] = 1;
   }
 #pragma mssp parallel_for views speculate(count: last)
   for (int i = 0; i < s.count; ++i) {

@@ -1,6 +1,7 @@
 // Flat 2-D arrays, f[i * n + j] with 0 <= j < n in an inner loop, are partitioned by rows of the
 // outer index: row lengths from a local of the program function, a state field (through a
-// helper given the state and the row) and a constant; halos a row away; whole rows written.
+// helper given the state and the row) and a constant; halos a row away; whole rows written
+// (a write only, unless a 'continue' may skip it).
 #include <vector>
 
 constexpr int kWidth = 8;
@@ -31,6 +32,12 @@ void run(Grid& s) {
       s.b[k] = s.a[k - n] + s.a[k + n] + s.a[(i - 1) * n + j - 1];
       s.total += s.b[k];
     }
+  // A row skipped by 'continue' keeps its values: the write reads the rows too.
+#pragma mssp parallel_for clear_even
+  for (int i = 0; i < n; ++i) {
+    if (i % 2) continue;
+    for (int j = 0; j < n; ++j) s.b[i * n + j] = 0;
+  }
 #pragma mssp parallel_for twice
   for (int i = 0; i < s.n; ++i) scale_row(s, i);
 #pragma mssp parallel_for constant_rows chunk(2)
