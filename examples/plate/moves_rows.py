@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """The plate's grid is written flat (t[i * n + j]) and msspc partitions it by rows: a slave keeps
 the rows it computes and receives only the rows next to its own. Checked with MSSP_STATS: for 2
-and 4 slaves, the bytes sent and received per sweep stay under a quarter of one grid, where
-reading the grid whole would move all of it to a slave every sweep.
+and 4 slaves, what moves per sweep (the bytes the master sends and receives, and the halo rows
+slaves send each other: rows_between_slaves elements of 8 bytes, the plate's doubles) stays
+under a quarter of one grid, where reading the grid whole would move all of it to a slave
+every sweep.
 
 usage: moves_rows.py MPIEXEC PLATE N MAX_SWEEPS
 """
@@ -24,7 +26,7 @@ for slaves in (2, 4):
             sys.exit(f"FAIL: plate exited with {done.returncode}")
         sweeps = int(next(line.split()[1] for line in done.stdout.splitlines() if line.startswith("sweeps ")))
         stats = json.load(open(stats_path))
-    per_sweep = (stats["bytes_sent"] + stats["bytes_received"]) / sweeps
+    per_sweep = (stats["bytes_sent"] + stats["bytes_received"] + 8 * stats["rows_between_slaves"]) / sweeps
     print(f"{slaves} slaves: {per_sweep:.0f} bytes per sweep, one grid is {grid_bytes}")
     if per_sweep >= grid_bytes / 4:
         sys.exit(f"FAIL: {slaves} slaves moved {per_sweep:.0f} bytes per sweep, a quarter grid or more")
