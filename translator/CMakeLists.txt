@@ -17,6 +17,7 @@ add_library(msspc_lib STATIC
   lib/SourceEdits.cpp
   lib/TranslateAction.cpp
   lib/Emitter.cpp
+  lib/MappedText.cpp
   lib/BlockDump.cpp
   lib/DependencyFile.cpp
   lib/OutputFiles.cpp)

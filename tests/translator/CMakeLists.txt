@@ -36,6 +36,18 @@ foreach(case ${golden_cases})
   set_tests_properties(translator_golden_${name} PROPERTIES TIMEOUT 180)
 endforeach()
 
+# Compiler errors in the user's code of a translated program land in the annotated file.
+file(GLOB line_directive_inputs ${CMAKE_CURRENT_SOURCE_DIR}/line_directives/*.cpp)
+foreach(input ${line_directive_inputs})
+  get_filename_component(name ${input} NAME_WE)
+  add_test(NAME translator_line_directives_${name}
+           COMMAND ${CMAKE_COMMAND} -DMSSPC=$<TARGET_FILE:msspc> -DINPUT=${input} -DCXX=${CMAKE_CXX_COMPILER}
+                   -DRUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include -DFILECHECK=${MSSPC_FILECHECK}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/line_directives/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_line_directives.cmake)
+  set_tests_properties(translator_line_directives_${name} PROPERTIES TIMEOUT 120)
+endforeach()
+
 add_test(NAME translator_cli_help COMMAND msspc --help)
 set_tests_properties(translator_cli_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: msspc PROGRAM.cpp -o OUTDIR")
 # Bad command lines: one clear line each (and a non-zero exit, which the message implies).

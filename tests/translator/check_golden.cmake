@@ -1,4 +1,4 @@
-# One golden translation: msspc translates CASE/NAME.cpp; its master, slave and
+# One golden translation: msspc translates CASE/NAME.cpp; its master, slave, tables header and
 # --dump-blocks output (valid JSON) must equal CASE/expected/*, and master (also as the combined
 # program) and slave must compile warning-free against the runtime's headers.
 # MSSPC_UPDATE_GOLDEN=1 in the environment rewrites the expected files instead.
@@ -14,7 +14,7 @@ string(JSON block_count ERROR_VARIABLE json_error LENGTH "${blocks_json}" blocks
 if(json_error)
   message(FATAL_ERROR "--dump-blocks printed invalid JSON: ${json_error}")
 endif()
-set(outputs ${NAME}_master.cpp ${NAME}_slave.cpp ${NAME}.blocks.json)
+set(outputs ${NAME}_master.cpp ${NAME}_slave.cpp ${NAME}_tables.h ${NAME}.blocks.json)
 if("$ENV{MSSPC_UPDATE_GOLDEN}" STREQUAL "1")
   file(MAKE_DIRECTORY ${CASE}/expected)
   foreach(output ${outputs})

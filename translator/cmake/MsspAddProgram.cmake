@@ -11,8 +11,8 @@
 # into the master and the combined program (a main, output code). A main among them is renamed
 # mssp_user_main; the generated master's main starts the runtime, then calls it. LINK_LIBRARIES,
 # INCLUDE_DIRECTORIES and COMPILE_DEFINITIONS apply to all three and to msspc's parse.
-# TRANSLATED compiles the translation kept in dir (dir/STEM_master.cpp, dir/STEM_slave.cpp)
-# instead of running msspc (the repository's generated/, which a test keeps current).
+# TRANSLATED compiles the translation kept in dir (dir/STEM_master.cpp, dir/STEM_slave.cpp and
+# the dir/STEM_tables.h both include) instead of running msspc (the repository's generated/, which a test keeps current).
 # msspc runs again when SOURCE or a header it includes changes: it writes a dependency file,
 # read through DEPFILE (Ninja; Makefiles from CMake 3.20), else IMPLICIT_DEPENDS.
 # Needs the targets mssp::msspc (the translator) and mssp::mssp (the runtime): in the
@@ -72,6 +72,7 @@ function(_mssp_translate name source_path stem)
   set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/${name}_msspc)
   set(master ${out_dir}/${stem}_master.cpp)
   set(slave ${out_dir}/${stem}_slave.cpp)
+  set(tables ${out_dir}/${stem}_tables.h)  # included by both
   set(depfile ${out_dir}/${stem}.d)
   # DEPFILE and IMPLICIT_DEPENDS exclude each other; Makefiles read a DEPFILE from CMake 3.20,
   # other generators from 3.21 (Ninja always).
@@ -86,7 +87,7 @@ function(_mssp_translate name source_path stem)
   set(includes "$<TARGET_PROPERTY:${name}_master,INCLUDE_DIRECTORIES>")
   set(defines "$<TARGET_PROPERTY:${name}_master,COMPILE_DEFINITIONS>")
   add_custom_command(
-    OUTPUT ${master} ${slave}
+    OUTPUT ${master} ${slave} ${tables}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${out_dir}
     COMMAND mssp::msspc ${source_path} -o ${out_dir} --root ${CMAKE_SOURCE_DIR} --dependency-file ${depfile} --
             -std=c++17 "$<$<BOOL:${includes}>:-I$<JOIN:${includes},;-I>>"

@@ -340,6 +340,7 @@ class Lowering {
     MasterOp op;
     op.place = context_.places.place(where);
     op.text = text;
+    op.statement = statement;
     op.fields = fieldsReadBy(context_, condition);
     if (!checkNoScratch(condition, op.fields)) {
       jumpTo(when_false);

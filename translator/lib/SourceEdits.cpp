@@ -50,8 +50,10 @@ class SlaveRemovals : public clang::RecursiveASTVisitor<SlaveRemovals> {
   bool shouldVisitTemplateInstantiations() const { return false; }
 
   bool VisitFunctionDecl(clang::FunctionDecl* function) {
-    if (function->doesThisDeclarationHaveABody() && inMainFile(function))
-      definitions_.push_back({function, namedBy(function->getBody())});
+    if (!function->doesThisDeclarationHaveABody() || !inMainFile(function)) return true;
+    // The slave's program function is a body that throws: what the real one names is not kept.
+    bool program = function->getCanonicalDecl() == context_.program->getCanonicalDecl();
+    definitions_.push_back({function, program ? std::set<const clang::FunctionDecl*>() : namedBy(function->getBody())});
     return true;
   }
   bool VisitVarDecl(clang::VarDecl* variable) {
@@ -60,7 +62,8 @@ class SlaveRemovals : public clang::RecursiveASTVisitor<SlaveRemovals> {
     return true;
   }
 
-  /// The removals grow from main by two rules until nothing changes: a definition that names a
+  /// The removals grow from main and the callers of the program function (master-only: on a
+  /// slave the call would throw) by two rules until nothing changes: a definition that names a
   /// removed function goes, and so does a file-local function no kept definition names. A
   /// worklist over who names whom applies them in time linear in the calls (re-scanning every
   /// definition for every removal took 78 % of msspc's time on a 1.4 MB file).
@@ -84,6 +87,8 @@ class SlaveRemovals : public clang::RecursiveASTVisitor<SlaveRemovals> {
     auto remove = [&](const clang::FunctionDecl* canonical) {
       if (removed.insert(canonical).second) to_remove.push_back(canonical);
     };
+    for (const Definition* caller : named_in[context_.program->getCanonicalDecl()])
+      remove(caller->function->getCanonicalDecl());
     for (const Definition& definition : definitions_) {
       const clang::FunctionDecl* canonical = definition.function->getCanonicalDecl();
       if (definition.function->isMain() || (kept_users[canonical] == 0 && fileLocalCandidate(definition))) remove(canonical);

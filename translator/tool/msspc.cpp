@@ -1,4 +1,5 @@
 // msspc PROGRAM.cpp -o OUTDIR [-p BUILD_DIR] [--root DIR] [--dependency-file FILE] [--dump-blocks]
+//       [--no-line-directives]
 //       [-- COMPILER_FLAGS]
 // The thin command line over msspc_lib: parse the options, analyze, write or print.
 #include "msspc/Translator.h"
@@ -24,6 +25,9 @@ const char* const kUsage =
     "                  also write FILE, in Make syntax: the master's path, then PROGRAM and every\n"
     "                  file it includes (for a build's DEPFILE)\n"
     "  --dump-blocks   print the analysis (fields, blocks, accesses, dependencies, branches) as JSON\n"
+    "  --no-line-directives\n"
+    "                  no '#line' directives in the output (by default they name the annotated file\n"
+    "                  for its code, so compiler errors and debuggers land there)\n"
     "  -- FLAGS        compiler flags to parse PROGRAM with, e.g. -- -std=c++17 -Iinclude\n"
     "  --help          this text\n"
     "\n"
@@ -40,6 +44,7 @@ int main(int argc, char** argv) {
   msspc::TranslateOptions options;
   std::string output_dir, dependency_file;
   bool dump_blocks = false;
+  msspc::EmitOptions emit_options;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -55,6 +60,8 @@ int main(int argc, char** argv) {
           given;
     } else if (arg == "--dump-blocks") {
       dump_blocks = true;
+    } else if (arg == "--no-line-directives") {
+      emit_options.line_directives = false;
     } else if (!arg.empty() && arg[0] == '-') {
       return usageError("unknown option '" + arg + "'");
     } else if (options.source.empty()) {
@@ -82,13 +89,14 @@ int main(int argc, char** argv) {
   if (output_dir.empty()) return 0;
   if (stat(output_dir.c_str(), &info) != 0 || !S_ISDIR(info.st_mode))
     return usageError("output folder '" + output_dir + "' does not exist");
-  msspc::GeneratedFiles files = msspc::emitProgram(*model);
-  const std::string base = output_dir + "/" + model->stem;
+  msspc::GeneratedFiles files = msspc::emitProgram(*model, emit_options);
+  const std::string master_path = output_dir + "/" + files.master.name;
   // The dependency file is renamed last, so a build never sees it newer than what it describes.
-  std::vector<msspc::OutputFile> outputs = {{"the master", base + "_master.cpp", files.master},
-                                            {"the slave", base + "_slave.cpp", files.slave}};
+  std::vector<msspc::OutputFile> outputs = {{"the tables header", output_dir + "/" + files.tables.name, files.tables.text},
+                                            {"the master", master_path, files.master.text},
+                                            {"the slave", output_dir + "/" + files.slave.name, files.slave.text}};
   if (!dependency_file.empty())
-    outputs.push_back({"--dependency-file", dependency_file, msspc::dependencyFile(*model, base + "_master.cpp")});
+    outputs.push_back({"--dependency-file", dependency_file, msspc::dependencyFile(*model, master_path)});
   const std::string refused = msspc::whyNotWritable(outputs, *model);
   if (!refused.empty()) {
     std::cerr << "msspc: error: " << refused << "\n";

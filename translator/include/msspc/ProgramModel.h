@@ -134,6 +134,7 @@ struct MasterOp {
   int target = -1;          // Jump: next pc; Branch, Test: pc when true
   int otherwise = -1;       // Branch, Test: pc when false
   int site = -1;            // Branch: site id, an index into ProgramModel::branches
+  std::string statement;    // Branch, Test: the statement whose condition it is (while, for, do, if)
   bool isEvent() const { return kind == WaitFor || kind == Issue || kind == Branch; }
   bool isTransfer() const { return kind == Jump || kind == Branch || kind == Test || kind == Done; }
 };

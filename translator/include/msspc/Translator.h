@@ -22,13 +22,25 @@ struct TranslateOptions {
 /// language) the result is empty.
 std::optional<ProgramModel> analyzeProgram(const TranslateOptions& options);
 
+struct GeneratedFile {
+  std::string name;  // in the output folder
+  std::string text;
+};
+
 struct GeneratedFiles {
-  std::string master;  // <stem>_master.cpp; with -DMSSP_COMBINED it is the combined program
-  std::string slave;   // <stem>_slave.cpp
+  GeneratedFile master;  // <stem>_master.cpp; with -DMSSP_COMBINED it is the combined program
+  GeneratedFile slave;   // <stem>_slave.cpp
+  GeneratedFile tables;  // <stem>_tables.h: what both include (codecs, ids, block entries, tables)
+};
+
+struct EmitOptions {
+  // `#line` directives, so that compilers and debuggers name the annotated file for its code
+  // (--no-line-directives turns them off).
+  bool line_directives = true;
 };
 
 /// The translated programs, calling the runtime API of runtime/include/mssp/.
-GeneratedFiles emitProgram(const ProgramModel& model);
+GeneratedFiles emitProgram(const ProgramModel& model, const EmitOptions& options);
 
 /// A Make-style dependency file (--dependency-file): `target: ` and the model's input files,
 /// so a build (Ninja's or CMake's DEPFILE) translates again when one of them changes.
