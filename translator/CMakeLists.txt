@@ -21,7 +21,8 @@ add_library(msspc_lib STATIC
   lib/BlockDump.cpp
   lib/DependencyFile.cpp
   lib/OutputFiles.cpp)
-target_include_directories(msspc_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The runtime's vocabulary.h: the words (block kinds, predictors, shapes) both sides share.
+target_include_directories(msspc_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/runtime/include)
 target_include_directories(msspc_lib SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_compile_definitions(msspc_lib PRIVATE MSSPC_CLANG_RESOURCE_DIR="${MSSPC_CLANG_RESOURCE_DIR}")
 # Debian builds LLVM without exceptions but with RTTI; match it in the Clang-facing code.

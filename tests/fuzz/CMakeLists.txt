@@ -76,7 +76,7 @@ target_include_directories(messages_fuzzer PRIVATE ${root}/runtime/include ${roo
 # 1 ms: 5000 runs in CI.
 include(${root}/translator/cmake/ClangLibraries.cmake)
 add_fuzzer(pragma RUNS 5000 pragma_fuzzer.cpp ${root}/translator/lib/PragmaHandler.cpp)
-target_include_directories(pragma_fuzzer PRIVATE ${root}/translator/lib ${root}/translator/include)
+target_include_directories(pragma_fuzzer PRIVATE ${root}/translator/lib ${root}/translator/include ${root}/runtime/include)
 target_include_directories(pragma_fuzzer SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
 target_compile_options(pragma_fuzzer PRIVATE -fno-exceptions)
 target_link_libraries(pragma_fuzzer PRIVATE clang-cpp LLVM)

@@ -115,11 +115,11 @@ std::string spelled(const msspc::Directive& d) {
   if (!d.scratch.empty()) out += " scratch(" + names(d.scratch) + ")";
   if (d.chunk != 0) out += " chunk(" + std::to_string(d.chunk) + ")";
   for (const msspc::ReduceName& r : d.reduce)
-    out += std::string(" reduce(") + msspc::reduceOpSpelling(r.op) + ": " + r.name + ")";
+    out += std::string(" reduce(") + mssp::spelling(r.op) + ": " + r.name + ")";
   if (!d.speculate.empty()) {
     std::string list;
     for (const msspc::SpeculateClause& s : d.speculate)
-      list += (list.empty() ? "" : ", ") + s.field.name + ": " + msspc::predictorSpelling(s.predictor);
+      list += (list.empty() ? "" : ", ") + s.field.name + ": " + mssp::spelling(s.predictor);
     out += " speculate(" + list + ")";
   }
   return out;

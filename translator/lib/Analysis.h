@@ -62,6 +62,12 @@ struct ProgramContext {
   /// The text of `statement` with every program-function local replaced by its Frame
   /// member (`frame.x`): the form in which the master evaluates expressions.
   std::string frameText(const clang::Stmt* statement) const;
+  /// Whether `statement` names the program function's parameter, and any of its locals.
+  struct Names {
+    bool state = false;
+    bool locals = false;
+  };
+  Names namesIn(const clang::Stmt* statement) const;
   /// Visible and pure by the rules of the pragma language: system headers, builtins,
   /// `#pragma mssp pure`, [[gnu::pure]] and [[gnu::const]].
   bool isPureFunction(const clang::FunctionDecl* function) const;

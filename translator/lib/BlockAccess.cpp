@@ -285,7 +285,7 @@ class BlockAnalyzer {
     locals_.insert(slot->second);
     if (uses_.classify(reference, context_) != Use::Read)
       context_.reporter.error(reference->getLocation(),
-                              std::string(blockKindSpelling(block_.kind)) + " '" + block_.name + "' writes local '" +
+                              std::string(mssp::spelling(block_.kind)) + " '" + block_.name + "' writes local '" +
                                   variable->getNameAsString() + "' of the program function; blocks may "
                                   "read locals (their values travel with the instance) but never write "
                                   "them: make it a state field, or declare it inside the block");
@@ -397,7 +397,7 @@ class BlockAnalyzer {
         std::string what = llvm::isa<clang::ReturnStmt>(statement) ? "return" : llvm::isa<clang::GotoStmt>(statement) ? "goto"
                            : is_break ? "break" : "continue";
         context_.reporter.error(statement->getBeginLoc(),
-                                std::string(blockKindSpelling(block_.kind)) + " '" + block_.name + "' " +
+                                std::string(mssp::spelling(block_.kind)) + " '" + block_.name + "' " +
                                     (what == "return" || what == "goto" ? "uses '" + what + "'" : "has a '" + what + "' that leaves it") +
                                     "; a block runs to its end on a slave, so control cannot leave it early: set a state "
                                     "field and test it in the program function's control flow");
@@ -803,10 +803,10 @@ class BlockAnalyzer {
                          "added at commit" + alias);
       } else {
         const bool max = op == ReduceOp::Max;
-        error(where, std::string("parallel_for '") + block_.name + "' " + verb + " reduce(" + reduceOpSpelling(op) +
+        error(where, std::string("parallel_for '") + block_.name + "' " + verb + " reduce(" + mssp::spelling(op) +
                          ") field '" + model.name + "' other than as a running " + (max ? "maximum" : "minimum") +
                          "; inside the loop it may only be updated as '" + model.name + " = std::" +
-                         reduceOpSpelling(op) + "(" + model.name + ", x)' or 'if (x " + (max ? ">" : "<") + " " +
+                         mssp::spelling(op) + "(" + model.name + ", x)' or 'if (x " + (max ? ">" : "<") + " " +
                          model.name + ") " + model.name + " = x' (also element by element), because each chunk "
                          "starts from the " + (max ? "lowest" : "highest") + " value and the master keeps the " +
                          (max ? "largest" : "smallest") + " of the partials" + alias);
@@ -836,7 +836,7 @@ class BlockAnalyzer {
     if (use == Use::Read) return;
     if (block_.kind != BlockKind::ParallelFor) {
       if (model.scratch && scratch_reported_.insert(field).second)
-        error(where, std::string(blockKindSpelling(block_.kind)) + " '" + block_.name + "' writes scratch field '" +
+        error(where, std::string(mssp::spelling(block_.kind)) + " '" + block_.name + "' writes scratch field '" +
                          model.name + "' as a whole; the rows of a scratch field stay on the slaves that "
                          "wrote them, and a whole write would have to come back to the master: write " +
                          model.name + "[i] in a parallel_for over its rows, or remove '" + model.name +
@@ -865,7 +865,7 @@ class BlockAnalyzer {
                                                     " * n + j] in a loop keeping 0 <= j < n"
                                               : "") +
                      "), or the field must be listed in "
-                     "reduce(" + reduceOpSpelling(target && extremumUpdate(target, ReduceOp::Max)   ? ReduceOp::Max
+                     "reduce(" + mssp::spelling(target && extremumUpdate(target, ReduceOp::Max)   ? ReduceOp::Max
                                                   : target && extremumUpdate(target, ReduceOp::Min) ? ReduceOp::Min
                                                                                                      : ReduceOp::Sum) +
                      ": " + model.name + ")");
@@ -983,7 +983,7 @@ class BlockAnalyzer {
           if (in_cycle) cycle += function->getNameAsString() + " -> ";
         }
         cycle += definition->getNameAsString();
-        context_.reporter.error(where, std::string(blockKindSpelling(block_.kind)) + " '" + block_.name +
+        context_.reporter.error(where, std::string(mssp::spelling(block_.kind)) + " '" + block_.name +
                                            "' reaches recursion (" + cycle + "); the master restarts work "
                                            "from stable points and blocks run to completion on a slave, so "
                                            "code reachable from a block may not recurse: rewrite it as a loop");
@@ -1068,7 +1068,7 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
 
   for (const ReduceName& name : directive.reduce) {
     int field = context.fieldIndex(name.name);
-    const std::string op = reduceOpSpelling(name.op);
+    const std::string op = mssp::spelling(name.op);
     if (field < 0) {
       context.reporter.error(name.loc, "reduce() names '" + name.name + "', which is not a field of the state struct '" +
                                            context.model.state.type + "'");
@@ -1080,7 +1080,7 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
     } else if (auto named = context.reduce_op_named.find(field);
                named != context.reduce_op_named.end() && context.model.state.fields[field].reduce_op != name.op) {
       context.reporter.error(name.loc, "reduce(" + op + ") names '" + name.name + "', which another loop reduces with " +
-                                           reduceOpSpelling(context.model.state.fields[field].reduce_op) +
+                                           mssp::spelling(context.model.state.fields[field].reduce_op) +
                                            "; a field is reduced one way throughout the program: use a field for each");
       context.reporter.note(named->second, "reduced this way here");
     } else if (context.model.state.fields[field].scratch) {
@@ -1124,7 +1124,7 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
             return c.field.name == context.model.state.fields[speculation.field].name;
           });
       context.reporter.error(clause.field.loc, "speculate() names '" + clause.field.name + "', which " +
-                                                   std::string(blockKindSpelling(block.kind)) + " '" + block.name +
+                                                   std::string(mssp::spelling(block.kind)) + " '" + block.name +
                                                    "' never reads; speculate() lists inputs of the block");
     }
   }

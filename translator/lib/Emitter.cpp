@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <map>
-#include <regex>
 
 namespace msspc {
 namespace {
@@ -45,10 +44,6 @@ std::string reindent(const std::string& text, unsigned column, const std::string
     start = end + 1;
   }
   return out;
-}
-
-bool mentions(const std::string& text, const std::string& word) {
-  return std::regex_search(text, std::regex("\\b" + word + "\\b"));
 }
 
 class ProgramEmitter {
@@ -242,7 +237,7 @@ class ProgramEmitter {
 
   void blockEntry(const BlockModel& block, Pieces& pieces) const {
     bool ranged = block.kind == BlockKind::ParallelFor;
-    std::string out = "// " + std::string(blockKindSpelling(block.kind)) + " " + block.name + ", from " + block.place.str() + "\n";
+    std::string out = "// " + std::string(mssp::spelling(block.kind)) + " " + block.name + ", from " + block.place.str() + "\n";
     out += "static void mssp_run_" + block.name + "(void*" + (block.uses_state ? " mssp_state" : "") +
            ", mssp::Buffer&" + (block.locals.empty() ? "" : " mssp_locals") + ", std::int64_t" +
            (ranged ? " mssp_lo" : "") + ", std::int64_t" + (ranged ? " mssp_hi" : "") + ") {\n";
@@ -275,23 +270,9 @@ class ProgramEmitter {
     generated(pieces, "\n}\n\n");
   }
 
-  static std::string kindEnum(BlockKind kind) {
-    switch (kind) {
-      case BlockKind::Block: return "mssp::BlockKind::Block";
-      case BlockKind::ParallelFor: return "mssp::BlockKind::ParallelFor";
-      case BlockKind::SequentialFor: return "mssp::BlockKind::SequentialFor";
-    }
-    return "mssp::BlockKind::Block";
-  }
-
-  static std::string predictorEnum(Predictor predictor) {
-    switch (predictor) {
-      case Predictor::Last: return "mssp::Predictor::Last";
-      case Predictor::Stride: return "mssp::Predictor::Stride";
-      case Predictor::Fcm: return "mssp::Predictor::Fcm";
-      case Predictor::Dfcm: return "mssp::Predictor::Dfcm";
-    }
-    return "mssp::Predictor::Last";
+  template <class Enum>
+  static std::string enumerator(const char* type, Enum value) {
+    return std::string("mssp::") + type + "::" + mssp::enumeratorName(value);
   }
 
   std::string fieldId(int field) const { return "mssp_field::" + model_.state.fields[field].name; }
@@ -369,19 +350,17 @@ class ProgramEmitter {
     std::vector<std::string> fields, blocks, sites;
     for (const StateField& field : model_.state.fields)
       fields.push_back("mssp::field<&" + state + "::" + field.name +
-                       (field.reduce_op == ReduceOp::Max   ? ", mssp::ReduceOp::Max"
-                        : field.reduce_op == ReduceOp::Min ? ", mssp::ReduceOp::Min"
-                                                           : "") +
+                       (field.reduce_op == ReduceOp::Sum ? "" : ", " + enumerator("ReduceOp", field.reduce_op)) +
                        ">(\"" + field.name + "\"" + (field.scratch ? ", mssp::Residence::Slaves)" : ")"));
     for (const BlockModel& block : model_.blocks) {
       std::vector<std::string> speculate;
       for (const Speculation& speculation : block.speculate)
-        speculate.push_back("{" + fieldId(speculation.field) + ", " + predictorEnum(speculation.predictor) + "}");
+        speculate.push_back("{" + fieldId(speculation.field) + ", " + enumerator("Predictor", speculation.predictor) + "}");
       // Without chunk(), the runtime sizes a parallel_for's instances by their measured cost.
       const std::string chunk = block.kind != BlockKind::ParallelFor ? "1"
                                 : block.chunk > 0                     ? std::to_string(block.chunk)
                                                                       : "mssp::kAutoChunk";
-      blocks.push_back("{\"" + block.name + "\", " + kindEnum(block.kind) + ", " + chunk +
+      blocks.push_back("{\"" + block.name + "\", " + enumerator("BlockKind", block.kind) + ", " + chunk +
                        ",\n        {" + accessList(block) + "},\n        {" + join(speculate, ", ") + "},\n        " +
                        quoted(block.place.file + ":" + std::to_string(block.place.line) + ":" +
                               std::to_string(block.place.column)) +
@@ -409,7 +388,7 @@ class ProgramEmitter {
     for (const PcState& pc : model_.machine)
       for (const MasterOp& op : pc.ops) {
         if (op.kind != MasterOp::Branch) continue;
-        bool uses_frame = mentions(op.text, "mssp_frame");
+        bool uses_frame = op.names_locals;
         std::string head = "// branch site " + std::to_string(op.site) + ", from " + op.place.str() + "\n";
         head += "static bool mssp_condition_" + std::to_string(op.site) + "(const void* mssp_state, const void*" +
                 (uses_frame ? " mssp_frame_pointer" : "") + ") {\n";
@@ -509,7 +488,7 @@ class ProgramEmitter {
 
   void step(Pieces& out) const {
     Pieces cases;
-    std::string text;  // what the cases say, to see which parameters they use
+    bool uses_state = false, uses_master = false;
     for (const PcState& pc : model_.machine) {
       std::string from;
       for (const MasterOp& op : pc.ops)
@@ -520,7 +499,8 @@ class ProgramEmitter {
       generated(cases, "    case " + pcName(pc.pc) + ":" + from + "\n");
       for (const MasterOp& op : pc.ops) {
         std::string code = operation(op);
-        text += code;
+        uses_state = uses_state || op.names_state;
+        uses_master = uses_master || op.isEvent();
         // The line that evaluates the user's expressions (or issues the block) is theirs.
         if (op.kind == MasterOp::Assign || op.kind == MasterOp::Test || op.kind == MasterOp::Issue) {
           size_t first_line = code.find('\n') + 1;
@@ -531,8 +511,6 @@ class ProgramEmitter {
         }
       }
     }
-    bool uses_state = mentions(text, model_.state_parameter);
-    bool uses_master = mentions(text, "mssp_master");
     generated(out, "// The program function as a restartable state machine: each call runs pc state\n"
                    "// mssp_frame.pc up to at most one event (issue, branch, wait_for) and moves to the next.\n"
                    "static bool mssp_step(mssp::Master&" + std::string(uses_master ? " mssp_master" : "") + ", " +

@@ -7,8 +7,11 @@
 #include "clang/Lex/Lexer.h"
 #include "clang/Lex/Preprocessor.h"
 #include "llvm/ADT/ArrayRef.h"
+#include "llvm/ADT/StringSwitch.h"
+#include "llvm/Support/ErrorHandling.h"
 
 #include <limits>
+#include <optional>
 #include <set>
 
 namespace msspc {
@@ -23,7 +26,7 @@ const char* directiveSpelling(Directive::Kind kind) {
     case Directive::Cached: return "cached";
     case Directive::Pure: return "pure";
   }
-  return "?";
+  llvm_unreachable("a directive kind without a spelling");
 }
 
 namespace {
@@ -72,14 +75,17 @@ class DirectiveParser {
     std::string word = spelling();
     if (!isIdentifier()) return unknownDirective(word, out.loc);
     advance();
-    if (word == "state") out.kind = Directive::State;
-    else if (word == "program") out.kind = Directive::Program;
-    else if (word == "block") out.kind = Directive::Block;
-    else if (word == "parallel_for") out.kind = Directive::ParallelFor;
-    else if (word == "sequential_for") out.kind = Directive::SequentialFor;
-    else if (word == "cached") out.kind = Directive::Cached;
-    else if (word == "pure") out.kind = Directive::Pure;
-    else return unknownDirective(word, out.loc);
+    std::optional<Directive::Kind> kind = llvm::StringSwitch<std::optional<Directive::Kind>>(word)
+                                              .Case("state", Directive::State)
+                                              .Case("program", Directive::Program)
+                                              .Case("block", Directive::Block)
+                                              .Case("parallel_for", Directive::ParallelFor)
+                                              .Case("sequential_for", Directive::SequentialFor)
+                                              .Case("cached", Directive::Cached)
+                                              .Case("pure", Directive::Pure)
+                                              .Default(std::nullopt);
+    if (!kind) return unknownDirective(word, out.loc);
+    out.kind = *kind;
 
     bool named = out.kind == Directive::Block || out.kind == Directive::ParallelFor ||
                  out.kind == Directive::SequentialFor;
@@ -195,18 +201,15 @@ class DirectiveParser {
   }
 
   bool parseReduce(Directive& out) {
-    ReduceOp op = ReduceOp::Sum;
-    if (!atEnd() && current().is(clang::tok::plus)) {
-      op = ReduceOp::Sum;
-    } else if (!atEnd() && isIdentifier() && (spelling() == "max" || spelling() == "min")) {
-      op = spelling() == "max" ? ReduceOp::Max : ReduceOp::Min;
-    } else {
+    std::optional<ReduceOp> op;
+    if (!atEnd() && (current().is(clang::tok::plus) || isIdentifier())) op = mssp::fromSpelling<ReduceOp>(spelling());
+    if (!op) {
       reporter_.error(atEnd() ? end_ : here(),
                       "reduce() takes '+', 'max' or 'min': write reduce(+: FIELD, ...), reduce(max: FIELD, ...) "
                       "or reduce(min: FIELD, ...)");
       return false;
     }
-    const std::string spelled = reduceOpSpelling(op);
+    const std::string spelled = mssp::spelling(*op);
     advance();
     if (!expectPunct(clang::tok::colon, "':' after 'reduce(" + spelled + "'; write reduce(" + spelled + ": FIELD, ...)"))
       return false;
@@ -218,7 +221,7 @@ class DirectiveParser {
           reporter_.error(name.loc, "field '" + name.name + "' is named twice in reduce(); a field is reduced one way");
           return false;
         }
-      out.reduce.push_back({name, op});
+      out.reduce.push_back({name, *op});
     }
     return true;
   }
@@ -240,11 +243,9 @@ class DirectiveParser {
         return false;
       }
       std::string predictor = spelling();
-      if (predictor == "last") clause.predictor = Predictor::Last;
-      else if (predictor == "stride") clause.predictor = Predictor::Stride;
-      else if (predictor == "fcm") clause.predictor = Predictor::Fcm;
-      else if (predictor == "dfcm") clause.predictor = Predictor::Dfcm;
-      else {
+      if (std::optional<Predictor> known = mssp::fromSpelling<Predictor>(predictor)) {
+        clause.predictor = *known;
+      } else {
         reporter_.error(here(), "unknown predictor '" + predictor + "'" + didYouMean(predictor, kPredictors) +
                                     "; the predictors are last, stride, fcm and dfcm");
         return false;

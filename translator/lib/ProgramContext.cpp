@@ -74,6 +74,7 @@ class LocalReferences : public clang::RecursiveASTVisitor<LocalReferences> {
     auto slot = variable ? context_.frame_slots.find(variable) : context_.frame_slots.end();
     if (slot != context_.frame_slots.end())
       found.push_back({context_.sources().getExpansionLoc(reference->getLocation()), slot->second});
+    if (reference->getDecl() == context_.state_parameter) names_state = true;
     return true;
   }
   struct Reference {
@@ -81,11 +82,18 @@ class LocalReferences : public clang::RecursiveASTVisitor<LocalReferences> {
     int slot;
   };
   std::vector<Reference> found;
+  bool names_state = false;
 
  private:
   const ProgramContext& context_;
 };
 }  // namespace
+
+ProgramContext::Names ProgramContext::namesIn(const clang::Stmt* statement) const {
+  LocalReferences references(*this);
+  references.TraverseStmt(const_cast<clang::Stmt*>(statement));
+  return {references.names_state, !references.found.empty()};
+}
 
 std::string ProgramContext::frameText(const clang::Stmt* statement) const {
   TextRange range = textRange(statement->getSourceRange());

@@ -180,6 +180,7 @@ class Lowering {
       assign.place = context_.places.place(variable->getLocation());
       assign.text = "mssp_frame." + model_.frame[context_.frame_slots.at(variable)].frame_name + " = " +
                     context_.frameText(init) + ";";
+      assign.names_state = context_.namesIn(init).state;
       add(assign);
     }
   }
@@ -226,6 +227,7 @@ class Lowering {
     assign.kind = MasterOp::Assign;
     assign.place = context_.places.place(expression->getBeginLoc());
     assign.text = context_.frameText(expression) + ";";
+    assign.names_state = context_.namesIn(expression).state;
     add(assign);
   }
 
@@ -341,6 +343,7 @@ class Lowering {
     op.place = context_.places.place(where);
     op.text = text;
     op.statement = statement;
+    ProgramContext::Names names = context_.namesIn(condition);
     op.fields = fieldsReadBy(context_, condition);
     if (!checkNoScratch(condition, op.fields)) {
       jumpTo(when_false);
@@ -349,9 +352,11 @@ class Lowering {
     op.target = when_true;
     op.otherwise = when_false;
     if (op.fields.empty()) {
-      op.kind = MasterOp::Test;
+      op.kind = MasterOp::Test;  // evaluated in the step function
+      op.names_state = names.state;
     } else {
-      op.kind = MasterOp::Branch;
+      op.kind = MasterOp::Branch;  // evaluated in its condition function, which takes the state
+      op.names_locals = names.locals;
       op.site = static_cast<int>(model_.branches.size());
       BranchSite site;
       site.site = op.site;
@@ -496,7 +501,7 @@ class Lowering {
       if (!child) continue;
       auto nested = context_.block_directives.find(child);
       if (nested != context_.block_directives.end()) {
-        const char* outer = blockKindSpelling(block.kind);
+        const char* outer = mssp::spelling(block.kind);
         context_.reporter.error(nested->second->loc,
                                 std::string("'") + directiveSpelling(nested->second->kind) + " " +
                                     nested->second->name.name + "' is inside " + outer + " '" + block.name +
@@ -553,6 +558,8 @@ class Lowering {
       }
       issue.lo = context_.frameText(loop.first);
       issue.hi = context_.frameText(loop.bound);
+      issue.names_state = context_.namesIn(loop.first).state || context_.namesIn(loop.bound).state ||
+                          !block.offset_fields.empty();
       if (loop.inclusive) issue.hi = "(" + issue.hi + ") + 1";
     }
     block_directives_.push_back(&directive);
@@ -714,7 +721,7 @@ class Lowering {
           if (speculation.never_fires.empty()) continue;
           for (const SpeculateClause& clause : block_directives_[block.id]->speculate)
             if (clause.field.name == name)
-              context_.reporter.warning(clause.field.loc, std::string(blockKindSpelling(block.kind)) + " '" + block.name +
+              context_.reporter.warning(clause.field.loc, std::string(mssp::spelling(block.kind)) + " '" + block.name +
                                                               "' speculates '" + name + "', which can never fire: " +
                                                               speculation.never_fires + "; remove it from speculate()");
         }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "mssp/buffer.h"
+#include "mssp/vocabulary.h"
 
 namespace mssp {
 
@@ -69,9 +70,9 @@ struct Codec<std::vector<U>> {
 };
 
 // Reductions: arithmetic values, std::array and std::vector of reducible values, element by
-// element, with + (reduce(+: f)), max or min (reduce(max: f), reduce(min: f)). `zero` sets the
-// operation's identity (0, the lowest value, the highest), `add` combines a partial into it.
-enum class ReduceOp : std::uint8_t { Sum, Max, Min };
+// element, with + (reduce(+: f)), max or min (reduce(max: f), reduce(min: f)): ReduceOp, in
+// vocabulary.h. `zero` sets the operation's identity (0, the lowest value, the highest), `add`
+// combines a partial into it.
 
 template <class T, class Enable = void>
 struct Reduce;  // not reducible

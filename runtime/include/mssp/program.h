@@ -21,12 +21,9 @@
 
 #include "mssp/buffer.h"
 #include "mssp/codec.h"
+#include "mssp/vocabulary.h"
 
 namespace mssp {
-
-// How a field is laid out: one value, or a std::vector whose elements (or rows, when the
-// elements are vectors themselves) can travel alone for partitioned accesses.
-enum class FieldShape : std::uint8_t { Whole, Elements, Rows };
 
 // Where the committed value of a field lives. Master: every write comes back to the master.
 // Slaves (`#pragma mssp program scratch(f)`): the rows a block writes stay on the slave that
@@ -85,14 +82,10 @@ struct Access {
   std::int64_t row_length = 1;  // elements per iteration
 };
 
-enum class Predictor : std::uint8_t { Last, Stride, Fcm, Dfcm };
-
 struct Speculation {
   int field;  // an arithmetic scalar field (ScalarKind != None)
   Predictor predictor;
 };
-
-enum class BlockKind : std::uint8_t { Block, ParallelFor, SequentialFor };
 
 // BlockInfo::chunk of a parallel_for written without chunk(): the runtime sizes its instances
 // by measured cost (runtime/README.md, "Sized instances").

@@ -4,6 +4,8 @@
 // resolved into strings here, so the emitters are plain string code.
 #pragma once
 
+#include "mssp/vocabulary.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,13 +20,13 @@ struct SourcePlace {
   std::string str() const { return file + ":" + std::to_string(line); }
 };
 
-/// How the runtime moves a field: as one value, or by ranges of elements or rows.
-enum class FieldShape { Whole, Elements, Rows };
-/// How a reduce() field's partials combine: reduce(+: f), reduce(max: f), reduce(min: f).
-enum class ReduceOp { Sum, Max, Min };
-inline const char* reduceOpSpelling(ReduceOp op) {
-  return op == ReduceOp::Sum ? "+" : op == ReduceOp::Max ? "max" : "min";
-}
+// The words the runtime shares (runtime/include/mssp/vocabulary.h): how the runtime moves a
+// field, how a reduce() field's partials combine, what a block directive made, how a
+// speculate() input is predicted.
+using mssp::BlockKind;
+using mssp::FieldShape;
+using mssp::Predictor;
+using mssp::ReduceOp;
 
 struct StateField {
   std::string name;
@@ -49,21 +51,6 @@ struct StateModel {
   std::vector<NestedCodec> codecs;  // in dependency order (members before users)
 };
 
-enum class BlockKind { Block, ParallelFor, SequentialFor };
-/// The directive that declares a block of this kind, as messages and --dump-blocks name it.
-inline const char* blockKindSpelling(BlockKind kind) {
-  return kind == BlockKind::ParallelFor ? "parallel_for" : kind == BlockKind::SequentialFor ? "sequential_for" : "block";
-}
-enum class Predictor { Last, Stride, Fcm, Dfcm };
-inline const char* predictorSpelling(Predictor predictor) {
-  switch (predictor) {
-    case Predictor::Last: return "last";
-    case Predictor::Stride: return "stride";
-    case Predictor::Fcm: return "fcm";
-    case Predictor::Dfcm: return "dfcm";
-  }
-  return "last";
-}
 enum class WriteAccess { None, Whole, Partitioned, Reduce };
 
 /// What one block does to one state field.
@@ -135,6 +122,9 @@ struct MasterOp {
   int otherwise = -1;       // Branch, Test: pc when false
   int site = -1;            // Branch: site id, an index into ProgramModel::branches
   std::string statement;    // Branch, Test: the statement whose condition it is (while, for, do, if)
+  // What its expressions name, so that the generated code binds only what it uses.
+  bool names_state = false;   // Assign, Test, Issue (bounds, halos): the program function's parameter
+  bool names_locals = false;  // Branch: a local of the program function (its condition reads the frame)
   bool isEvent() const { return kind == WaitFor || kind == Issue || kind == Branch; }
   bool isTransfer() const { return kind == Jump || kind == Branch || kind == Test || kind == Done; }
 };
