@@ -30,6 +30,7 @@ target_compile_options(msspc_lib PRIVATE -fno-exceptions)
 target_link_libraries(msspc_lib PUBLIC clang-cpp LLVM)
 
 add_executable(msspc tool/msspc.cpp)
+target_include_directories(msspc SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})  # llvm::cl
 target_link_libraries(msspc PRIVATE msspc_lib)
 
 # In the source tree, mssp_add_program uses these; an installed tree defines them in

@@ -49,14 +49,14 @@ foreach(input ${line_directive_inputs})
 endforeach()
 
 add_test(NAME translator_cli_help COMMAND msspc --help)
-set_tests_properties(translator_cli_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: msspc PROGRAM.cpp -o OUTDIR")
+set_tests_properties(translator_cli_help PROPERTIES PASS_REGULAR_EXPRESSION "USAGE: msspc \\[options\\] <PROGRAM.cpp>")
 # Bad command lines: one clear line each (and a non-zero exit, which the message implies).
 add_test(NAME translator_cli_no_output COMMAND msspc ${CMAKE_CURRENT_SOURCE_DIR}/golden/block_basic/block_basic.cpp)
 set_tests_properties(translator_cli_no_output PROPERTIES PASS_REGULAR_EXPRESSION "msspc: error: no output folder given")
 add_test(NAME translator_cli_missing_program COMMAND msspc ${CMAKE_CURRENT_BINARY_DIR}/no_such_file.cpp -o .)
 set_tests_properties(translator_cli_missing_program PROPERTIES PASS_REGULAR_EXPRESSION "msspc: error: cannot read")
 add_test(NAME translator_cli_unknown_option COMMAND msspc --output x.cpp)
-set_tests_properties(translator_cli_unknown_option PROPERTIES PASS_REGULAR_EXPRESSION "msspc: error: unknown option '--output'")
+set_tests_properties(translator_cli_unknown_option PROPERTIES PASS_REGULAR_EXPRESSION "msspc: Unknown command line argument '--output'")
 add_test(NAME translator_cli_missing_folder
          COMMAND msspc ${CMAKE_CURRENT_SOURCE_DIR}/golden/block_basic/block_basic.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder -- -std=c++17)
 set_tests_properties(translator_cli_missing_folder PROPERTIES PASS_REGULAR_EXPRESSION "output folder .* does not exist")
