@@ -48,6 +48,12 @@ foreach(input ${line_directive_inputs})
   set_tests_properties(translator_line_directives_${name} PROPERTIES TIMEOUT 120)
 endforeach()
 
+# --no-line-directives: the same translation without a single #line.
+add_test(NAME translator_cli_no_line_directives
+         COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && \"$0\" \"$2\" -o \"$1\" --no-line-directives -- -std=c++17 && grep -c '^#include' \"$1\"/*_master.cpp && ! grep -l '^#line' \"$1\"/*"
+                 $<TARGET_FILE:msspc> ${CMAKE_CURRENT_BINARY_DIR}/no_line_directives
+                 ${CMAKE_CURRENT_SOURCE_DIR}/golden/branch_on_computed/branch_on_computed.cpp)
+
 add_test(NAME translator_cli_help COMMAND msspc --help)
 set_tests_properties(translator_cli_help PROPERTIES PASS_REGULAR_EXPRESSION "USAGE: msspc \\[options\\] <PROGRAM.cpp>")
 # Bad command lines: one clear line each (and a non-zero exit, which the message implies).

@@ -5,6 +5,8 @@
 #include "MappedText.h"
 #include "msspc/Translator.h"
 
+#include "llvm/Support/ErrorHandling.h"
+
 #include <algorithm>
 #include <map>
 
@@ -445,7 +447,7 @@ class ProgramEmitter {
                ";\n      return true;\n";
       case MasterOp::Done: return "      return false;\n";
     }
-    return "";
+    llvm_unreachable("a master operation without code");
   }
 
   /// Names the pc states after what they do and where: issue_BLOCK, while_LINE (if, for, do),

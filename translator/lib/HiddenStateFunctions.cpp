@@ -10,6 +10,7 @@
 #include "clang/AST/ASTContext.h"
 #include "clang/AST/DeclTemplate.h"
 #include "clang/Basic/SourceManager.h"
+#include "llvm/Support/ErrorHandling.h"
 
 #include <algorithm>
 #include <iterator>
@@ -132,7 +133,7 @@ std::string hiddenStateReason(HiddenStateKind kind) {
     case HiddenStateKind::ProcessSetting:
       return "reads or changes a setting of the process, one that every node holds for itself";
   }
-  return "keeps hidden state";
+  llvm_unreachable("a kind of hidden state without a reason");
 }
 
 std::string hiddenStateFix(HiddenStateKind kind) {
@@ -151,7 +152,7 @@ std::string hiddenStateFix(HiddenStateKind kind) {
       return "read or make the setting before the program function and put what the blocks need in the "
              "state";
   }
-  return "put it in the state";
+  llvm_unreachable("a kind of hidden state without a fix");
 }
 
 }  // namespace msspc
