@@ -63,8 +63,8 @@ class ProgramEmitter {
     files.master = {model_.stem + "_master.cpp", ""};
     files.slave = {model_.stem + "_slave.cpp", ""};
     files.tables = {model_.stem + "_tables.h", ""};
-    files.master.text = render(files.master.name, masterFile(files.tables.name));
-    files.slave.text = render(files.slave.name, slaveFile(files.tables.name));
+    files.master.text = render(files.master.name, masterFile(files.master.name, files.tables.name));
+    files.slave.text = render(files.slave.name, slaveFile(files.slave.name, files.tables.name));
     files.tables.text = render(files.tables.name, tablesFile(files.tables.name));
     return files;
   }
@@ -115,7 +115,7 @@ class ProgramEmitter {
     return edits;
   }
 
-  Pieces masterFile(const std::string& tables_name) const {
+  Pieces masterFile(const std::string& name, const std::string& tables_name) const {
     int order = 0;
     std::vector<PlacedEdit> edits = commonEdits(tables_name, true, order);
     edits.push_back(edit(model_.program_body.offset, model_.program_body.length,
@@ -127,7 +127,7 @@ class ProgramEmitter {
     for (const TextEdit& change : model_.master_edits)
       edits.push_back(edit(change.range.offset, change.range.length, change.text, order));
     Pieces out;
-    generated(out, header(model_.stem + "_master.cpp",
+    generated(out, header(name,
                           "The master: the original program, whose program function runs through the runtime.\n"
                           "// Compiled with -DMSSP_COMBINED it is the combined program (rank 0 master, other ranks "
                           "slaves).") + "#include \"mssp/mssp.h\"\n\n");
@@ -149,7 +149,7 @@ class ProgramEmitter {
     return out;
   }
 
-  Pieces slaveFile(const std::string& tables_name) const {
+  Pieces slaveFile(const std::string& name, const std::string& tables_name) const {
     int order = 0;
     std::vector<PlacedEdit> edits = commonEdits(tables_name, false, order);
     for (const TextRange& range : model_.slave_removed)
@@ -160,7 +160,7 @@ class ProgramEmitter {
                              " called on a slave\");\n}",
                          order));
     Pieces out;
-    generated(out, header(model_.stem + "_slave.cpp",
+    generated(out, header(name,
                           "The slave: the blocks of the program as functions over the state, and the runtime's "
                           "dispatch loop.") + "#include \"mssp/mssp.h\"\n\n");
     applyEdits(std::move(edits), out);
