@@ -348,7 +348,8 @@ class UnknownPragmaHandler : public clang::PragmaHandler {
                                                 "'#pragma mssp'?");
     else
       pp.Diag(name, clang::diag::warn_pragma_ignored);
-    pp.DiscardUntilEndOfDirective();
+    // The preprocessor discards the rest of the line itself, as for clang's EmptyPragmaHandler;
+    // discarding here ran past the end of a `#pragma` with no name (found by fuzz_pragma).
   }
 
  private:
