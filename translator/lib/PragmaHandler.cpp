@@ -9,10 +9,12 @@
 #include "llvm/ADT/ArrayRef.h"
 #include "llvm/ADT/StringSwitch.h"
 #include "llvm/Support/ErrorHandling.h"
+#include "mssp/vocabulary.h"
 
 #include <limits>
 #include <optional>
 #include <set>
+#include <vector>
 
 namespace msspc {
 
@@ -33,7 +35,15 @@ namespace {
 
 constexpr const char* kDirectives[] = {"state", "program", "block", "parallel_for", "sequential_for", "cached", "pure"};
 constexpr const char* kClauses[] = {"chunk", "reduce", "speculate", "scratch"};
-constexpr const char* kPredictors[] = {"last", "stride", "fcm", "dfcm"};
+// The predictors' spellings, as the vocabulary libmssp shares defines them.
+const std::vector<const char*>& predictorSpellings() {
+  static const std::vector<const char*> spellings = [] {
+    std::vector<const char*> all;
+    for (const auto& word : mssp::kPredictorWords) all.push_back(word.spelling);
+    return all;
+  }();
+  return spellings;
+}
 
 /// The candidate `word` is most plausibly a misspelling of (letters left out, doubled,
 /// swapped or replaced, capitals aside: at most a third of the candidate's letters), or "".
@@ -246,7 +256,7 @@ class DirectiveParser {
       if (std::optional<Predictor> known = mssp::fromSpelling<Predictor>(predictor)) {
         clause.predictor = *known;
       } else {
-        reporter_.error(here(), "unknown predictor '" + predictor + "'" + didYouMean(predictor, kPredictors) +
+        reporter_.error(here(), "unknown predictor '" + predictor + "'" + didYouMean(predictor, predictorSpellings()) +
                                     "; the predictors are last, stride, fcm and dfcm");
         return false;
       }
