@@ -8,6 +8,7 @@ add_library(mssp
   src/master/engine.cpp
   src/master/head_runs.cpp
   src/master/instance_sizing.cpp
+  src/master/broadcast_tree.cpp
   src/master/kept_rows.cpp
   src/master/reductions.cpp
   src/master/slave_queues.cpp

@@ -90,15 +90,14 @@ def _findings(rows, chunk, sequential, slowdown, link, models):
                    f" out at the peak, {_link_in(last, link[platform]):.0%} in and"
                    f" {_link_out(last, link[platform]):.0%} out at {last['slaves']} nodes. It receives {received}"
                    " (from 8 slaves on, the per-patch partial sums stay on the slaves and one sum per loop comes"
-                   f" back) and sends {last['bytes_sent'] / 1e6:.1f} MB at {last['slaves']} nodes: what every slave"
-                   " reads goes to each one from the master (the geometry once, the shares every iteration).")
+                   f" back) and sends {last['bytes_sent'] / 1e6:.1f} MB at {last['slaves']} nodes (from 8 slaves on,"
+                   " what every slave reads, the geometry once and the shares every iteration, goes down a tree"
+                   " of slaves: two copies leave the master).")
     out.append("- What is left on the master (sim/README.md): per chunk, a small result to receive and"
-               " commit and the merge orders; per slave and iteration, the new shares (one per-patch array)"
-               " to send; per iteration, two small blocks (absorb, shares) it runs itself, the pass waiting"
-               " for them; and the in-order commit, which waits for the slowest chunk of a pass. On the paper's 1 Gb/s"
-               " links the shares bend the curve: the master's outgoing link is the busiest part of the run"
-               " past the peak. What would move the peak out: fields every slave reads sent down a tree of"
-               " slaves (each forwarding to two) instead of once per slave from the master.")
+               " commit and the merge orders; per slave and iteration, a run message and, down the tree, a"
+               " Forward order and its reply; per iteration, two small blocks (absorb, shares) it runs itself,"
+               " the pass waiting for them; and the in-order commit, which waits for the slowest chunk of a"
+               " pass. Its cost per message grows with the slave count in simulated time (sim/README.md).")
     for platform, model in models.items():
         sweep = [r for r in rows if r.get("sweep") and r["platform"] == platform]
         if model and sweep:

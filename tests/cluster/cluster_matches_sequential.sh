@@ -4,7 +4,8 @@
 # and 5 slaves, for the combined program, with speculation off, with the version cache off
 # (the stored lines are scratch rows that stay on the slaves: they must not be resent) and
 # with the per-patch partial sums merged on the slaves rather than on the master (the same
-# tree of adds, so the same bits).
+# tree of adds, so the same bits), and with the fields every slave reads relayed down a tree
+# of slaves.
 # Usage: cluster_matches_sequential.sh BIN_DIR SCENE [solver options...]
 set -euo pipefail
 bin=$1 scene=$2; shift 2
@@ -38,3 +39,12 @@ for k in 1 3; do
     "${options[@]}" --out-csv "$work/merged$k.csv" : -np "$k" "$bin/multipath_slave" 2>/dev/null
   echo -n "partials merged on $k slaves: "; compare "$work/k1.csv" "$work/merged$k.csv" --identical
 done
+# Five slaves, the shares relayed down a broadcast tree (the master sends each version to two)
+# with every prediction forced: the relays serve what the run that brought it left them.
+MSSP_BROADCAST=tree MSSP_PREDICT=always MSSP_STATS="$work/tree.json" "${mpirun[@]}" -np 1 "$bin/multipath_master" \
+  "${options[@]}" --out-csv "$work/tree.csv" : -np 5 "$bin/multipath_slave" 2>/dev/null
+echo -n "whole fields down a tree of 5 slaves: "; compare "$work/k1.csv" "$work/tree.csv" --identical
+python3 -c 'import json, sys
+relayed = json.load(open(sys.argv[1]))["fields_relayed"]
+assert relayed > 0, "no field went down the tree"
+print(relayed, "relayed slave to slave")' "$work/tree.json"

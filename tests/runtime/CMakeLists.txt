@@ -11,6 +11,7 @@ endforeach()
 # Unit tests: predictors, BTB, reorder buffer, version cache, codecs. No MPI run needed.
 add_executable(runtime_unit_tests
   unit/branch_target_buffer_test.cpp
+  unit/broadcast_tree_test.cpp
   unit/cached_test.cpp
   unit/codec_test.cpp
   unit/field_versions_test.cpp

@@ -93,6 +93,7 @@ struct Stats {
   std::int64_t bytes_sent = 0;
   std::int64_t bytes_received = 0;
   std::int64_t rows_between_slaves = 0;  // elements of kept rows sent slave to slave on the master's order
+  std::int64_t fields_relayed = 0;       // whole fields a slave relayed to another down a broadcast tree
   double master_idle_seconds = 0;
   double wall_seconds = 0;
 };

@@ -225,12 +225,38 @@ GatheredBody MasterEngine::encode_run(const Entry& entry, int slave, const Readi
   return body;
 }
 
+void MasterEngine::route_broadcasts(const Entry& entry, int slave, Readiness& readiness) {
+  if (!config_.version_cache || !config_.broadcast_down_tree(session_.slaves.size())) return;
+  for (const Access& a : *entry.accesses) {
+    const FieldInfo& f = program_.fields[a.field];
+    if (a.mode != Mode::Read || f.shape == FieldShape::Whole || kept_rows_.keeps_rows(a.field)) continue;
+    const ElementRange all{0, versions_.size(a.field)};
+    if (all.second == 0 || access_range(a, entry.lo, entry.hi, all.second) != all) continue;
+    if (versions_.stale_count(slave, a.field, all) != all.second) continue;  // it has some: send the rest
+    const bool routed = std::any_of(readiness.forwards.begin(), readiness.forwards.end(),
+                                    [&a](const Forward& forward) { return forward.field == a.field; });
+    if (routed) continue;  // a second access to the same field
+    const std::shared_ptr<const Buffer> encoding = encoded_.get(a.field);
+    if (encoding->size() < BroadcastTree::kMinBytes) continue;
+    const auto relayed = broadcasts_.route(a.field, all, encoding, slave, [&](int relay) {
+      return versions_.stale_count(relay, a.field, all) == 0;
+    });
+    if (relayed) readiness.forwards.push_back(*relayed);
+  }
+}
+
 void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   const std::int64_t run = next_run_++;
+  route_broadcasts(entry, slave, readiness);
   GatheredBody body = encode_run(entry, slave, readiness, run);
+  broadcasts_.sent_run(slave, run);
   for (const Forward& f : readiness.forwards) {
     kept_rows_.forward(f, slave, run);
-    stats_.rows_between_slaves += f.rows.second - f.rows.first;
+    if (kept_rows_.keeps_rows(f.field)) {
+      stats_.rows_between_slaves += f.rows.second - f.rows.first;
+    } else {
+      ++stats_.fields_relayed;
+    }
   }
   entry.status = InstanceStatus::Running;
   entry.slave = slave;

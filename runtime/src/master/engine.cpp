@@ -48,6 +48,7 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       versions_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
       encoded_(session.program, state),
       kept_rows_(session, state, versions_, rob_),
+      broadcasts_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
       reductions_(session, state),
       btb_(session.program.branch_sites.size()),
       predictors_(session.program, session.config.context_order),
@@ -147,6 +148,7 @@ Stats MasterEngine::run() {
   t.bytes_sent += stats_.bytes_sent;
   t.bytes_received += stats_.bytes_received;
   t.rows_between_slaves += stats_.rows_between_slaves;
+  t.fields_relayed += stats_.fields_relayed;
   t.master_idle_seconds += stats_.master_idle_seconds;
   t.wall_seconds += stats_.wall_seconds;  // MSSP_STATS: written when the master ends (shutdown)
   return stats_;

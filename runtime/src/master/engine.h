@@ -17,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "master/broadcast_tree.h"
 #include "master/instance_sizing.h"
 #include "master/kept_rows.h"
 #include "master/reductions.h"
@@ -95,6 +96,9 @@ class MasterEngine {
   // The Run message: the instance, its stale inputs and its guesses; the version cache learns
   // what `slave` will hold.
   GatheredBody encode_run(const Entry& entry, int slave, const Readiness& readiness, std::int64_t run);
+  // Big fields the instance reads whole and `slave` lacks entirely: a relay of their broadcast
+  // tree sends them (as forwards) rather than the master, where the tree has one.
+  void route_broadcasts(const Entry& entry, int slave, Readiness& readiness);
   void send_run(Entry& entry, int slave, Readiness readiness);
   // Tiny blocks at the head (master/head_runs.cpp): whether the entry runs on the master when
   // it reaches the head, and running it there, its writes committed as `version`.
@@ -135,6 +139,7 @@ class MasterEngine {
   FieldVersions versions_;
   EncodedFields encoded_;
   KeptRows kept_rows_;
+  BroadcastTree broadcasts_;
   Reductions reductions_;
   BranchTargetBuffer btb_;
   std::map<int, bool> forced_outcomes_;  // site -> outcome

@@ -126,7 +126,7 @@ Placement KeptRows::placement(const Entry& entry, bool guesses) {
 void KeptRows::forward(const Forward& forward, int to, std::int64_t run) {
   Buffer order;
   const RowsHeader rows{forward.field, forward.rows.first, forward.rows.second, run};
-  put_message(order, ForwardOrder{rows, session_.slaves[to].rank});
+  put_message(order, ForwardOrder{rows, session_.slaves[to].rank, forward.after_run});
   session_.channel.send(session_.slaves[forward.from].rank, kForward, std::move(order));
   // The keeper says Forwarded once the rows are out: until then it is judged by its silence,
   // as the slave waiting for them, busy, cannot be.

@@ -15,11 +15,12 @@
 
 namespace mssp {
 
-// Rows an instance reads that another slave keeps: that slave sends them to the instance's.
+// Rows an instance reads that another slave holds: that slave sends them to the instance's.
 struct Forward {
   int field;
   ElementRange rows;
-  int from;  // the keeper
+  int from;  // the keeper, or the relay of a broadcast tree (master/broadcast_tree.h)
+  std::int64_t after_run = 0;  // `from` sends them once this run of its own has its updates; 0: now
 };
 
 // Where an instance may run as far as kept rows go.
@@ -51,7 +52,7 @@ class KeptRows {
   bool bring_home(int field, ElementRange range);
   bool bring_home(const std::vector<int>& fields);
   void bring_everything_home();  // when the program function returns: all but scratch fields
-  // Orders the keeper to send the rows to `to` for its run `run`.
+  // Orders the keeper (or relay) to send the rows to `to` for its run `run`.
   void forward(const Forward& forward, int to, std::int64_t run);
   int fetches_in_flight() const { return fetches_in_flight_; }
   // A Fetched message from `slave`: its rows are the master's committed copy again.

@@ -68,6 +68,12 @@ Config Config::from_environment() {
     else if (m == "master") c.merges = Merges::Master;
     else bad("MSSP_MERGES", merges, "slaves or master");
   }
+  if (const char* broadcast = variable("MSSP_BROADCAST")) {
+    const std::string b = broadcast;
+    if (b == "tree") c.broadcast = Broadcast::Tree;
+    else if (b == "master") c.broadcast = Broadcast::Master;
+    else bad("MSSP_BROADCAST", broadcast, "tree or master");
+  }
   if (const char* path = variable("MSSP_STATS")) c.stats_path = path;
   if (const char* path = variable("MSSP_TRACE")) c.trace_path = path;
   return c;
@@ -81,6 +87,11 @@ std::chrono::microseconds Config::heartbeat_period() const {
 bool Config::partials_on_slaves(std::size_t slaves) const {
   if (merges != Merges::Auto) return merges == Merges::Slaves;
   return slaves >= kMergeOnSlavesFrom;
+}
+
+bool Config::broadcast_down_tree(std::size_t slaves) const {
+  if (broadcast != Broadcast::Auto) return broadcast == Broadcast::Tree;
+  return slaves >= kBroadcastTreeFrom;
 }
 
 std::size_t Config::rob_entries(std::size_t slaves) const {

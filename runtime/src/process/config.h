@@ -19,6 +19,7 @@ struct Config {
   bool version_cache = true;     // MSSP_CACHE=off: send every field an instance reads, every time
   bool head_on_master = true;    // MSSP_HEAD_ON_MASTER=off: tiny blocks at the head go to slaves too
   enum class Merges { Auto, Slaves, Master } merges = Merges::Auto;  // MSSP_MERGES=slaves|master
+  enum class Broadcast { Auto, Tree, Master } broadcast = Broadcast::Auto;  // MSSP_BROADCAST=tree|master
   // MSSP_INSTANCE_ITERATIONS: iterations per instance of every parallel_for without chunk()
   // (rounded to an aligned run of leaves where it reduces); 0: sized by measured cost.
   long instance_iterations = 0;
@@ -44,6 +45,11 @@ struct Config {
   // waits for both to finish a block and the master has time to spare: it merges them itself.
   bool partials_on_slaves(std::size_t slaves) const;
   static constexpr std::size_t kMergeOnSlavesFrom = 8;
+  // Whether a big field every slave reads goes down a tree of slaves (master/broadcast_tree.h):
+  // MSSP_BROADCAST if set, else from kBroadcastTreeFrom slaves on. With fewer, the master's
+  // own sends take less than the hop a relay adds.
+  bool broadcast_down_tree(std::size_t slaves) const;
+  static constexpr std::size_t kBroadcastTreeFrom = 8;
 };
 
 }  // namespace mssp

@@ -16,6 +16,7 @@ std::string stats_json(const Stats& s, int slaves, bool speculation) {
                                {"bytes_sent", s.bytes_sent},
                                {"bytes_received", s.bytes_received},
                                {"rows_between_slaves", s.rows_between_slaves},
+                               {"fields_relayed", s.fields_relayed},
                                {"master_idle_seconds", s.master_idle_seconds},
                                {"wall_seconds", s.wall_seconds},
                                {"slaves", slaves},

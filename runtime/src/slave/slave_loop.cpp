@@ -13,6 +13,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <set>
 #include <thread>
 
 #include "process/config.h"
@@ -118,7 +119,10 @@ class Slave {
   }
   void drop_partials(Buffer& body) { partials_.drop(get_message<DropOrder>(body).run); }
 
-  Buffer run(Buffer& message, Heartbeat& heartbeat) {
+  // `updated(run)`: called once the run's updates and peer rows are in the state, before the
+  // block runs (what this slave relays down a broadcast tree leaves then).
+  template <class Updated>
+  Buffer run(Buffer& message, Heartbeat& heartbeat, Updated updated) {
     RunMessage header = get_message<RunMessage>(message);
     run_ = header.run;
     const BlockInfo& block = block_at(program_, header.block);
@@ -134,6 +138,7 @@ class Slave {
     apply_updates(message);
     if (message.remaining() != 0) throw ProtocolError("run message has trailing bytes");
     load_peer_rows(run_, header.rows_from_peers);
+    updated(run_);
     heartbeat.set_busy(true);
     printed_.begin();
     const auto started = std::chrono::steady_clock::now();
@@ -157,13 +162,12 @@ class Slave {
   // After a block threw: its output goes to the slave's own stderr and stdout again.
   void stop_capturing() { printed_.abandon(); }
 
-  // A Forward order: the Rows message for the slave it names, from this slave's copy.
-  Buffer forwarded(Buffer& order, int& to_rank) {
-    const auto [header, to] = get_message<ForwardOrder>(order);
-    if (order.remaining() != 0) throw ProtocolError("forward order has trailing bytes");
+  // A Forward order: the Rows message for the slave it names, from this slave's copy as it is
+  // now (once the order's after_run has started: the caller waits for it).
+  Buffer forwarded(const ForwardOrder& order) {
+    const RowsHeader& header = order.rows;
     const FieldInfo& field = field_at(program_, header.field);
     check_rows(field, header.lo, header.hi, "forward");
-    to_rank = to;
     Buffer rows;
     put_message(rows, header);
     put_bytes_in_place(rows, [&](Buffer& data) { field.save_range(state_.get(), header.lo, header.hi, data); });
@@ -179,10 +183,14 @@ class Slave {
   // Whether a Run may start: every Rows message it waits for is in.
   bool can_start(Message& run_message) {
     if (run_message.tag != kRun) return true;
-    const auto header = get_message<RunMessage>(run_message.body);
-    run_message.body.rewind();
+    const RunMessage header = run_header(run_message);
     const auto arrived = peer_rows_.find(header.run);
     return header.rows_from_peers == (arrived == peer_rows_.end() ? 0 : arrived->second.size());
+  }
+  static RunMessage run_header(Message& run_message) {
+    const auto header = get_message<RunMessage>(run_message.body);
+    run_message.body.rewind();
+    return header;
   }
 
   // The kept rows the master asks back (a Fetch): what this slave's copy holds now.
@@ -433,6 +441,22 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
     rows_out.progress();
     for (; rows_unreported > rows_out.sends_in_flight(); --rows_unreported) channel.send(kMaster, kForwarded, Buffer());
   };
+  // Forwards of a field this slave relays down a broadcast tree wait for the queued run that
+  // brings it here (ForwardOrder::after_run): run -> orders.
+  std::set<std::int64_t> queued_runs;
+  std::map<std::int64_t, std::vector<ForwardOrder>> forwards_after;
+  auto forward = [&](const ForwardOrder& order) {
+    rows_out.send(order.to_rank, kRows, slave.forwarded(order));
+    ++rows_unreported;
+    report_rows_sent();
+  };
+  auto run_updated = [&](std::int64_t run) {
+    queued_runs.erase(run);
+    const auto waiting = forwards_after.find(run);
+    if (waiting == forwards_after.end()) return;
+    for (const ForwardOrder& order : waiting->second) forward(order);
+    forwards_after.erase(waiting);
+  };
   auto partial_traffic = [](const Message& m) {
     return m.tag == kMerge || m.tag == kSend || m.tag == kGiveBack || m.tag == kPartial;
   };
@@ -454,12 +478,15 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
         } else if (message->tag == kRows) {
           slave.receive_rows(message->body);
         } else if (message->tag == kForward) {
-          int to_rank = 0;
-          Buffer rows = slave.forwarded(message->body, to_rank);
-          rows_out.send(to_rank, kRows, std::move(rows));
-          ++rows_unreported;
-          report_rows_sent();
+          const auto order = get_message<ForwardOrder>(message->body);
+          if (message->body.remaining() != 0) throw ProtocolError("forward order has trailing bytes");
+          if (queued_runs.count(order.after_run)) {
+            forwards_after[order.after_run].push_back(order);
+          } else {
+            forward(order);
+          }
         } else {
+          if (message->tag == kRun) queued_runs.insert(Slave::run_header(*message).run);
           in_order.push_back(std::move(*message));
         }
       }
@@ -487,7 +514,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
         continue;
       }
       if (message.tag != kRun) throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
-      Buffer result = slave.run(message.body, heartbeat);
+      Buffer result = slave.run(message.body, heartbeat, run_updated);
       // A result sent eagerly is out whole at once: waiting until the master has taken it
       // would only wait for the master to get a core (3 ranks on 2 cores: about 0.15 ms a
       // result). A larger one goes by rendezvous: it moves only while this slave calls MPI,

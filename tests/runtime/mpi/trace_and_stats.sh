@@ -13,7 +13,7 @@ import json, sys
 stats = json.load(open(sys.argv[1]))
 keys = ["instances_issued", "instances_committed", "instances_squashed", "value_predictions",
         "value_mispredictions", "branch_predictions", "branch_mispredictions", "bytes_sent",
-        "bytes_received", "rows_between_slaves", "master_idle_seconds", "wall_seconds"]
+        "bytes_received", "rows_between_slaves", "fields_relayed", "master_idle_seconds", "wall_seconds"]
 missing = [k for k in keys if k not in stats]
 assert not missing, f"stats lack {missing}"
 # 10 iterations x (advance + 2 relax chunks of 8 cells) + 4 settle iterations
