@@ -12,6 +12,7 @@ add_library(radiosity STATIC
   global_lines.cpp
   hierarchical_exchange.cpp
   line_casting.cpp
+  line_hops.cpp
   mesh.cpp
   mesh_export.cpp
   output_files.cpp

@@ -136,70 +136,69 @@ class ImmediateLedger {
   double& stranded_;
 };
 
-// One direction of one line [first, last) (first is its LineStart).
+// Follows a row of hops in order (as lines and directions were compiled): each hop's source
+// gives what is carried (a Through hop goes on with what passed the box before it), and its
+// sink takes it.
 template <int channels, class Ledger>
-void sweep(const LineElement* first, const LineElement* last, bool forward, const Hierarchy& hierarchy,
-           const std::vector<double>& transmittance, Ledger& ledger) {
-  const double weight = hierarchy.boxes[first->a].lineWeight;
-  Power carried{}, entryShare{}, entryFresh{};
-  std::int32_t startRegion = -1;
-  auto clear = [&] { carried = entryShare = entryFresh = Power{}; };
-  const std::ptrdiff_t count = last - first - 1;
-  for (std::ptrdiff_t i = 0; i < count; ++i) {
-    const LineElement& e = forward ? first[1 + i] : first[count - i];
-    switch (e.kind) {
-      case ElementKind::LineStart: break;
-      case ElementKind::OwnWallNear:
-      case ElementKind::OwnWallFar:
-        if ((e.kind == ElementKind::OwnWallNear) == forward) {
-          if (e.inside) break;  // the wall's point is inside a solid: nothing enters here
-          startRegion = e.a;
-          ledger.emitEntry(e.a, entryShare, entryFresh);
-        } else {
-          ledger.depositOutgoing(e.a, carried);
-          if (startRegion >= 0) ledger.returnEntry(startRegion, entryFresh);
-        }
+void followHops(const std::vector<Hop>& hops, const Hierarchy& hierarchy, const std::vector<double>& transmittance,
+                Ledger& ledger) {
+  // What passed the last inner box: power carried from patches and boxes, and power that
+  // entered at the own wall, which does not leave at the far wall (the parent's line passed
+  // it on already), with the region it entered at.
+  Power passed{}, passedEntryShare{}, passedEntryFresh{};
+  std::int32_t passedStart = -1;
+  for (const Hop& hop : hops) {
+    const double weight = hierarchy.boxes[hop.subscene].lineWeight;
+    if (hop.source == HopSource::Patch && hop.sink == HopSink::Patch) {  // most hops: nothing else on the way
+      Power carried;
+      ledger.emitPatch(hop.from, weight, carried);
+      ledger.depositPatch(hop.to, carried);
+      continue;
+    }
+    Power carried{}, entryShare{}, entryFresh{};
+    std::int32_t startRegion = -1;
+    switch (hop.source) {
+      case HopSource::Patch: ledger.emitPatch(hop.from, weight, carried); break;
+      case HopSource::Entry:
+        startRegion = hop.from;
+        ledger.emitEntry(hop.from, entryShare, entryFresh);
         break;
-      case ElementKind::Patch:
-        if ((e.b == 0) == forward) {  // its front faces against the travel: the power lands
-          Power total;
-          for (int c = 0; c < channels; ++c) total[c] = carried[c] + entryShare[c] + entryFresh[c];
-          ledger.depositPatch(e.a, total);
-          clear();
-        } else {  // its back stops the power; its front shoots onwards
-          clear();
-          ledger.emitPatch(e.a, weight, carried);
-        }
+      case HopSource::Outgoing: ledger.emitOutgoing(hop.from, carried); break;
+      case HopSource::Through:
+        carried = passed;
+        entryShare = passedEntryShare;
+        entryFresh = passedEntryFresh;
+        startRegion = passedStart;
+        ledger.emitOutgoing(hop.from, carried);
         break;
-      case ElementKind::InnerBox: {
-        const std::int32_t entry = forward ? e.a : e.b, exit = forward ? e.b : e.a;
-        if (entersInside(e, forward)) clear();  // the power meets the back of a solid's face
+    }
+    switch (hop.sink) {
+      case HopSink::Patch: {
+        Power total;
+        for (int c = 0; c < channels; ++c) total[c] = carried[c] + entryShare[c] + entryFresh[c];
+        ledger.depositPatch(hop.to, total);
+        break;
+      }
+      case HopSink::Nowhere: break;
+      case HopSink::Wall:
+        ledger.depositOutgoing(hop.to, carried);
+        if (startRegion >= 0) ledger.returnEntry(startRegion, entryFresh);
+        break;
+      case HopSink::Box: {
         // Leaving inside a solid, this line is blocked whatever the region's transmittance.
-        const double t = leavesInside(e, forward) ? 0 : transmittance[entry];
+        const double t = hop.leavesSolid ? 0 : transmittance[hop.to];
         Power absorbed;
         for (int c = 0; c < channels; ++c) {
           absorbed[c] = (1 - t) * (carried[c] + entryShare[c] + entryFresh[c]);
-          carried[c] *= t;
-          entryShare[c] *= t;
-          entryFresh[c] *= t;
+          passed[c] = carried[c] * t;
+          passedEntryShare[c] = entryShare[c] * t;
+          passedEntryFresh[c] = entryFresh[c] * t;
         }
-        ledger.depositIncoming(entry, absorbed);
-        if (!leavesInside(e, forward)) ledger.emitOutgoing(exit, carried);
+        passedStart = startRegion;
+        ledger.depositIncoming(hop.to, absorbed);
         break;
       }
     }
-  }
-}
-
-template <int channels, class Ledger>
-void sweepRow(const std::vector<LineElement>& row, const Hierarchy& hierarchy, const std::vector<double>& transmittance,
-              Ledger& ledger) {
-  for (size_t begin = 0; begin < row.size();) {
-    size_t end = begin + 1;
-    while (end < row.size() && row[end].kind != ElementKind::LineStart) ++end;
-    sweep<channels>(row.data() + begin, row.data() + end, true, hierarchy, transmittance, ledger);
-    sweep<channels>(row.data() + begin, row.data() + end, false, hierarchy, transmittance, ledger);
-    begin = end;
   }
 }
 
@@ -232,7 +231,7 @@ void regionShares(const std::vector<double>& unshot, const std::vector<double>& 
   }
 }
 
-void exchangeDeferred(const std::vector<LineElement>& elements, const Hierarchy& hierarchy, const RegionRouting& routing,
+void exchangeDeferred(const std::vector<Hop>& hops, const Hierarchy& hierarchy, const RegionRouting& routing,
                       const std::vector<double>& patchShare, const std::vector<double>& incomingShare,
                       const std::vector<double>& outgoingShare, const std::vector<double>& reflectance, int channels,
                       std::vector<double>& received, std::vector<double>& incomingReceived,
@@ -241,13 +240,13 @@ void exchangeDeferred(const std::vector<LineElement>& elements, const Hierarchy&
     constexpr int kChannels = decltype(channelCount)::value;
     DeferredLedger<kChannels> ledger(routing, patchShare, incomingShare, outgoingShare, reflectance, received,
                                      incomingReceived, outgoingReceived, stranded);
-    sweepRow<kChannels>(elements, hierarchy, routing.transmittance, ledger);
+    followHops<kChannels>(hops, hierarchy, routing.transmittance, ledger);
   };
   if (channels == 1) run(std::integral_constant<int, 1>{});
   else run(std::integral_constant<int, 3>{});
 }
 
-double exchangeImmediate(const std::vector<std::vector<LineElement>>& rows, const Hierarchy& hierarchy,
+double exchangeImmediate(const std::vector<std::vector<Hop>>& rows, const Hierarchy& hierarchy,
                          const RegionRouting& routing, const FreshDivisors& divisors,
                          const std::vector<double>& patchShare, const std::vector<double>& incomingShare,
                          const std::vector<double>& outgoingShare, const std::vector<double>& reflectance,
@@ -259,7 +258,7 @@ double exchangeImmediate(const std::vector<std::vector<LineElement>>& rows, cons
     constexpr int kChannels = decltype(channelCount)::value;
     ImmediateLedger<kChannels> ledger(routing, divisors, patchShare, incomingShare, outgoingShare, reflectance, fresh,
                                       incomingFresh, outgoingFresh, power, stranded);
-    for (const auto& row : rows) sweepRow<kChannels>(row, hierarchy, routing.transmittance, ledger);
+    for (const auto& row : rows) followHops<kChannels>(row, hierarchy, routing.transmittance, ledger);
   };
   if (channels == 1) run(std::integral_constant<int, 1>{});
   else run(std::integral_constant<int, 3>{});

@@ -1,5 +1,6 @@
 // The MP procedure of the paper's Fig. 5 without recursion: every stored line of every
-// subscene is swept once per direction, and along it power moves between what the line meets.
+// subscene is swept once per direction, and along it power moves between what the line meets
+// (followed as the hops the lines were compiled into, line_hops.h).
 //   - A patch whose front faces the travel absorbs what arrives (rho of it is reflected);
 //     one whose back faces it stops the power, and then shoots its own share onwards.
 //   - An inner box passes T_R of what arrives and takes the rest as incoming power of the
@@ -16,8 +17,8 @@
 
 #include <vector>
 
+#include "line_hops.h"
 #include "power_exchange.h"
-#include "subscene_lines.h"
 
 namespace radiosity {
 
@@ -42,10 +43,10 @@ struct RegionRouting {
   const std::vector<std::int32_t>& outgoingTarget;
 };
 
-// Deferred form, one row of lines: shoots the shares of this iteration and adds what arrives
+// Deferred form, one row of hops: shoots the shares of this iteration and adds what arrives
 // to the received arrays (patches: times rho; regions: as it comes). Power deposited in a
 // region that nothing can shoot from is added to `stranded`.
-void exchangeDeferred(const std::vector<LineElement>& elements, const Hierarchy& hierarchy, const RegionRouting& routing,
+void exchangeDeferred(const std::vector<Hop>& hops, const Hierarchy& hierarchy, const RegionRouting& routing,
                       const std::vector<double>& patchShare, const std::vector<double>& incomingShare,
                       const std::vector<double>& outgoingShare, const std::vector<double>& reflectance, int channels,
                       std::vector<double>& received, std::vector<double>& incomingReceived,
@@ -63,7 +64,7 @@ struct FreshDivisors {
 // shot as in the deferred form, and power arriving during the iteration is shot again by later
 // lines. What is still fresh at the end becomes the next iteration's unshot power (patches and
 // regions); returns it, all channels. `power` gains every reflected watt.
-double exchangeImmediate(const std::vector<std::vector<LineElement>>& rows, const Hierarchy& hierarchy,
+double exchangeImmediate(const std::vector<std::vector<Hop>>& rows, const Hierarchy& hierarchy,
                          const RegionRouting& routing, const FreshDivisors& divisors,
                          const std::vector<double>& patchShare, const std::vector<double>& incomingShare,
                          const std::vector<double>& outgoingShare, const std::vector<double>& reflectance,

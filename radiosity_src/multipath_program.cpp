@@ -8,6 +8,7 @@
 #include "embree_scene.h"
 #include "first_shot.h"
 #include "hierarchical_exchange.h"
+#include "line_hops.h"
 #include "line_casting.h"
 #include "power_exchange.h"
 #include "progress.h"
@@ -66,7 +67,7 @@ struct MultipathState {
   // The hierarchy (settings.hierarchical): subscenes, their lines, and per angular region
   // (r * channels + c for power) the tables and the power in transit through virtual walls.
   Hierarchy hierarchy;
-  std::vector<std::vector<LineElement>> lineRows;  // row b: the elements of the lines of bundle b
+  std::vector<std::vector<Hop>> hopRows;           // row b: the lines of bundle b, compiled into hops
   std::vector<double> crossingWeight;              // per patch: line weight of its crossings
   std::vector<double> entering, leaving, directWeight, transmittance, incomingDivisor;
   std::vector<std::int32_t> incomingTarget, outgoingTarget;
@@ -93,7 +94,7 @@ std::int64_t bundleLength(std::int64_t total, std::int64_t size, std::int64_t bu
   return std::min(size, total - bundle * size);
 }
 
-#pragma mssp program scratch(bundles, lineRows)
+#pragma mssp program scratch(bundles, hopRows)
 void solveMultipath(MultipathState& s) {
   // Direct light: rays from the emitters.
 #pragma mssp parallel_for first_shot chunk(1) reduce(+: received, firstShotSeconds, bvhSeconds)
@@ -119,12 +120,12 @@ void solveMultipath(MultipathState& s) {
       const EmbreeScene& bvh = sceneBvh(s);
       s.bvhSeconds += bvhWatch.seconds();
       const Stopwatch watch;
-      s.lineRows[b] = castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed,
-                                        b * s.settings.linesPerBundle,
-                                        bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering,
-                                        s.directWeight);
-      countSubsceneCrossings(s.lineRows[b], s.hierarchy, s.crossingWeight, s.entering, s.leaving);
-      s.transfersStored += static_cast<std::int64_t>(s.lineRows[b].size());
+      const std::vector<LineElement> elements =
+          castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed, b * s.settings.linesPerBundle,
+                            bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering, s.directWeight);
+      countSubsceneCrossings(elements, s.hierarchy, s.crossingWeight, s.entering, s.leaving);
+      s.hopRows[b] = compileHops(elements);
+      s.transfersStored += static_cast<std::int64_t>(s.hopRows[b].size());
       s.castSeconds += watch.seconds();
       showProgress("casting lines", b + 1, s.settings.bundleCount);
     }
@@ -133,7 +134,7 @@ void solveMultipath(MultipathState& s) {
     // counts that box's transmittance).
 #pragma mssp sequential_for transmittance_levels
     for (std::int32_t level = s.hierarchy.levels - 1; level >= 1; --level)
-      transmittanceOfLevel(level, s.lineRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
+      transmittanceOfLevel(level, s.hopRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
                            s.incomingTarget, s.outgoingTarget);
 
 #pragma mssp block hierarchy_divisors
@@ -154,7 +155,7 @@ void solveMultipath(MultipathState& s) {
         for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
           const Stopwatch watch;
           const RegionRouting routing{s.transmittance, s.incomingTarget, s.outgoingTarget};
-          exchangeDeferred(s.lineRows[b], s.hierarchy, routing, s.sharePerCrossing, s.incomingShare, s.outgoingShare,
+          exchangeDeferred(s.hopRows[b], s.hierarchy, routing, s.sharePerCrossing, s.incomingShare, s.outgoingShare,
                            s.reflectance, s.settings.channels, s.received, s.incomingReceived, s.outgoingReceived,
                            s.strandedInTransit);
           s.iterationSeconds += watch.seconds();
@@ -174,7 +175,7 @@ void solveMultipath(MultipathState& s) {
           const Stopwatch watch;
           const RegionRouting routing{s.transmittance, s.incomingTarget, s.outgoingTarget};
           const FreshDivisors divisors{s.shareDivisor, s.incomingDivisor, s.leaving};
-          s.unshotLeft = exchangeImmediate(s.lineRows, s.hierarchy, routing, divisors, s.sharePerCrossing,
+          s.unshotLeft = exchangeImmediate(s.hopRows, s.hierarchy, routing, divisors, s.sharePerCrossing,
                                            s.incomingShare, s.outgoingShare, s.reflectance, s.settings.channels,
                                            s.unshot, s.incomingUnshot, s.outgoingUnshot, s.power, s.strandedPower);
           s.iterations += 1;
@@ -262,7 +263,7 @@ void allocateHierarchy(MultipathState& s, HierarchyPlan& plan, std::int64_t line
   shareLines(plan.hierarchy, lines, sharing);
   s.hierarchy = plan.hierarchy;
   s.settings.hierarchical = 1;
-  s.lineRows.resize(s.settings.bundleCount);
+  s.hopRows.resize(s.settings.bundleCount);
   s.crossingWeight.assign(s.patches.size(), 0);
   const size_t regions = static_cast<size_t>(s.hierarchy.regionCount);
   for (auto* field : {&s.entering, &s.leaving, &s.directWeight, &s.incomingDivisor}) field->assign(regions, 0);

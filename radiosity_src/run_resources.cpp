@@ -23,8 +23,9 @@ namespace {
 // room of its own, and the outputs render from a second BVH.
 constexpr double kBytesPerPatch = 1000;
 constexpr double kBytesPerTransfer = 16;
-// Hierarchical lines also store their crossings of virtual walls, in 12-byte elements.
-constexpr double kBytesPerLineElement = 2 * 24;
+// Hierarchical lines are stored as 16-byte hops (line_hops.h), with their crossings of virtual
+// walls about 1.5 per crossing a flat line would store, in vectors that grow by doubling.
+constexpr double kBytesPerHop = 2 * 1.5 * 16;
 // Per region: five doubles and two indices, six doubles per channel (power in transit), and
 // the region frames built while transmittances are measured.
 constexpr double kBytesPerRegion = 256;
@@ -76,7 +77,7 @@ ResourceEstimate estimateResources(const Scene& scene, const SolverOptions& opti
   }
   const bool hierarchical = options.hierarchy.mode != HierarchyRequest::Mode::Off;
   need.bytes = kBaseBytes + kBytesPerPatch * need.patches +
-               (hierarchical ? kBytesPerLineElement : kBytesPerTransfer) * need.storedCrossings +
+               (hierarchical ? kBytesPerHop : kBytesPerTransfer) * need.storedCrossings +
                kBytesPerPixel * double(imagePixels);
   return need;
 }

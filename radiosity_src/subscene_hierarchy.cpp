@@ -92,7 +92,14 @@ class Clustering {
  public:
   // `walls`: the bounds of the patches of the objects too large to cluster (room walls, floor).
   Clustering(const std::vector<Patch>& patches, std::vector<Bounds> walls, double pad)
-      : patches_(patches), walls_(std::move(walls)), pad_(pad) {}
+      : walls_(std::move(walls)), pad_(pad) {
+    // Only patches flat on an axis can lie in a wall's plane: found once, not per wall tried.
+    for (const Patch& p : patches) {
+      const Bounds b = patchBounds(p);
+      for (int axis = 0; axis < 3; ++axis)
+        if (b.hi[axis] - b.lo[axis] <= 0.1 * pad_) flatOnAxis_[axis].push_back(b);
+    }
+  }
 
   int addLeaf(const Bounds& bounds) {
     nodes_.push_back({bounds, {}, false});
@@ -190,18 +197,14 @@ class Clustering {
   // Some patch lies in the wall's plane (within a tenth of the padding) and overlaps the wall.
   bool wallOnFace(const Bounds& box, int axis, int side) const {
     const double plane = side == 0 ? box.lo[axis] : box.hi[axis];
-    for (const Patch& p : patches_) {
-      const Bounds b = patchBounds(p);
-      if (b.hi[axis] - b.lo[axis] <= 0.1 * pad_ && std::abs(b.lo[axis] - plane) <= 0.1 * pad_ &&
-          overlapsWall(b, box, axis))
-        return true;
-    }
+    for (const Bounds& b : flatOnAxis_[axis])
+      if (std::abs(b.lo[axis] - plane) <= 0.1 * pad_ && overlapsWall(b, box, axis)) return true;
     return false;
   }
 
-  const std::vector<Patch>& patches_;
   std::vector<Bounds> walls_;
   double pad_;
+  std::vector<Bounds> flatOnAxis_[3];  // bounds of the patches flat on each axis
   std::vector<Node> nodes_;
 };
 

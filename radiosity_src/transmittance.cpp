@@ -51,40 +51,17 @@ std::vector<std::int32_t> nearestUsable(const BoxFrames& frames, std::int32_t re
   return {};
 }
 
-// Direct weight of one line in one direction: the product of the transmittances of the inner
-// boxes it crosses, zero once it meets a patch or crosses a wall of an inner box inside a solid.
-double directWeightOf(const LineElement* first, const LineElement* last, bool forward,
-                      const std::vector<double>& transmittance) {
-  double weight = 1;
-  for (const LineElement* e = first; e != last; ++e) {
-    if (e->kind == ElementKind::Patch) return 0;
-    if (e->kind == ElementKind::InnerBox)
-      weight *= e->inside ? 0 : transmittance[forward ? e->a : e->b];  // a solid blocks the way
-  }
-  return weight;
-}
-
 }  // namespace
 
-void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<LineElement>>& rows,
+void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<Hop>>& rows,
                           const Hierarchy& hierarchy, const std::vector<double>& entering,
                           const std::vector<double>& leaving, std::vector<double>& directWeight,
                           std::vector<double>& transmittance, std::vector<std::int32_t>& incomingTarget,
                           std::vector<std::int32_t>& outgoingTarget) {
   for (const auto& row : rows)
-    for (size_t begin = 0; begin < row.size();) {
-      size_t end = begin + 1;
-      while (end < row.size() && row[end].kind != ElementKind::LineStart) ++end;
-      const std::int32_t s = row[begin].a;
-      if (s != 0 && hierarchy.boxes[s].level == level) {
-        // Elements: LineStart, OwnWallNear, ..., OwnWallFar.
-        const LineElement* inside = row.data() + begin + 2;
-        const LineElement* far = row.data() + end - 1;
-        if (!row[begin + 1].inside) directWeight[row[begin + 1].a] += directWeightOf(inside, far, true, transmittance);
-        if (!far->inside) directWeight[far->a] += directWeightOf(inside, far, false, transmittance);
-      }
-      begin = end;
-    }
+    for (size_t i = 0; i < row.size(); ++i)
+      if (row[i].source == HopSource::Entry && hierarchy.boxes[row[i].subscene].level == level)
+        directWeight[row[i].from] += directWeightFrom(row, i, transmittance);
 
   for (std::int32_t box = 1; box < static_cast<std::int32_t>(hierarchy.boxes.size()); ++box) {
     const SubsceneBox& b = hierarchy.boxes[box];

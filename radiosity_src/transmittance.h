@@ -14,14 +14,14 @@
 #include <vector>
 
 #include "subscene_hierarchy.h"
-#include "subscene_lines.h"
+#include "line_hops.h"
 
 namespace radiosity {
 
 // The regions of the boxes at `level`: accumulates `directWeight` from their lines (rows of
-// elements, any order), then sets their transmittance and shooting targets. Needs the
+// hops, any order), then sets their transmittance and shooting targets. Needs the
 // transmittances of deeper levels.
-void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<LineElement>>& rows,
+void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<Hop>>& rows,
                           const Hierarchy& hierarchy, const std::vector<double>& entering,
                           const std::vector<double>& leaving, std::vector<double>& directWeight,
                           std::vector<double>& transmittance, std::vector<std::int32_t>& incomingTarget,

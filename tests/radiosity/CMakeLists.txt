@@ -5,6 +5,7 @@ add_executable(radiosity_tests
   form_factor_test.cpp
   gallery_test.cpp
   hierarchy_test.cpp
+  line_hops_test.cpp
   mesh_export_test.cpp
   run_checks_test.cpp
   scene_loading_test.cpp

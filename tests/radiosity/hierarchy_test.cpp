@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "embree_scene.h"
+#include "line_hops.h"
 #include "subscene_lines.h"
 #include "test_scenes.h"
 #include "transmittance.h"
@@ -190,13 +191,14 @@ BoxTransmittance transmittanceOfBox(const std::vector<Patch>& patches, const Box
   out.entering.assign(regions, 0);
   out.transmittance.assign(regions, 1);
   std::vector<std::int32_t> incoming(regions), outgoing(regions);
-  std::vector<std::vector<LineElement>> rows(1);
+  std::vector<LineElement> elements;
   if (h.boxes[1].lineCount > 0) {
     const EmbreeScene bvh(patches);
-    rows[0] = castSubsceneLines(bvh, patches, h, 3, h.boxes[1].firstLine, h.boxes[1].lineCount, out.entering, direct);
+    elements = castSubsceneLines(bvh, patches, h, 3, h.boxes[1].firstLine, h.boxes[1].lineCount, out.entering, direct);
   }
-  countSubsceneCrossings(rows[0], h, crossing, out.entering, leaving);
-  transmittanceOfLevel(1, rows, h, out.entering, leaving, direct, out.transmittance, incoming, outgoing);
+  countSubsceneCrossings(elements, h, crossing, out.entering, leaving);
+  transmittanceOfLevel(1, {compileHops(elements)}, h, out.entering, leaving, direct, out.transmittance, incoming,
+                       outgoing);
   return out;
 }
 

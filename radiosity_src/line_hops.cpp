@@ -1,0 +1,96 @@
+#include "line_hops.h"
+
+namespace radiosity {
+namespace {
+
+// The hops of one direction of one line [first, last) (first is its LineStart).
+class DirectionCompiler {
+ public:
+  DirectionCompiler(std::int32_t subscene, std::vector<Hop>& out) : subscene_(subscene), out_(out) {}
+
+  void element(const LineElement& e, bool forward) {
+    switch (e.kind) {
+      case ElementKind::LineStart: break;
+      case ElementKind::OwnWallNear:
+      case ElementKind::OwnWallFar:
+        if ((e.kind == ElementKind::OwnWallNear) == forward) {
+          if (!e.inside) start(HopSource::Entry, e.a);  // else the wall's point is inside a solid
+        } else if (active_) {
+          finish(HopSink::Wall, e.a);
+        }
+        break;
+      case ElementKind::Patch:
+        if ((e.b == 0) == forward) {  // its front faces against the travel: the power lands
+          if (active_) finish(HopSink::Patch, e.a);
+        } else {  // its back stops the power; its front shoots onwards
+          if (active_) finish(HopSink::Nowhere, -1);
+          start(HopSource::Patch, e.a);
+        }
+        break;
+      case ElementKind::InnerBox: {
+        const std::int32_t entry = forward ? e.a : e.b, exit = forward ? e.b : e.a;
+        const bool leaves = leavesInside(e, forward);
+        if (active_ && !entersInside(e, forward)) {
+          finish(HopSink::Box, entry, leaves);
+          if (!leaves) start(HopSource::Through, exit);
+        } else {  // nothing arrives (or it meets the back of a solid's face): the box only shoots
+          if (active_) finish(HopSink::Nowhere, -1);
+          if (!leaves) start(HopSource::Outgoing, exit);
+        }
+        break;
+      }
+    }
+  }
+
+  void end() {
+    if (active_) finish(HopSink::Nowhere, -1);
+  }
+
+ private:
+  void start(HopSource source, std::int32_t from) {
+    pending_ = {from, -1, subscene_, source, HopSink::Nowhere, 0};
+    active_ = true;
+  }
+  void finish(HopSink sink, std::int32_t to, bool leavesSolid = false) {
+    pending_.sink = sink;
+    pending_.to = to;
+    pending_.leavesSolid = leavesSolid ? 1 : 0;
+    out_.push_back(pending_);
+    active_ = false;
+  }
+
+  const std::int32_t subscene_;
+  std::vector<Hop>& out_;
+  Hop pending_{};
+  bool active_ = false;  // some source's power is on its way (else nothing is carried)
+};
+
+}  // namespace
+
+std::vector<Hop> compileHops(const std::vector<LineElement>& elements) {
+  std::vector<Hop> hops;
+  hops.reserve(elements.size());
+  for (size_t begin = 0; begin < elements.size();) {
+    size_t end = begin + 1;
+    while (end < elements.size() && elements[end].kind != ElementKind::LineStart) ++end;
+    for (const bool forward : {true, false}) {
+      DirectionCompiler direction(elements[begin].a, hops);
+      for (size_t i = 1; i < end - begin; ++i) direction.element(elements[forward ? begin + i : end - i], forward);
+      direction.end();
+    }
+    begin = end;
+  }
+  return hops;
+}
+
+double directWeightFrom(const std::vector<Hop>& hops, size_t entry, const std::vector<double>& transmittance) {
+  double weight = 1;
+  size_t at = entry;
+  for (; hops[at].sink == HopSink::Box; ++at) {  // the next hop goes on from the box (Through)
+    if (hops[at].leavesSolid) return 0;
+    weight *= transmittance[hops[at].to];
+  }
+  return hops[at].sink == HopSink::Wall ? weight : 0;
+}
+
+}  // namespace radiosity
