@@ -19,6 +19,7 @@ add_library(radiosity STATIC
   polygon_geometry.cpp
   power_exchange.cpp
   progress.cpp
+  region_grids.cpp
   run_resources.cpp
   scene.cpp
   subscene_hierarchy.cpp

@@ -173,11 +173,14 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& line) {
   app.add_option("--hierarchy", hierarchyArg,
                  "off (flat multipath), auto (the scene decides) or N: levels of subscenes, the whole scene included")
       ->capture_default_str();
-  app.add_option("--vp-grid", options.hierarchy.vpGrid, "each virtual wall is cut into N x N virtual patches")
-      ->capture_default_str()->check(numberIn({1, 64, false, true}));
+  app.add_option("--vp-grid", options.hierarchy.vpGrid,
+                 "each virtual wall is cut into N x N virtual patches (default: with --ar-grid, sized so that a "
+                 "region holds about 20 of the parent's lines; 4 when only --ar-grid is given)")
+      ->type_name("N")->check(numberIn({1, 64, false, true}));
   app.add_option("--ar-grid", options.hierarchy.arGrid,
-                 "the hemisphere over each virtual patch is cut into N x N angular regions")
-      ->capture_default_str()->check(numberIn({1, 64, false, true}));
+                 "the hemisphere over each virtual patch is cut into N x N angular regions (default: sized with "
+                 "--vp-grid; 8 when only --vp-grid is given)")
+      ->type_name("N")->check(numberIn({1, 64, false, true}));
   std::string sharingArg = "need";
   app.add_option("--line-sharing", sharingArg,
                  "how --lines is shared among subscenes: need (a box's density is the room's times the square root "

@@ -12,6 +12,7 @@
 #include "line_casting.h"
 #include "power_exchange.h"
 #include "progress.h"
+#include "region_grids.h"
 #include "solver.h"
 #include "stopwatch.h"
 #include "subscene_hierarchy.h"
@@ -253,14 +254,16 @@ HierarchyPlan chooseHierarchy(const Scene& scene, const std::vector<Patch>& patc
     return planHierarchy(scene, patches, options.hierarchy);
   HierarchyPlan plan;
   plan.hierarchical = true;
-  plan.hierarchy = hierarchyFromBoxes(patches, options.explicitBoxes, options.hierarchy.vpGrid, options.hierarchy.arGrid);
+  plan.hierarchy = hierarchyFromBoxes(patches, options.explicitBoxes, options.hierarchy.vpGridOrDefault(),
+                                      options.hierarchy.arGridOrDefault());
   plan.reason = std::to_string(plan.hierarchy.levels) + " levels, " + std::to_string(options.explicitBoxes.size()) +
                 " boxes given by the caller";
   return plan;
 }
 
-void allocateHierarchy(MultipathState& s, HierarchyPlan& plan, std::int64_t lines, HierarchyRequest::Sharing sharing) {
-  shareLines(plan.hierarchy, lines, sharing);
+void allocateHierarchy(MultipathState& s, HierarchyPlan& plan, std::int64_t lines, const HierarchyRequest& request) {
+  shareLines(plan.hierarchy, lines, request.sharing);
+  if (request.gridsByBudget()) sizeRegionGrids(plan.hierarchy);
   s.hierarchy = plan.hierarchy;
   s.settings.hierarchical = 1;
   s.hopRows.resize(s.settings.bundleCount);
@@ -321,7 +324,7 @@ MultipathState initialState(const Scene& scene, const SolverOptions& options, Hi
     plan.hierarchical = false;
     plan.reason = "no indirect light, so no lines and no hierarchy";
   }
-  if (plan.hierarchical) allocateHierarchy(s, plan, settings.lines, options.hierarchy.sharing);
+  if (plan.hierarchical) allocateHierarchy(s, plan, settings.lines, options.hierarchy);
   else s.bundles.resize(settings.bundleCount);
   s.crossings.assign(patchCount, 0);
   for (auto* field : {&s.power, &s.unshot, &s.received, &s.sharePerCrossing}) field->assign(patchCount * channels, 0);

@@ -13,6 +13,7 @@
 #include "global_lines.h"
 #include "patch.h"
 #include "polygon_geometry.h"
+#include "region_grids.h"
 #include "subscene_hierarchy.h"
 
 namespace radiosity {
@@ -84,9 +85,13 @@ ResourceEstimate estimateResources(const Scene& scene, const SolverOptions& opti
 
 void addHierarchyRegions(ResourceEstimate& need, const Scene& scene, const SolverOptions& options) {
   if (options.hierarchy.mode == HierarchyRequest::Mode::Off || !anyReflects(scene)) return;
-  const HierarchyPlan plan = planHierarchy(scene, meshScene(scene, options.patchArea), options.hierarchy);
+  HierarchyPlan plan = planHierarchy(scene, meshScene(scene, options.patchArea), options.hierarchy);
   if (!plan.hierarchical) return;
-  const double grid = double(options.hierarchy.vpGrid) * options.hierarchy.arGrid;
+  if (options.hierarchy.gridsByBudget()) {  // as the solver will size them
+    shareLines(plan.hierarchy, options.lines, options.hierarchy.sharing);
+    sizeRegionGrids(plan.hierarchy);
+  }
+  const double grid = double(plan.hierarchy.vpGrid) * plan.hierarchy.arGrid;
   // In doubles: the hierarchy's own 32-bit count may have wrapped.
   need.regions = double(plan.hierarchy.boxes.size() - 1) * 6 * grid * grid;
   need.bytes += kBytesPerRegion * need.regions;

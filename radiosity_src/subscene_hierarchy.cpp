@@ -270,11 +270,9 @@ Hierarchy layOut(const std::vector<Patch>& patches, const std::vector<BoxSpec>& 
           throw std::invalid_argument("sibling boxes overlap: a line would be inside both");
       }
   }
+  assignRegions(h);
   for (size_t b = 1; b < h.boxes.size(); ++b) {
     SubsceneBox& box = h.boxes[b];
-    box.firstRegion = h.regionCount;
-    box.regionCount = 6 * h.regionsPerWall();
-    h.regionCount += box.regionCount;
     bool somethingInside = box.childCount > 0;
     for (size_t p = 0; p < patches.size() && !somethingInside; ++p)
       somethingInside = patchBounds(patches[p]).near(Bounds{box.lo, box.hi}, 0);
@@ -315,6 +313,16 @@ void collectSpecs(const Clustering& clustering, int root, int rootBox, std::vect
 }
 
 }  // namespace
+
+void assignRegions(Hierarchy& hierarchy) {
+  hierarchy.regionCount = 0;
+  for (size_t b = 1; b < hierarchy.boxes.size(); ++b) {
+    SubsceneBox& box = hierarchy.boxes[b];
+    box.firstRegion = hierarchy.regionCount;
+    box.regionCount = 6 * hierarchy.regionsPerWall();
+    hierarchy.regionCount += box.regionCount;
+  }
+}
 
 std::int32_t Hierarchy::boxOfRegion(std::int32_t region) const {
   const auto after = std::upper_bound(boxes.begin() + 1, boxes.end(), region,
@@ -426,7 +434,7 @@ HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patche
     specs.push_back({clustering.node(r).bounds.lo, clustering.node(r).bounds.hi, 0});
     collectSpecs(clustering, r, static_cast<int>(specs.size()), specs);
   }
-  plan.hierarchy = layOut(patches, specs, request.vpGrid, request.arGrid);
+  plan.hierarchy = layOut(patches, specs, request.vpGridOrDefault(), request.arGridOrDefault());
   plan.hierarchical = true;
   const int got = plan.hierarchy.levels;
   plan.reason = std::string(request.mode == HierarchyRequest::Mode::Auto ? "auto: " : "") + std::to_string(got) +

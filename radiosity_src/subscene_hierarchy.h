@@ -56,11 +56,16 @@ struct BoxSpec {
 struct HierarchyRequest {
   enum class Mode { Off, Auto, Levels } mode = Mode::Off;
   int levels = 0;  // Mode::Levels: levels including the whole scene (1 = flat)
-  // Defaults measured at 1e6 lines: on the Cornell box (--patch-area 0.002) the error was
-  // 0.178 with 2 x 2 virtual patches and 4 x 4 regions, 0.073 with 4 and 8, 0.063 with 8 and
-  // 8 (flat: 0.051); on the office 0.070, 0.067, 0.070.
-  int vpGrid = 4;
-  int arGrid = 8;
+  // The grids given (--vp-grid, --ar-grid), or 0: both 0, they are sized by the line budget
+  // (sizeRegionGrids); one 0, it takes its fixed default. The fixed defaults were measured at
+  // 1e6 lines: on the Cornell box (--patch-area 0.002) the error was 0.178 with 2 x 2 virtual
+  // patches and 4 x 4 regions, 0.073 with 4 and 8, 0.063 with 8 and 8 (flat: 0.051); on the
+  // office 0.070, 0.067, 0.070.
+  int vpGrid = 0;
+  int arGrid = 0;
+  bool gridsByBudget() const { return vpGrid == 0 && arGrid == 0; }
+  int vpGridOrDefault() const { return vpGrid > 0 ? vpGrid : 4; }
+  int arGridOrDefault() const { return arGrid > 0 ? arGrid : 8; }
   // How --lines is shared among subscenes (see shareLines).
   enum class Sharing { Density, Patches, Need } sharing = Sharing::Need;
 };
@@ -83,6 +88,9 @@ HierarchyPlan planHierarchy(const Scene& scene, const std::vector<Patch>& patche
 // overlap): for tests of transmittance and of the exchange through virtual walls.
 Hierarchy hierarchyFromBoxes(const std::vector<Patch>& patches, const std::vector<BoxSpec>& boxes, int vpGrid,
                              int arGrid);
+
+// Numbers the regions of boxes 1, 2, ... in box order for the hierarchy's grids (vpGrid, arGrid).
+void assignRegions(Hierarchy& hierarchy);
 
 // Shares `lines` among the non-empty subscenes (the top box takes the rounding remainder):
 //  - Density: in proportion to the measure M of the lines crossing each box (half its

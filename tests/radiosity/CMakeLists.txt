@@ -7,6 +7,7 @@ add_executable(radiosity_tests
   hierarchy_test.cpp
   line_hops_test.cpp
   mesh_export_test.cpp
+  region_grids_test.cpp
   run_checks_test.cpp
   scene_loading_test.cpp
   stability_test.cpp
