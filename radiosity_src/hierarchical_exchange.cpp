@@ -149,10 +149,20 @@ void followHops(const std::vector<Hop>& hops, const Hierarchy& hierarchy, const 
   std::int32_t passedStart = -1;
   for (const Hop& hop : hops) {
     const double weight = hierarchy.boxes[hop.subscene].lineWeight;
-    if (hop.source == HopSource::Patch && hop.sink == HopSink::Patch) {  // most hops: nothing else on the way
+    // Most hops carry one source's power to a patch or a wall: no state to keep (in the general
+    // case below the other parts are zero, and adding zeros changes no bit).
+    if (hop.source == HopSource::Patch && hop.sink != HopSink::Box) {
       Power carried;
       ledger.emitPatch(hop.from, weight, carried);
-      ledger.depositPatch(hop.to, carried);
+      if (hop.sink == HopSink::Patch) ledger.depositPatch(hop.to, carried);
+      else if (hop.sink == HopSink::Wall) ledger.depositOutgoing(hop.to, carried);
+      continue;
+    }
+    if (hop.source == HopSource::Entry && hop.sink == HopSink::Patch) {
+      Power share, fresh, total;
+      ledger.emitEntry(hop.from, share, fresh);
+      for (int c = 0; c < channels; ++c) total[c] = share[c] + fresh[c];
+      ledger.depositPatch(hop.to, total);
       continue;
     }
     Power carried{}, entryShare{}, entryFresh{};
