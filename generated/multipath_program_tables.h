@@ -43,17 +43,17 @@ namespace radiosity {
 
 // Ids of the state's fields and of the blocks, as the runtime's tables number them.
 namespace mssp_field {
-enum : int { settings, geometryId, patches, sphere, reflectance, emission, emitters, bundles, crossings, shareDivisor, power, unshot, received, sharePerCrossing, emittedPower, unshotLeft, strandedPower, iterations, firstShotSeconds, castSeconds, iterationSeconds, bvhSeconds, transfersStored, hierarchy, lineRows, crossingWeight, entering, leaving, directWeight, transmittance, incomingDivisor, incomingTarget, outgoingTarget, incomingUnshot, outgoingUnshot, incomingReceived, outgoingReceived, incomingShare, outgoingShare, strandedInTransit };
+enum : int { settings, geometryId, patches, sphere, reflectance, emission, emitters, bundles, crossings, shareDivisor, power, unshot, received, sharePerCrossing, emittedPower, unshotLeft, strandedPower, iterations, firstShotSeconds, castSeconds, iterationSeconds, bvhSeconds, transfersStored, hierarchy, hopRows, crossingWeight, entering, leaving, directWeight, transmittance, incomingDivisor, incomingTarget, outgoingTarget, incomingUnshot, outgoingUnshot, incomingReceived, outgoingReceived, incomingShare, outgoingShare, strandedInTransit };
 }  // namespace mssp_field
 namespace mssp_block {
 enum : int { first_shot, accept_first_shot, cast_subscene_lines, transmittance_levels, hierarchy_divisors, hierarchy_shares, hierarchy_deferred_exchange, hierarchy_deferred_absorb, hierarchy_immediate_iteration, cast_lines, share_divisors, deferred_shares, deferred_exchange, deferred_absorb, immediate_iteration };
 }  // namespace mssp_block
 
-// parallel_for first_shot, from radiosity_src/multipath_program.cpp:99
+// parallel_for first_shot, from radiosity_src/multipath_program.cpp:101
 static void mssp_run_first_shot(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:100
-#line 100 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:102
+#line 102 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch bvhWatch;  // the first call on a node builds the BVH; later ones find it
     const EmbreeScene& bvh = sceneBvh(s);
@@ -67,54 +67,54 @@ static void mssp_run_first_shot(void* mssp_state, mssp::Buffer&, std::int64_t ms
 #line 68 "multipath_program_tables.h"
 }
 
-// block accept_first_shot, from radiosity_src/multipath_program.cpp:111
+// block accept_first_shot, from radiosity_src/multipath_program.cpp:113
 static void mssp_run_accept_first_shot(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:112
-#line 112 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:114
+#line 114 "radiosity_src/multipath_program.cpp"
   s.unshotLeft = absorbReceived(s.received, s.power, s.unshot);
 #line 77 "multipath_program_tables.h"
 }
 
-// parallel_for cast_subscene_lines, from radiosity_src/multipath_program.cpp:116
+// parallel_for cast_subscene_lines, from radiosity_src/multipath_program.cpp:118
 static void mssp_run_cast_subscene_lines(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:117
-#line 117 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:119
+#line 119 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch bvhWatch;
     const EmbreeScene& bvh = sceneBvh(s);
     s.bvhSeconds += bvhWatch.seconds();
     const Stopwatch watch;
-    s.lineRows[b] = castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed,
-                                      b * s.settings.linesPerBundle,
-                                      bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering,
-                                      s.directWeight);
-    countSubsceneCrossings(s.lineRows[b], s.hierarchy, s.crossingWeight, s.entering, s.leaving);
-    s.transfersStored += static_cast<std::int64_t>(s.lineRows[b].size());
+    const std::vector<LineElement> elements =
+        castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed, b * s.settings.linesPerBundle,
+                          bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering, s.directWeight);
+    countSubsceneCrossings(elements, s.hierarchy, s.crossingWeight, s.entering, s.leaving);
+    s.hopRows[b] = compileHops(elements);
+    s.transfersStored += static_cast<std::int64_t>(s.hopRows[b].size());
     s.castSeconds += watch.seconds();
     showProgress("casting lines", b + 1, s.settings.bundleCount);
   }
 #line 99 "multipath_program_tables.h"
 }
 
-// sequential_for transmittance_levels, from radiosity_src/multipath_program.cpp:134
+// sequential_for transmittance_levels, from radiosity_src/multipath_program.cpp:136
 static void mssp_run_transmittance_levels(void* mssp_state, mssp::Buffer& mssp_locals, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
   std::int32_t level;
   mssp::unpack(mssp_locals, level);
-  // from radiosity_src/multipath_program.cpp:136
-#line 136 "radiosity_src/multipath_program.cpp"
-  transmittanceOfLevel(level, s.lineRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
+  // from radiosity_src/multipath_program.cpp:138
+#line 138 "radiosity_src/multipath_program.cpp"
+  transmittanceOfLevel(level, s.hopRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
                        s.incomingTarget, s.outgoingTarget);
 #line 111 "multipath_program_tables.h"
 }
 
-// block hierarchy_divisors, from radiosity_src/multipath_program.cpp:139
+// block hierarchy_divisors, from radiosity_src/multipath_program.cpp:141
 static void mssp_run_hierarchy_divisors(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:140
-#line 140 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:142
+#line 142 "radiosity_src/multipath_program.cpp"
   {
     s.shareDivisor = subsceneShareDivisors(static_cast<ShareBy>(s.settings.shareBy), s.crossingWeight, s.patches);
     s.incomingDivisor = incomingDivisors(s.entering, s.directWeight);
@@ -122,11 +122,11 @@ static void mssp_run_hierarchy_divisors(void* mssp_state, mssp::Buffer&, std::in
 #line 123 "multipath_program_tables.h"
 }
 
-// block hierarchy_shares, from radiosity_src/multipath_program.cpp:146
+// block hierarchy_shares, from radiosity_src/multipath_program.cpp:148
 static void mssp_run_hierarchy_shares(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:147
-#line 147 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:149
+#line 149 "radiosity_src/multipath_program.cpp"
   {
     s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
     regionShares(s.incomingUnshot, s.incomingDivisor, s.settings.channels, s.incomingShare, s.strandedPower);
@@ -135,15 +135,15 @@ static void mssp_run_hierarchy_shares(void* mssp_state, mssp::Buffer&, std::int6
 #line 136 "multipath_program_tables.h"
 }
 
-// parallel_for hierarchy_deferred_exchange, from radiosity_src/multipath_program.cpp:153
+// parallel_for hierarchy_deferred_exchange, from radiosity_src/multipath_program.cpp:155
 static void mssp_run_hierarchy_deferred_exchange(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:154
-#line 154 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:156
+#line 156 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch watch;
     const RegionRouting routing{s.transmittance, s.incomingTarget, s.outgoingTarget};
-    exchangeDeferred(s.lineRows[b], s.hierarchy, routing, s.sharePerCrossing, s.incomingShare, s.outgoingShare,
+    exchangeDeferred(s.hopRows[b], s.hierarchy, routing, s.sharePerCrossing, s.incomingShare, s.outgoingShare,
                      s.reflectance, s.settings.channels, s.received, s.incomingReceived, s.outgoingReceived,
                      s.strandedInTransit);
     s.iterationSeconds += watch.seconds();
@@ -151,11 +151,11 @@ static void mssp_run_hierarchy_deferred_exchange(void* mssp_state, mssp::Buffer&
 #line 152 "multipath_program_tables.h"
 }
 
-// block hierarchy_deferred_absorb, from radiosity_src/multipath_program.cpp:163
+// block hierarchy_deferred_absorb, from radiosity_src/multipath_program.cpp:165
 static void mssp_run_hierarchy_deferred_absorb(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:164
-#line 164 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:166
+#line 166 "radiosity_src/multipath_program.cpp"
   {
     s.unshotLeft = absorbHierarchical(s.received, s.incomingReceived, s.outgoingReceived, s.power, s.unshot,
                                       s.incomingUnshot, s.outgoingUnshot);
@@ -166,16 +166,16 @@ static void mssp_run_hierarchy_deferred_absorb(void* mssp_state, mssp::Buffer&, 
 #line 167 "multipath_program_tables.h"
 }
 
-// block hierarchy_immediate_iteration, from radiosity_src/multipath_program.cpp:172
+// block hierarchy_immediate_iteration, from radiosity_src/multipath_program.cpp:174
 static void mssp_run_hierarchy_immediate_iteration(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:173
-#line 173 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:175
+#line 175 "radiosity_src/multipath_program.cpp"
   {
     const Stopwatch watch;
     const RegionRouting routing{s.transmittance, s.incomingTarget, s.outgoingTarget};
     const FreshDivisors divisors{s.shareDivisor, s.incomingDivisor, s.leaving};
-    s.unshotLeft = exchangeImmediate(s.lineRows, s.hierarchy, routing, divisors, s.sharePerCrossing,
+    s.unshotLeft = exchangeImmediate(s.hopRows, s.hierarchy, routing, divisors, s.sharePerCrossing,
                                      s.incomingShare, s.outgoingShare, s.reflectance, s.settings.channels,
                                      s.unshot, s.incomingUnshot, s.outgoingUnshot, s.power, s.strandedPower);
     s.iterations += 1;
@@ -184,11 +184,11 @@ static void mssp_run_hierarchy_immediate_iteration(void* mssp_state, mssp::Buffe
 #line 185 "multipath_program_tables.h"
 }
 
-// parallel_for cast_lines, from radiosity_src/multipath_program.cpp:187
+// parallel_for cast_lines, from radiosity_src/multipath_program.cpp:189
 static void mssp_run_cast_lines(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:188
-#line 188 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:190
+#line 190 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch bvhWatch;
     const EmbreeScene& bvh = sceneBvh(s);
@@ -204,30 +204,30 @@ static void mssp_run_cast_lines(void* mssp_state, mssp::Buffer&, std::int64_t ms
 #line 205 "multipath_program_tables.h"
 }
 
-// block share_divisors, from radiosity_src/multipath_program.cpp:201
+// block share_divisors, from radiosity_src/multipath_program.cpp:203
 static void mssp_run_share_divisors(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:202
-#line 202 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:204
+#line 204 "radiosity_src/multipath_program.cpp"
   s.shareDivisor = shareDivisors(static_cast<ShareBy>(s.settings.shareBy), s.crossings, s.patches,
                                  static_cast<double>(s.settings.lines), s.sphere);
 #line 215 "multipath_program_tables.h"
 }
 
-// block deferred_shares, from radiosity_src/multipath_program.cpp:208
+// block deferred_shares, from radiosity_src/multipath_program.cpp:210
 static void mssp_run_deferred_shares(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:209
-#line 209 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:211
+#line 211 "radiosity_src/multipath_program.cpp"
   s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
 #line 224 "multipath_program_tables.h"
 }
 
-// parallel_for deferred_exchange, from radiosity_src/multipath_program.cpp:211
+// parallel_for deferred_exchange, from radiosity_src/multipath_program.cpp:213
 static void mssp_run_deferred_exchange(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:212
-#line 212 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:214
+#line 214 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch watch;
     shootDeferred(s.bundles[b], s.sharePerCrossing, s.reflectance, s.settings.channels, s.received);
@@ -236,11 +236,11 @@ static void mssp_run_deferred_exchange(void* mssp_state, mssp::Buffer&, std::int
 #line 237 "multipath_program_tables.h"
 }
 
-// block deferred_absorb, from radiosity_src/multipath_program.cpp:218
+// block deferred_absorb, from radiosity_src/multipath_program.cpp:220
 static void mssp_run_deferred_absorb(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:219
-#line 219 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:221
+#line 221 "radiosity_src/multipath_program.cpp"
   {
     s.unshotLeft = absorbReceived(s.received, s.power, s.unshot);
     s.iterations += 1;
@@ -248,11 +248,11 @@ static void mssp_run_deferred_absorb(void* mssp_state, mssp::Buffer&, std::int64
 #line 249 "multipath_program_tables.h"
 }
 
-// block immediate_iteration, from radiosity_src/multipath_program.cpp:224
+// block immediate_iteration, from radiosity_src/multipath_program.cpp:226
 static void mssp_run_immediate_iteration(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:225
-#line 225 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:227
+#line 227 "radiosity_src/multipath_program.cpp"
   {
     const Stopwatch watch;
     s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
@@ -293,7 +293,7 @@ static const mssp::Program& mssp_program() {
        mssp::field<&radiosity::MultipathState::bvhSeconds>("bvhSeconds"),
        mssp::field<&radiosity::MultipathState::transfersStored>("transfersStored"),
        mssp::field<&radiosity::MultipathState::hierarchy>("hierarchy"),
-       mssp::field<&radiosity::MultipathState::lineRows>("lineRows", mssp::Residence::Slaves),
+       mssp::field<&radiosity::MultipathState::hopRows>("hopRows", mssp::Residence::Slaves),
        mssp::field<&radiosity::MultipathState::crossingWeight>("crossingWeight"),
        mssp::field<&radiosity::MultipathState::entering>("entering"),
        mssp::field<&radiosity::MultipathState::leaving>("leaving"),
@@ -321,7 +321,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::firstShotSeconds, mssp::Mode::Reduce},
          {mssp_field::bvhSeconds, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:99:1", &mssp_run_first_shot},
+        "radiosity_src/multipath_program.cpp:101:1", &mssp_run_first_shot},
        {"accept_first_shot", mssp::BlockKind::Block, 1,
         {{mssp_field::power, mssp::Mode::Read},
          {mssp_field::power, mssp::Mode::Write},
@@ -331,7 +331,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::received, mssp::Mode::Write},
          {mssp_field::unshotLeft, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:111:1", &mssp_run_accept_first_shot},
+        "radiosity_src/multipath_program.cpp:113:1", &mssp_run_accept_first_shot},
        {"cast_subscene_lines", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::geometryId, mssp::Mode::Read},
@@ -340,17 +340,17 @@ static const mssp::Program& mssp_program() {
          {mssp_field::bvhSeconds, mssp::Mode::Reduce},
          {mssp_field::transfersStored, mssp::Mode::Reduce},
          {mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::lineRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
-         {mssp_field::lineRows, mssp::Mode::Write, mssp::Extent::Partitioned},
+         {mssp_field::hopRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
+         {mssp_field::hopRows, mssp::Mode::Write, mssp::Extent::Partitioned},
          {mssp_field::crossingWeight, mssp::Mode::Reduce},
          {mssp_field::entering, mssp::Mode::Reduce},
          {mssp_field::leaving, mssp::Mode::Reduce},
          {mssp_field::directWeight, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:116:1", &mssp_run_cast_subscene_lines},
+        "radiosity_src/multipath_program.cpp:118:1", &mssp_run_cast_subscene_lines},
        {"transmittance_levels", mssp::BlockKind::SequentialFor, 1,
         {{mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::lineRows, mssp::Mode::Read},
+         {mssp_field::hopRows, mssp::Mode::Read},
          {mssp_field::entering, mssp::Mode::Read},
          {mssp_field::leaving, mssp::Mode::Read},
          {mssp_field::directWeight, mssp::Mode::Read},
@@ -362,7 +362,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::outgoingTarget, mssp::Mode::Read},
          {mssp_field::outgoingTarget, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:134:1", &mssp_run_transmittance_levels},
+        "radiosity_src/multipath_program.cpp:136:1", &mssp_run_transmittance_levels},
        {"hierarchy_divisors", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::patches, mssp::Mode::Read},
@@ -372,7 +372,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::directWeight, mssp::Mode::Read},
          {mssp_field::incomingDivisor, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:139:1", &mssp_run_hierarchy_divisors},
+        "radiosity_src/multipath_program.cpp:141:1", &mssp_run_hierarchy_divisors},
        {"hierarchy_shares", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Read},
@@ -389,7 +389,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::outgoingShare, mssp::Mode::Read},
          {mssp_field::outgoingShare, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:146:1", &mssp_run_hierarchy_shares},
+        "radiosity_src/multipath_program.cpp:148:1", &mssp_run_hierarchy_shares},
        {"hierarchy_deferred_exchange", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -397,7 +397,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::sharePerCrossing, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Reduce},
          {mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::lineRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
+         {mssp_field::hopRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
          {mssp_field::transmittance, mssp::Mode::Read},
          {mssp_field::incomingTarget, mssp::Mode::Read},
          {mssp_field::outgoingTarget, mssp::Mode::Read},
@@ -407,7 +407,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::outgoingShare, mssp::Mode::Read},
          {mssp_field::strandedInTransit, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:153:1", &mssp_run_hierarchy_deferred_exchange},
+        "radiosity_src/multipath_program.cpp:155:1", &mssp_run_hierarchy_deferred_exchange},
        {"hierarchy_deferred_absorb", mssp::BlockKind::Block, 1,
         {{mssp_field::power, mssp::Mode::Read},
          {mssp_field::power, mssp::Mode::Write},
@@ -431,7 +431,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::strandedInTransit, mssp::Mode::Read},
          {mssp_field::strandedInTransit, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:163:1", &mssp_run_hierarchy_deferred_absorb},
+        "radiosity_src/multipath_program.cpp:165:1", &mssp_run_hierarchy_deferred_absorb},
        {"hierarchy_immediate_iteration", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -449,7 +449,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterationSeconds, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Write},
          {mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::lineRows, mssp::Mode::Read},
+         {mssp_field::hopRows, mssp::Mode::Read},
          {mssp_field::leaving, mssp::Mode::Read},
          {mssp_field::transmittance, mssp::Mode::Read},
          {mssp_field::incomingDivisor, mssp::Mode::Read},
@@ -462,7 +462,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::incomingShare, mssp::Mode::Read},
          {mssp_field::outgoingShare, mssp::Mode::Read}},
         {},
-        "radiosity_src/multipath_program.cpp:172:1", &mssp_run_hierarchy_immediate_iteration},
+        "radiosity_src/multipath_program.cpp:174:1", &mssp_run_hierarchy_immediate_iteration},
        {"cast_lines", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::geometryId, mssp::Mode::Read},
@@ -475,7 +475,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::bvhSeconds, mssp::Mode::Reduce},
          {mssp_field::transfersStored, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:187:1", &mssp_run_cast_lines},
+        "radiosity_src/multipath_program.cpp:189:1", &mssp_run_cast_lines},
        {"share_divisors", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::patches, mssp::Mode::Read},
@@ -483,7 +483,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::crossings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:201:1", &mssp_run_share_divisors},
+        "radiosity_src/multipath_program.cpp:203:1", &mssp_run_share_divisors},
        {"deferred_shares", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Read},
@@ -492,7 +492,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::strandedPower, mssp::Mode::Read},
          {mssp_field::strandedPower, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:208:1", &mssp_run_deferred_shares},
+        "radiosity_src/multipath_program.cpp:210:1", &mssp_run_deferred_shares},
        {"deferred_exchange", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -501,7 +501,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::sharePerCrossing, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:211:1", &mssp_run_deferred_exchange},
+        "radiosity_src/multipath_program.cpp:213:1", &mssp_run_deferred_exchange},
        {"deferred_absorb", mssp::BlockKind::Block, 1,
         {{mssp_field::power, mssp::Mode::Read},
          {mssp_field::power, mssp::Mode::Write},
@@ -513,7 +513,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterations, mssp::Mode::Read},
          {mssp_field::iterations, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:218:1", &mssp_run_deferred_absorb},
+        "radiosity_src/multipath_program.cpp:220:1", &mssp_run_deferred_absorb},
        {"immediate_iteration", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -533,8 +533,8 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterationSeconds, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:224:1", &mssp_run_immediate_iteration}},
-      {"radiosity_src/multipath_program.cpp:114:7 (if)", "radiosity_src/multipath_program.cpp:145:12 (while)", "radiosity_src/multipath_program.cpp:152:11 (if)", "radiosity_src/multipath_program.cpp:185:14 (if)", "radiosity_src/multipath_program.cpp:206:12 (while)", "radiosity_src/multipath_program.cpp:207:11 (if)"}};
+        "radiosity_src/multipath_program.cpp:226:1", &mssp_run_immediate_iteration}},
+      {"radiosity_src/multipath_program.cpp:116:7 (if)", "radiosity_src/multipath_program.cpp:147:12 (while)", "radiosity_src/multipath_program.cpp:154:11 (if)", "radiosity_src/multipath_program.cpp:187:14 (if)", "radiosity_src/multipath_program.cpp:208:12 (while)", "radiosity_src/multipath_program.cpp:209:11 (if)"}};
   return program;
 }
 
