@@ -10,6 +10,7 @@ add_library(mssp
   src/master/instance_sizing.cpp
   src/master/broadcast_tree.cpp
   src/master/kept_rows.cpp
+  src/master/recovery.cpp
   src/master/reductions.cpp
   src/master/slave_queues.cpp
   src/master/session.cpp

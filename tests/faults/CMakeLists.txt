@@ -1,10 +1,11 @@
-# Fault injection for the cluster (inject_faults.py): a translated example (the stencil) and the
-# radiosity cluster solver, each run undisturbed and then under faults at seeded points, over
-# shared memory and over TCP. Each fault is tried on each program once, on one transport or the
-# other, so that the set stays within about a minute; scripts/test-faults tries every fault on
-# every program and transport, for as many seeds as it is told.
+# Fault injection for the cluster (inject_faults.py): a translated example (the stencil),
+# bench/programs' conjugate gradients, the radiosity cluster solver and the office, each run
+# undisturbed and then under faults at seeded points, over shared memory and over TCP. Each
+# fault is tried on each program once, on one transport or the other, so that the set stays
+# within about a minute; scripts/test-faults tries every fault on every program and transport,
+# for as many seeds as it is told.
 find_package(MPI REQUIRED COMPONENTS CXX)
-if(NOT TARGET stencil_master OR NOT TARGET multipath_master)
+if(NOT TARGET stencil_master OR NOT TARGET multipath_master OR NOT TARGET cg_master)
   return()
 endif()
 
@@ -12,7 +13,10 @@ foreach(case
     "stencil|shm|kill-slave,stop-slave-short,stop-master-long"
     "stencil|tcp|kill-master,stop-slave-long,pause-job"
     "radiosity|shm|kill-master,stop-slave-long,pause-job"
-    "radiosity|tcp|kill-slave,stop-slave-short,stop-master-long")
+    "radiosity|tcp|kill-slave,stop-slave-short,stop-master-long"
+    # A slave killed at a point drawn in the work: the output is the undisturbed run's.
+    "cg|shm|kill-slave"
+    "office|shm|kill-slave")
   string(REPLACE "|" ";" case "${case}")
   list(GET case 0 program)
   list(GET case 1 transport)

@@ -20,7 +20,7 @@ the work, from when every slave said hello (the heartbeat thread the runtime nam
 A slave stopped for long while it has no work is waited for by nobody: the job must then go on
 to the undisturbed output once the slave is continued.
 
-usage: inject_faults.py --mpiexec MPIEXEC --bin BIN_DIR --program stencil|radiosity [--slaves K]
+usage: inject_faults.py --mpiexec MPIEXEC --bin BIN_DIR --program stencil|radiosity|cg|office [--slaves K]
                         [--transport shm|tcp] [--seed S] [--rounds N] --faults F1,F2,...
 """
 import argparse
@@ -41,10 +41,10 @@ STOPPED_SHORT = SLAVE_TIMEOUT / 4
 
 UNDISTURBED = "the undisturbed output"
 LOST = "a non-zero exit naming the lost rank"
-# The one place that says what a fault must do. A lost slave ends the job: the runtime does not
-# recompute what it held (runtime/README.md, "Known limits"). When it does, kill-slave and
-# stop-slave-long become UNDISTURBED here.
-LOST_SLAVE = LOST
+# The one place that says what a fault must do. A lost slave costs time, not the run: the
+# program function runs again on the slaves left (runtime/src/master/recovery.h), when mpirun
+# keeps them running (RECOVERY below). A slave stopped for long is declared lost and killed.
+LOST_SLAVE = UNDISTURBED
 OUTCOME = {
     "kill-slave": LOST_SLAVE,
     "stop-slave-long": LOST_SLAVE,
@@ -54,12 +54,23 @@ OUTCOME = {
     "pause-job": UNDISTURBED,
 }
 TRANSPORTS = {"shm": "self,vader,tcp", "tcp": "self,tcp"}
+# mpirun keeps the other ranks running when one is lost (as --mca orte_enable_recovery 1
+# --mca orte_abort_on_non_zero_status 0 would; the ranks see these too).
+RECOVERY = {"OMPI_MCA_orte_enable_recovery": "1", "OMPI_MCA_orte_abort_on_non_zero_status": "0"}
 # The programs: master, slave, arguments ({out}/NAME: an output file, in a folder of each run's),
 # and whether every slave is needed to the end (the stencil's rows stay on the slaves until the
 # master fetches them when the program function returns; the solver's scratch rows never come
-# back). Each runs a second or two here, so that most points fall in its work.
+# back). Each runs a second or two here, so that most points fall in its work. Lines of stdout
+# that start with IGNORED (a program's own timing) are not compared.
+IGNORED = b"time_seconds:"
 PROGRAMS = {
     "stencil": ("stencil_master", "stencil_slave", ["64", "600"], True),
+    # bench/programs: conjugate gradients, its rows and halos on the slaves.
+    "cg": ("cg_master", "cg_slave", ["160"], True),
+    # The office, hierarchical, with its scratch rows and partial sums on the slaves.
+    "office": ("multipath_master", "multipath_slave",
+               ["--scene", "office", "--lines", "200000", "--hierarchy", "auto", "--unshot", "deferred",
+                "--image-size", "64x64", "--out-csv", "{out}/office.csv", "--out-json", "{out}/office.json"], False),
     # A small image: the solve, not the rendering, is most of the run.
     "radiosity": ("multipath_master", "multipath_slave",
                   ["--scene", "cornell_box", "--lines", "300000", "--lines-per-bundle", "8192", "--patch-area", "0.01",
@@ -146,7 +157,7 @@ class Run:
                    "-np", "1", options.master, *arguments, ":", "-np", str(options.slaves), options.slave]
         environment = dict(os.environ, MSSP_SLAVE_TIMEOUT=str(SLAVE_TIMEOUT),
                            OMPI_MCA_btl=TRANSPORTS[options.transport],
-                           OMPI_MCA_btl_vader_single_copy_mechanism="none")
+                           OMPI_MCA_btl_vader_single_copy_mechanism="none", **RECOVERY)
         self.stdout = tempfile.TemporaryFile()
         self.stderr = tempfile.TemporaryFile()
         self.process = subprocess.Popen(command, stdout=self.stdout, stderr=self.stderr, env=environment,
@@ -198,9 +209,11 @@ class Run:
         self.process.wait()
 
     def outputs(self):
+        """stdout without the IGNORED lines, and stderr."""
         self.stdout.seek(0)
         self.stderr.seek(0)
-        return self.stdout.read(), self.stderr.read().decode(errors="replace")
+        stdout = b"".join(line for line in self.stdout.read().splitlines(keepends=True) if not line.startswith(IGNORED))
+        return stdout, self.stderr.read().decode(errors="replace")
 
 
 def folder_contents(folder):
@@ -307,19 +320,29 @@ def inject(options, work, fault, seed, reference):
         for name, content in files.items():
             if without_timings(name, content) != without_timings(name, expected_files[name]):
                 fail(f"{label}: {name} differs from the undisturbed run's")
+        # A killed slave was in the work (the points are): the master ran the program again.
+        recovered = [line for line in stderr.splitlines()
+                     if re.search(rf"mssp: slave rank {victim_rank} \(pid {victim} .*runs again from its start", line)]
+        if fault == "kill-slave" and not recovered:
+            fail(f"{label}: the undisturbed output, but no line says that rank {victim_rank} was lost:\n{stderr}")
         print(f"ok: {label}: the undisturbed output, {ended:.2f} s after the fault"
-              + (" (stopped without work)" if idle_stop else ""), flush=True)
+              + (" (stopped without work)" if idle_stop else "")
+              + (f": {recovered[0].strip()}" if recovered else ""), flush=True)
         return
     if status == 0:
         fail(f"{label}: exited 0 after losing rank {victim_rank}:\n{stderr}")
     # The master's own line for a slave, or Open MPI's for a rank it saw die (which may say
     # PID 0 for a rank killed while MPI starts).
+    # A lost master is named by each slave as it ends (mpirun, which keeps the other ranks
+    # running, says nothing): the same line from every slave counts as one.
     naming = [line for line in stderr.splitlines()
               if re.search(rf"mssp: slave rank {victim_rank} \(pid {victim} ", line)
-              or re.search(rf"process rank {victim_rank} with PID ({victim}|0) ", line)]
+              or re.search(rf"process rank {victim_rank} with PID ({victim}|0) ", line)
+              or (victim_rank == 0 and re.search(rf"mssp: slave rank \d+: the master \(rank 0, pid {victim}\)", line))]
     if not naming:
         fail(f"{label}: no line names rank {victim_rank} (pid {victim}):\n{stderr}")
-    mssp_lines = [line for line in stderr.splitlines() if line.startswith("mssp: ")]
+    mssp_lines = {re.sub(r"^mssp: slave rank \d+: the master", "mssp: the master", line)
+                  for line in stderr.splitlines() if line.startswith("mssp: ")}
     if len(mssp_lines) > 1:
         fail(f"{label}: more than one line of the runtime's:\n{stderr}")
     # The outputs are all as they were, or, when the master had its answer before it lost the

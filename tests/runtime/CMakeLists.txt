@@ -63,6 +63,14 @@ add_mpi_test(runtime_mpi_ends_after_squashed_runs 60
   --runs 8 --limit 4 --expect-squashes)
 add_mpi_test(runtime_mpi_killed_slave 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lost_slave.sh "${MPIRUN}" ${BIN} KILL)
 add_mpi_test(runtime_mpi_stopped_slave 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lost_slave.sh "${MPIRUN}" ${BIN} STOP)
+# With mpirun keeping the other ranks running, a lost slave costs time, not the run; the last
+# slave lost ends the job as before.
+add_mpi_test(runtime_mpi_killed_slave_recovered 60
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lost_slave.sh "${MPIRUN}" ${BIN} KILL recover)
+add_mpi_test(runtime_mpi_stopped_slave_recovered 60
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lost_slave.sh "${MPIRUN}" ${BIN} STOP recover)
+add_mpi_test(runtime_mpi_last_slave_lost 60
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lost_slave.sh "${MPIRUN}" ${BIN} KILL last)
 add_mpi_test(runtime_mpi_version_cache_saves_bytes 60
   ${CMAKE_CURRENT_SOURCE_DIR}/mpi/version_cache_saves_bytes.sh "${MPIRUN}" ${BIN})
 add_mpi_test(runtime_mpi_trace_and_stats 60 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/trace_and_stats.sh "${MPIRUN}" ${BIN})

@@ -96,6 +96,12 @@ struct Stats {
   std::int64_t fields_relayed = 0;       // whole fields a slave relayed to another down a broadcast tree
   double master_idle_seconds = 0;
   double wall_seconds = 0;
+  // Runs of the program function started again from its start after a lost slave, and the time
+  // from the call's start to the start of the run that finished: the work thrown away, finding
+  // the loss and resetting the other slaves (the figures above are the finished run's, but
+  // wall_seconds, which is the whole call's).
+  std::int64_t recoveries = 0;
+  double recovery_seconds = 0;
 };
 
 namespace detail {

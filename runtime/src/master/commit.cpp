@@ -17,6 +17,7 @@ namespace mssp {
 bool MasterEngine::receive_messages() {
   bool received = false;
   while (auto message = session_.channel.try_receive()) {
+    if (session_.lost(message->source)) continue;  // sent before it was lost (master/recovery.h)
     received = true;
     try {
       handle_message(*message);
@@ -210,6 +211,7 @@ bool MasterEngine::commit_head() {
       try {
         apply_writes(head, ++commit_version_);
         emit(head.printed);  // in program order; a squashed run's output is never printed
+        if (!head.printed.out.empty() || !head.printed.err.empty()) block_printed_[head.block] = true;
       } catch (const ProtocolError& e) {
         session_.fail("bad result from slave rank " + std::to_string(session_.slaves[head.slave].rank) + " for " +
                       describe_instance(program_.blocks[head.block], head.lo, head.hi) + ": " + e.what());

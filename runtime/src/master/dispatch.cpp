@@ -246,7 +246,7 @@ void MasterEngine::route_broadcasts(const Entry& entry, int slave, Readiness& re
 }
 
 void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
-  const std::int64_t run = next_run_++;
+  const std::int64_t run = session_.next_run++;
   route_broadcasts(entry, slave, readiness);
   GatheredBody body = encode_run(entry, slave, readiness, run);
   broadcasts_.sent_run(slave, run);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "master/recovery.h"
 #include "versions/field_generation.h"
 #include "wire/instance_access.h"
 #include "wire/protocol.h"
@@ -56,6 +57,7 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       queues_(session, block_seconds_),
       waiter_(session.world.idle_policy),
       iteration_seconds_(session.program.blocks.size(), -1.0),
+      block_printed_(session.program.blocks.size(), false),
       block_is_homed_(session.program.blocks.size(), false),
       runs_chunks_(session.program.blocks.size(), false),
       sizer_(static_cast<int>(session.slaves.size()), session.config.instance_iterations) {
@@ -317,8 +319,19 @@ Stats run_program(void* state, const void* initial_frame, std::size_t frame_size
     throw std::logic_error("mssp::run_program before mssp::start_master or mssp::start_combined");
   if (session->is_shut_down())
     throw std::logic_error("mssp::run_program called again on simulated MPI, where the first run ends the slaves");
-  MasterEngine engine(*session, state, initial_frame, frame_size, step);
-  const Stats stats = engine.run();
+  Recovery recovery(*session, state);
+  Stats stats;
+  for (;;) {
+    recovery.run_starts();
+    MasterEngine engine(*session, state, initial_frame, frame_size, step);
+    try {
+      stats = engine.run();
+      break;
+    } catch (const SlaveLost& lost) {
+      recovery.recover(lost);  // or the job ends
+    }
+  }
+  recovery.account(stats);
   // SMPI runs the ranks' mains as actors and atexit() only after the simulation: the slaves
   // must be released (and MPI finalized) while the master's actor still runs.
   if constexpr (kSimulatedMpi) session->shutdown();

@@ -151,10 +151,13 @@ class MasterEngine {
 
   PendingIssue pending_;
   std::int64_t next_occurrence_ = 1;
-  std::int64_t next_run_ = 1;
   std::int64_t commit_version_ = 0;
   std::int64_t readiness_epoch_ = 0;  // bumped by what can make a waiting instance ready
   std::vector<double> iteration_seconds_;  // [block]: the same per iteration, for sizer_
+  // [block]: a committed run of it printed. Where a lost slave's run may be started again
+  // (master/recovery.h), such a block runs on slaves only: what they print is counted, what the
+  // master's own run of it printed would be printed again.
+  std::vector<bool> block_printed_;
   // [block]: a parallel_for over rows that stay where they are written (not scratch ones):
   // its instances go to the slave owning their share of the loop (owner computes), so a
   // loop finds the rows the previous loop over the same range left on that slave.

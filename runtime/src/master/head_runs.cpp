@@ -8,6 +8,7 @@
 #include "versions/field_generation.h"
 #include "wire/instance_access.h"
 #include "master/engine.h"
+#include "master/recovery.h"
 
 namespace mssp {
 
@@ -17,6 +18,7 @@ bool MasterEngine::runs_here(const Entry& entry) const {
   const BlockInfo& block = program_.blocks[entry.block];
   const double last = block_seconds_[entry.block];
   if (block.kind != BlockKind::Block || last < 0 || last >= kTinyBlockSeconds) return false;
+  if (block_printed_[entry.block] && launcher_keeps_survivors()) return false;
   for (const Access& a : *entry.accesses)
     if (a.mode == Mode::Reduce || program_.fields[a.field].residence == Residence::Slaves ||
         reductions_.awaiting_sum(a.field) || kept_rows_.any_kept(a.field, access_range(a, entry.lo, entry.hi, versions_.size(a.field))))
@@ -26,7 +28,7 @@ bool MasterEngine::runs_here(const Entry& entry) const {
 
 void MasterEngine::run_here(Entry& entry, std::int64_t version) {
   const BlockInfo& block = program_.blocks[entry.block];
-  entry.run = next_run_++;
+  entry.run = session_.next_run++;
   entry.slave = -1;
   entry.sent_at = session_.now();
   ++stats_.instances_issued;

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -56,6 +57,7 @@ void MasterSession::await_reply(int slave) {
 void MasterSession::fail(const std::string& message, int status) {
   std::fprintf(stderr, "mssp: %s\n", message.c_str());
   std::fflush(stderr);
+  if (launcher_keeps_survivors()) make_launcher_fail();
   MPI_Abort(MPI_COMM_WORLD, status);
   std::_Exit(status);
 }
@@ -88,9 +90,17 @@ void MasterSession::check_output_paths(const std::vector<std::string>& arguments
 }
 
 int MasterSession::slave_index(int rank) const {
-  if (rank < 1 || rank > static_cast<int>(slaves.size()))
+  if (rank < 0 || rank >= static_cast<int>(rank_index_.size()) || rank_index_[rank] == kLostRank)
     throw ProtocolError("message from rank " + std::to_string(rank) + ", which is not a slave");
-  return rank - 1;
+  return rank_index_[rank];
+}
+
+void MasterSession::remove_slave(int slave) {
+  const int rank = slaves.at(slave).rank;
+  slaves.erase(slaves.begin() + slave);
+  rank_index_[rank] = kLostRank;
+  for (std::size_t i = 0; i < slaves.size(); ++i) rank_index_[slaves[i].rank] = static_cast<int>(i);
+  channel.abandon_sends_to(rank);
 }
 
 bool MasterSession::slave_alive(const SlaveProcess& slave) const {
@@ -101,7 +111,11 @@ bool MasterSession::slave_alive(const SlaveProcess& slave) const {
 void MasterSession::handshake() {
   const int expected = world.size - 1;
   slaves.resize(expected, SlaveProcess{0, 0, "", 0, 0});
-  for (int i = 0; i < expected; ++i) slaves[i].rank = i + 1;
+  rank_index_.assign(world.size, kLostRank);
+  for (int i = 0; i < expected; ++i) {
+    slaves[i].rank = i + 1;
+    rank_index_[i + 1] = i;
+  }
   const std::uint64_t mine = fingerprint(program);
   IdleWaiter waiter(IdlePolicy::Sleep);
   int greeted = 0;
@@ -141,6 +155,11 @@ void MasterSession::handshake() {
     }
   }
   for (const SlaveProcess& s : slaves) trace.note_slave(s.rank);
+  for (const SlaveProcess& s : slaves) {
+    Buffer welcome;
+    put_message(welcome, WelcomeMessage{static_cast<std::int32_t>(getpid()), world.host});
+    channel.send(s.rank, kWelcome, std::move(welcome));
+  }
 }
 
 bool MasterSession::shutdown() {

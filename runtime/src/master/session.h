@@ -2,6 +2,7 @@
 // pid, host, last message), the channel, the trace and the totals; and how the master fails.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +60,11 @@ class MasterSession {
   static constexpr double kPausedSeconds = 0.5;
   int slave_index(int rank) const;  // throws ProtocolError for a rank that is not a slave
   bool slave_alive(const SlaveProcess& slave) const;  // false once its process is gone
+  // Takes slave index `slave` out of the job for good (master/recovery.h): the others' indices
+  // close up, its rank is lost, and what is still on its way to it is no longer waited for.
+  void remove_slave(int slave);
+  // A rank removed: whatever it sent before it was lost is dropped unread.
+  bool lost(int rank) const { return rank_index_.at(rank) == kLostRank; }
 
   const Program& program;
   const Config config;
@@ -67,11 +73,17 @@ class MasterSession {
   std::vector<SlaveProcess> slaves;
   TraceRecorder trace;
   Stats totals;
+  // Run ids are never used twice in the job: a message of a program function's run that a
+  // lost slave ended may still reach a slave after the run started again (master/recovery.h).
+  std::int64_t next_run = 1;
 
   static MasterSession* current();
   static void start(const Program& program, const ProcessWorld& world, const std::vector<std::string>& arguments);
 
  private:
+  // [rank]: its index in `slaves`, or kLostRank (the master's rank 0 too).
+  std::vector<int> rank_index_;
+  static constexpr int kLostRank = -1;
   double clock_origin_;
   double last_silence_check_ = 0;
   bool shut_down_ = false;

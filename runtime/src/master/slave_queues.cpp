@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "master/recovery.h"
 #include "wire/instance_access.h"
 #include "wire/simulated_mpi.h"
 
@@ -87,17 +88,17 @@ void SlaveQueues::check_alive() const {
   const double now = session_.now();
   for (std::size_t s = 0; s < session_.slaves.size(); ++s) {
     const SlaveProcess& slave = session_.slaves[s];
-    if (!session_.slave_alive(slave))
-      session_.fail("slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) + " on " +
-                    slave.host + ") died " + describe_runs_of(static_cast<int>(s)));
+    const int index = static_cast<int>(s);
+    const std::string who = "slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) +
+                            " on " + slave.host + ")";
+    if (!session_.slave_alive(slave)) throw SlaveLost(index, who + " died " + describe_runs_of(index));
     // Simulated time passes in jumps as long as a block's computation: silence means nothing.
     // A slave is waited for while it runs blocks, and while it owes rows or a sum it keeps (a
     // slave stopped then kept the master waiting for ever, unjudged).
     const bool awaited = !queues_[s].empty() || slave.replies_awaited > 0;
     if (!kSimulatedMpi && awaited && now - slave.last_heard > session_.config.slave_timeout)
-      session_.fail("slave rank " + std::to_string(slave.rank) + " (pid " + std::to_string(slave.pid) + " on " +
-                    slave.host + ") stopped answering for " + std::to_string(now - slave.last_heard) + " s " +
-                    describe_runs_of(static_cast<int>(s)));
+      throw SlaveLost(index, who + " stopped answering for " + std::to_string(now - slave.last_heard) + " s " +
+                                 describe_runs_of(index));
   }
 }
 

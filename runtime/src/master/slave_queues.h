@@ -40,8 +40,8 @@ class SlaveQueues {
   // wait for the master's next turn: waking for each one cost the busy slaves more than the
   // wait (a tenth of the office's iterations).
   double quiet_seconds() const;
-  // Ends the job naming the slave if one died, or went silent for MSSP_SLAVE_TIMEOUT with work
-  // or owing the master a reply (MasterSession::await_reply).
+  // Throws SlaveLost (master/recovery.h), naming the slave, if one died, or went silent for
+  // MSSP_SLAVE_TIMEOUT with work or owing the master a reply (MasterSession::await_reply).
   void check_alive() const;
 
   // The master never spins (ranks outnumber the node's cores, or MSSP_WAIT says so), so it

@@ -44,6 +44,7 @@ class KeptPartials {
   std::vector<Outgoing> send(int field, std::int64_t run, int to_rank, std::int64_t into, int step);
   std::vector<Outgoing> give_back(int field, std::int64_t run);
   void drop(std::int64_t run);  // a squashed run's partials
+  void clear() { partials_.clear(); }  // the program function's run was lost (master/recovery.h)
   // A partial from another slave: merge `step` into (field, into).
   std::vector<Outgoing> contribution(int field, std::int64_t into, int step, Buffer bytes);
 

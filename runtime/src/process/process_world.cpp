@@ -1,9 +1,15 @@
 #include "process/process_world.h"
 
 #include <mpi.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <climits>
 #include <cstdlib>
+#include <cstring>
+#include <initializer_list>
+#include <string>
 #include <thread>
 
 #include "wire/simulated_mpi.h"
@@ -136,6 +142,27 @@ void finalize_process_world() {
   int finalized = 0;
   MPI_Finalized(&finalized);
   if (initialized && !finalized) MPI_Finalize();
+}
+
+bool launcher_keeps_survivors() {
+  static const bool keeps = [] {
+    auto is = [](const char* name, std::initializer_list<const char*> values) {
+      const char* value = std::getenv(name);
+      return value && std::any_of(values.begin(), values.end(), [value](const char* v) { return std::strcmp(value, v) == 0; });
+    };
+    return !kSimulatedMpi && is("OMPI_MCA_orte_enable_recovery", {"1", "true"}) &&
+           is("OMPI_MCA_orte_abort_on_non_zero_status", {"0", "false"});
+  }();
+  return keeps;
+}
+
+void make_launcher_fail() {
+  const pid_t parent = getppid();
+  char exe[PATH_MAX] = {};
+  const ssize_t length = readlink(("/proc/" + std::to_string(parent) + "/exe").c_str(), exe, sizeof exe - 1);
+  if (length <= 0) return;
+  const std::string name = std::string(exe, length).substr(std::string(exe, length).rfind('/') + 1);
+  if (name == "mpirun" || name == "orterun" || name == "mpiexec" || name == "orted") kill(parent, SIGTERM);
 }
 
 }  // namespace mssp

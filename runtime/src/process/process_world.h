@@ -25,4 +25,13 @@ struct ProcessWorld {
 const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait);
 void finalize_process_world();
 
+// Whether the launcher keeps the other ranks running when one ends (master/recovery.h): Open
+// MPI's mpirun with `--mca orte_enable_recovery 1 --mca orte_abort_on_non_zero_status 0`, which
+// it hands on to every rank as OMPI_MCA_ variables. Never on simulated MPI.
+bool launcher_keeps_survivors();
+// Such an mpirun exits 0 whatever its ranks' exit statuses (its recovery mode keeps none): a
+// rank ending the job for a fault signals it (SIGTERM) when it is this process's parent (mpirun,
+// orterun, mpiexec or orted), so that it ends every rank and exits non-zero (1).
+void make_launcher_fail();
+
 }  // namespace mssp

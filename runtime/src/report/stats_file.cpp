@@ -19,6 +19,8 @@ std::string stats_json(const Stats& s, int slaves, bool speculation) {
                                {"fields_relayed", s.fields_relayed},
                                {"master_idle_seconds", s.master_idle_seconds},
                                {"wall_seconds", s.wall_seconds},
+                               {"recoveries", s.recoveries},
+                               {"recovery_seconds", s.recovery_seconds},
                                {"slaves", slaves},
                                {"speculation", speculation}};
   return json.dump(2) + "\n";

@@ -3,6 +3,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -30,6 +31,16 @@ void write_all(int fd, const std::string& bytes) {
     if (n <= 0) return;  // the master's own stdout is gone: nothing better to do with it
     done += static_cast<std::size_t>(n);
   }
+}
+
+EmittedBytes emitted;  // by emit()
+EmittedBytes to_skip;
+
+// Writes `bytes` after leaving out the first `skip` of them (and fewer to skip after).
+void write_after_skip(int fd, const std::string& bytes, std::size_t& skip) {
+  const std::size_t skipped = std::min(skip, bytes.size());
+  skip -= skipped;
+  write_all(fd, bytes.substr(skipped));
 }
 }  // namespace
 
@@ -94,8 +105,16 @@ CapturedOutput BlockOutput::take() {
 void emit(const CapturedOutput& output) {
   if (output.out.empty() && output.err.empty()) return;
   flush_streams();
-  write_all(1, output.out);
-  write_all(2, output.err);
+  write_after_skip(1, output.out, to_skip.out);
+  write_after_skip(2, output.err, to_skip.err);
+  emitted.out += output.out.size();
+  emitted.err += output.err.size();
+}
+
+EmittedBytes emitted_bytes() { return emitted; }
+void skip_emitted(EmittedBytes more) {
+  to_skip.out += more.out;
+  to_skip.err += more.err;
 }
 
 }  // namespace mssp

@@ -9,6 +9,7 @@
 // so printf, std::cout and write(1, ...) are all caught.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace mssp {
@@ -44,5 +45,15 @@ class BlockOutput {
 
 // Writes what a run printed to this process's stdout and stderr (the master, at commit).
 void emit(const CapturedOutput& output);
+
+// The bytes emit() was given for each stream since the process started, and more bytes for it
+// to leave out before it writes again: the program function run again after a lost slave
+// (master/recovery.h) prints from its start, and what it printed before the loss is out already
+// (the bytes given in the lost run, plus what was still to be left out when it was lost).
+struct EmittedBytes {
+  std::size_t out = 0, err = 0;
+};
+EmittedBytes emitted_bytes();
+void skip_emitted(EmittedBytes bytes);
 
 }  // namespace mssp

@@ -1,11 +1,13 @@
 #include "slave/slave_loop.h"
 
 #include <pthread.h>
+#include <signal.h>
 #include <sys/sysinfo.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -37,7 +39,9 @@ constexpr std::size_t kEagerHeaderBytes = 64;
 
 // While a block runs, tells the master that this slave is alive, every heartbeat period (a
 // quarter of MSSP_SLAVE_TIMEOUT, at most 1 s: process/config.h), not on simulated MPI, where a slave is
-// never lost and a second thread may not call MPI.
+// never lost and a second thread may not call MPI. And ends this slave when its master, on the
+// same node, is gone: a launcher that keeps the other ranks running when one is lost
+// (master/recovery.h) would keep the slaves waiting for it for ever.
 class Heartbeat {
  public:
   Heartbeat() : period_(Config::from_environment().heartbeat_period()) {
@@ -56,12 +60,24 @@ class Heartbeat {
     if (thread_.joinable()) thread_.join();
   }
   void set_busy(bool busy) { busy_ = busy; }
+  void watch_master(int pid, int my_rank) {
+    rank_ = my_rank;
+    master_pid_ = pid;
+  }
 
  private:
   void beat() {
     MpiChannel channel;
     std::unique_lock<std::mutex> lock(mutex_);
     while (!wake_.wait_for(lock, period_, [this] { return stopping_; })) {
+      const int master = master_pid_;
+      if (master > 0 && kill(master, 0) != 0 && errno == ESRCH) {
+        std::fprintf(stderr, "mssp: slave rank %d: the master (rank 0, pid %d) is gone; the slave ends\n", rank_.load(),
+                     master);
+        std::fflush(stderr);
+        make_launcher_fail();
+        std::_Exit(kMasterGoneStatus);
+      }
       if (!busy_) continue;
       channel.send(kMaster, kHeartbeat, Buffer());
       channel.flush();
@@ -72,7 +88,10 @@ class Heartbeat {
   std::condition_variable wake_;
   bool stopping_ = false;
   std::atomic<bool> busy_{false};
+  std::atomic<int> master_pid_{0};  // 0: not known, or on another node
+  std::atomic<int> rank_{0};
   std::thread thread_;
+  static constexpr int kMasterGoneStatus = 3;
 };
 
 // Memory and swap of this node: no field of the master's can need more here.
@@ -118,6 +137,12 @@ class Slave {
     return out;
   }
   void drop_partials(Buffer& body) { partials_.drop(get_message<DropOrder>(body).run); }
+  // The program function's run was lost: the rows and partials kept for its runs go. The copy
+  // of the state stays; the master's version cache starts empty and sends what a run lacks.
+  void reset() {
+    partials_.clear();
+    peer_rows_.clear();
+  }
 
   // `updated(run)`: called once the run's updates and peer rows are in the state, before the
   // block runs (what this slave relays down a broadcast tree leaves then).
@@ -437,6 +462,9 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
   // rows counts as busy and cannot be judged).
   MpiChannel rows_out;
   std::size_t rows_unreported = 0;
+  // Sends of a lost run of the program function (master/recovery.h) to slaves that are left:
+  // they complete here, and nobody waits for them.
+  MpiChannel lost_run_sends;
   auto report_rows_sent = [&] {
     rows_out.progress();
     for (; rows_unreported > rows_out.sends_in_flight(); --rows_unreported) channel.send(kMaster, kForwarded, Buffer());
@@ -477,6 +505,22 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
           send_partials(slave.partial_message(message->tag, message->body));
         } else if (message->tag == kRows) {
           slave.receive_rows(message->body);
+        } else if (message->tag == kWelcome) {
+          const auto welcome = get_message<WelcomeMessage>(message->body);
+          if (welcome.host == world.host) heartbeat.watch_master(welcome.pid, world.rank);
+        } else if (message->tag == kReset) {
+          const auto reset = get_message<ResetOrder>(message->body);
+          in_order.clear();
+          slave.reset();
+          for (MpiChannel* sends : {&peers, &rows_out}) {
+            sends->abandon_sends_to(reset.lost_rank);
+            lost_run_sends.adopt_sends_of(*sends);
+          }
+          rows_unreported = 0;
+          Buffer done;
+          put_message(done, ResetDone{reset.epoch});
+          channel.send(kMaster, kResetDone, std::move(done));
+          channel.progress();
         } else if (message->tag == kForward) {
           const auto order = get_message<ForwardOrder>(message->body);
           if (message->body.remaining() != 0) throw ProtocolError("forward order has trailing bytes");
@@ -497,7 +541,8 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
       if (in_order.empty() || waiting_for_rows) {
         channel.progress();
         peers.progress();
-      report_rows_sent();
+        lost_run_sends.progress();
+        report_rows_sent();
         channel.idle(waiter);
         continue;
       }
@@ -544,6 +589,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
   report_rows_sent();
   channel.flush();
   peers.flush();
+  lost_run_sends.flush();
   return status;
 }
 

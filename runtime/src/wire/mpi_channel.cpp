@@ -38,7 +38,7 @@ std::optional<Message> MpiChannel::try_receive(int source) {
 void MpiChannel::send(int destination, Tag tag, GatheredBody body) {
   if (body.size() > static_cast<std::size_t>(INT_MAX))
     throw ProtocolError("message of " + std::to_string(body.size()) + " bytes exceeds MPI's int count");
-  outbox_.push_back(Outgoing{MPI_REQUEST_NULL, std::move(body)});
+  outbox_.push_back(Outgoing{MPI_REQUEST_NULL, std::move(body), destination});
   Outgoing& out = outbox_.back();
   const auto pieces = out.body.pieces();
   const auto lock = lock_mpi();
@@ -73,6 +73,19 @@ void MpiChannel::progress() {
     MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
     it = done ? outbox_.erase(it) : std::next(it);
   }
+}
+
+void MpiChannel::abandon_sends_to(int destination) {
+  for (auto it = outbox_.begin(); it != outbox_.end();) {
+    const auto next = std::next(it);
+    if (it->destination == destination) abandoned_.splice(abandoned_.end(), outbox_, it);
+    it = next;
+  }
+}
+
+void MpiChannel::adopt_sends_of(MpiChannel& other) {
+  outbox_.splice(outbox_.end(), other.outbox_);
+  abandoned_.splice(abandoned_.end(), other.abandoned_);
 }
 
 void MpiChannel::flush() {

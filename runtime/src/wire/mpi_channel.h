@@ -33,6 +33,11 @@ class MpiChannel {
   void progress();
   void flush();
   std::size_t sends_in_flight() const { return outbox_.size(); }
+  // A lost rank will never take what was sent to it: those sends are no longer waited for (nor
+  // tested: Open MPI cannot cancel a send), and their bodies stay alive as MPI may still read them.
+  void abandon_sends_to(int destination);
+  // Takes over `other`'s sends in flight: they complete here (after a reset, nobody waits for them).
+  void adopt_sends_of(MpiChannel& other);
   // Nothing to do until a message from `source` comes: pause (real MPI) or block in
   // MPI_Probe (simulated MPI).
   void idle(IdleWaiter& waiter, int source = MPI_ANY_SOURCE);
@@ -44,8 +49,10 @@ class MpiChannel {
   struct Outgoing {
     MPI_Request request;
     GatheredBody body;
+    int destination;
   };
   std::list<Outgoing> outbox_;
+  std::list<Outgoing> abandoned_;
 };
 
 }  // namespace mssp

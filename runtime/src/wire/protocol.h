@@ -17,6 +17,10 @@
 //   Drop      master -> slave  DropOrder
 //   Partial   slave -> slave   PartialHeader, bytes data
 //   Given     slave -> master  GivenHeader, bytes data
+// After a lost slave (master/recovery.h):
+//   Welcome   master -> slave  WelcomeMessage, after the hello: the master's pid and host
+//   Reset     master -> slave  ResetOrder: drop the runs of the program function's lost run
+//   ResetDone slave -> master  ResetDone: what follows is for the run started again
 #pragma once
 
 #include <cstdint>
@@ -33,7 +37,7 @@ namespace mssp {
 
 enum Tag : int {
   kHello = 101, kRun, kResult, kFailure, kHeartbeat, kShutdown, kFetch, kFetched,
-  kMerge, kSend, kGiveBack, kDrop, kPartial, kGiven, kForward, kRows, kForwarded
+  kMerge, kSend, kGiveBack, kDrop, kPartial, kGiven, kForward, kRows, kForwarded, kWelcome, kReset, kResetDone
 };
 
 // Resize: the vector gets a elements. Whole: data is the field. Range: data holds elements [a, b).

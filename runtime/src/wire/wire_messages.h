@@ -21,6 +21,31 @@ struct HelloMessage {
   static void fields(Io& io, Self& m) { io(m.pid, m.fingerprint, m.host); }
 };
 
+// master -> slave, after every hello: who the master is, so that a slave whose master is gone
+// ends (the launcher keeps the other ranks running when one is lost: master/recovery.h).
+struct WelcomeMessage {
+  std::int32_t pid = 0;
+  std::string host;
+  template <class Io, class Self>
+  static void fields(Io& io, Self& m) { io(m.pid, m.host); }
+};
+
+// master -> slave, handled at once: the slave of rank lost_rank is gone and the program function
+// runs again from its start (master/recovery.h). Drop every queued run and order, the rows and
+// partial sums kept for them, and what is still on its way to lost_rank; answered by a
+// ResetDone with the same epoch, after which everything this slave sends is for the new run.
+struct ResetOrder {
+  std::int64_t epoch = 0;
+  std::int32_t lost_rank = 0;
+  template <class Io, class Self>
+  static void fields(Io& io, Self& m) { io(m.epoch, m.lost_rank); }
+};
+struct ResetDone {
+  std::int64_t epoch = 0;
+  template <class Io, class Self>
+  static void fields(Io& io, Self& m) { io(m.epoch); }
+};
+
 // master -> slave: run iterations [lo, hi) of a block. Followed by uint32 n and n Updates
 // {FieldRecord<UpdateKind>, data}: what the slave's copy of the state lacks.
 struct RunMessage {
