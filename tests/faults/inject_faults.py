@@ -66,10 +66,10 @@ IGNORED = b"time_seconds:"
 PROGRAMS = {
     "stencil": ("stencil_master", "stencil_slave", ["64", "600"], True),
     # bench/programs: conjugate gradients, its rows and halos on the slaves.
-    "cg": ("cg_master", "cg_slave", ["160"], True),
+    "cg": ("cg_master", "cg_slave", ["220"], True),
     # The office, hierarchical, with its scratch rows and partial sums on the slaves.
     "office": ("multipath_master", "multipath_slave",
-               ["--scene", "office", "--lines", "200000", "--hierarchy", "auto", "--unshot", "deferred",
+               ["--scene", "office", "--lines", "600000", "--hierarchy", "auto", "--unshot", "deferred",
                 "--image-size", "64x64", "--out-csv", "{out}/office.csv", "--out-json", "{out}/office.json"], False),
     # A small image: the solve, not the rendering, is most of the run.
     "radiosity": ("multipath_master", "multipath_slave",

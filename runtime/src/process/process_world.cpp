@@ -18,6 +18,7 @@ namespace mssp {
 namespace {
 ProcessWorld world;
 bool initialized = false;
+bool lost_rank = false;  // note_lost_rank
 // Measured on 2 cores, 3 ranks: a dependent empty instance costs ~20 us with Yield, ~130 us
 // with Sleep, at the same throughput for 1 ms instances (bench/runtime).
 constexpr IdlePolicy kOversubscribedPolicy = IdlePolicy::Yield;
@@ -138,10 +139,12 @@ const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
   return world;
 }
 
+void note_lost_rank() { lost_rank = true; }
+
 void finalize_process_world() {
   int finalized = 0;
   MPI_Finalized(&finalized);
-  if (initialized && !finalized) MPI_Finalize();
+  if (initialized && !finalized && !lost_rank) MPI_Finalize();
 }
 
 bool launcher_keeps_survivors() {

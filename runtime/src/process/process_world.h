@@ -24,6 +24,12 @@ struct ProcessWorld {
 // policy; later calls return the same world.
 const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait);
 void finalize_process_world();
+// A rank of the job was lost (master/recovery.h): MPI is not finalized. Open MPI 4.1's
+// MPI_Finalize waits in a fence of every rank, and after a slave was killed under mpirun's
+// recovery settings that fence never ended in about 1 run of 5 (the master's and the other
+// slaves' MPI_Finalize, with every message delivered). Such an mpirun takes a rank that ends
+// without it as any other.
+void note_lost_rank();
 
 // Whether the launcher keeps the other ranks running when one ends (master/recovery.h): Open
 // MPI's mpirun with `--mca orte_enable_recovery 1 --mca orte_abort_on_non_zero_status 0`, which

@@ -510,6 +510,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
           if (welcome.host == world.host) heartbeat.watch_master(welcome.pid, world.rank);
         } else if (message->tag == kReset) {
           const auto reset = get_message<ResetOrder>(message->body);
+          note_lost_rank();
           in_order.clear();
           slave.reset();
           for (MpiChannel* sends : {&peers, &rows_out}) {
