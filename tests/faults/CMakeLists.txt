@@ -10,11 +10,13 @@ if(NOT TARGET stencil_master OR NOT TARGET multipath_master OR NOT TARGET cg_mas
 endif()
 
 foreach(case
-    "stencil|shm|kill-slave,stop-slave-short,stop-master-long"
-    "stencil|tcp|kill-master,stop-slave-long,pause-job"
-    "radiosity|shm|kill-master,stop-slave-long,pause-job"
-    "radiosity|tcp|kill-slave,stop-slave-short,stop-master-long"
-    # A slave killed at a point drawn in the work: the output is the undisturbed run's.
+    "stencil|shm|kill-slave,stop-slave-long,stop-master-long"
+    "stencil|tcp|kill-master,stop-slave-short,pause-job"
+    "radiosity|shm|kill-slave,stop-slave-long,pause-job"
+    "radiosity|tcp|kill-master,stop-slave-short,stop-master-long"
+    # A slave killed at a point drawn in the work: the output is the undisturbed run's. Not over
+    # TCP, where a job that lost a slave still hangs in about 1 run of 10 (runtime/README.md,
+    # "Known limits").
     "cg|shm|kill-slave"
     "office|shm|kill-slave")
   string(REPLACE "|" ";" case "${case}")

@@ -150,6 +150,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         mssp::get_message<mssp::DropOrder>(message);
         mssp::get_message<mssp::GivenHeader>(message);
         mssp::get_message<mssp::WelcomeMessage>(message);
+        mssp::get_message<mssp::ShutdownMessage>(message);
         mssp::get_message<mssp::ResetOrder>(message);
         mssp::get_message<mssp::ResetDone>(message);
         break;

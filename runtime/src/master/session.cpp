@@ -166,7 +166,15 @@ void MasterSession::handshake() {
 bool MasterSession::shutdown() {
   if (shut_down_) return true;
   shut_down_ = true;
-  for (const SlaveProcess& s : slaves) channel.send(s.rank, kShutdown, Buffer());
+  // A slave lost after the last run of the program function (nobody judged it then) would
+  // hang MPI_Finalize as one lost during it does: no rank finalizes (note_lost_rank).
+  for (const SlaveProcess& s : slaves)
+    if (!slave_alive(s)) note_lost_rank();
+  for (const SlaveProcess& s : slaves) {
+    Buffer shutdown;
+    put_message(shutdown, ShutdownMessage{static_cast<std::uint8_t>(lost_any_rank() ? 1 : 0)});
+    channel.send(s.rank, kShutdown, std::move(shutdown));
+  }
   channel.flush();
   bool written = true;
   auto write = [&written](const std::string& path, const char* what, auto text) {

@@ -140,6 +140,7 @@ const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
 }
 
 void note_lost_rank() { lost_rank = true; }
+bool lost_any_rank() { return lost_rank; }
 
 void finalize_process_world() {
   int finalized = 0;

@@ -30,6 +30,7 @@ void finalize_process_world();
 // slaves' MPI_Finalize, with every message delivered). Such an mpirun takes a rank that ends
 // without it as any other.
 void note_lost_rank();
+bool lost_any_rank();
 
 // Whether the launcher keeps the other ranks running when one ends (master/recovery.h): Open
 // MPI's mpirun with `--mca orte_enable_recovery 1 --mca orte_abort_on_non_zero_status 0`, which

@@ -549,7 +549,10 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
       }
       Message message = std::move(in_order.front());
       in_order.pop_front();
-      if (message.tag == kShutdown) break;
+      if (message.tag == kShutdown) {
+        if (get_message<ShutdownMessage>(message.body).lost_rank != 0) note_lost_rank();
+        break;
+      }
       if (message.tag == kDrop) {
         slave.drop_partials(message.body);
         continue;

@@ -7,7 +7,7 @@
 //   Result    slave -> master  ResultMessage, uint32 n, n x Write {FieldRecord<WriteKind>, data}
 //   Failure   slave -> master  FailureMessage (the block threw)
 //   Heartbeat slave -> master  (empty) while a long block runs
-//   Shutdown  master -> slave  (empty)
+//   Shutdown  master -> slave  ShutdownMessage
 //   Fetch     master -> slave  uint32 n, n x RowRange: kept rows wanted back
 //   Fetched   slave -> master  uint32 n, n x {RowRange, data}
 // Kept partial sums (KeptPartials, ReductionTree), a run's partial named by (field, run):

@@ -30,6 +30,14 @@ struct WelcomeMessage {
   static void fields(Io& io, Self& m) { io(m.pid, m.host); }
 };
 
+// master -> slave, last: end. With lost_rank 1, a rank of the job was lost, and MPI must not be
+// finalized (process/process_world.h, note_lost_rank).
+struct ShutdownMessage {
+  std::uint8_t lost_rank = 0;
+  template <class Io, class Self>
+  static void fields(Io& io, Self& m) { io(m.lost_rank); }
+};
+
 // master -> slave, handled at once: the slave of rank lost_rank is gone and the program function
 // runs again from its start (master/recovery.h). Drop every queued run and order, the rows and
 // partial sums kept for them, and what is still on its way to lost_rank; answered by a
