@@ -7,6 +7,8 @@
 #   NAME_slave
 #   NAME         the combined program, rank 0 the master: mpirun -np K+1 NAME ARGS
 #                (COMBINED names it otherwise)
+# With `mpirun --mca orte_enable_recovery 1 --mca orte_abort_on_non_zero_status 0 ...` a lost
+# slave costs time, not the run (runtime/README.md, "Faults").
 # SOURCES are the program's other files, compiled once into all three; MASTER_SOURCES only
 # into the master and the combined program (a main, output code). A main among them is renamed
 # mssp_user_main; the generated master's main starts the runtime, then calls it. LINK_LIBRARIES,
