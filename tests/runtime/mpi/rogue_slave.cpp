@@ -32,11 +32,14 @@ int main(int argc, char** argv) {
   MPI_Send(hello.data(), static_cast<int>(hello.size()), MPI_BYTE, 0, mssp::kHello, MPI_COMM_WORLD);
 
   MPI_Status status;
-  MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
-  int count = 0;
-  MPI_Get_count(&status, MPI_BYTE, &count);
-  std::vector<std::uint8_t> bytes(count);
-  MPI_Recv(bytes.data(), count, MPI_BYTE, 0, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  std::vector<std::uint8_t> bytes;
+  do {  // the master's Welcome comes first
+    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    int count = 0;
+    MPI_Get_count(&status, MPI_BYTE, &count);
+    bytes.resize(count);
+    MPI_Recv(bytes.data(), count, MPI_BYTE, 0, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  } while (status.MPI_TAG != mssp::kRun);
   mssp::Buffer run(std::move(bytes));
   const auto run_id = mssp::get_message<mssp::RunMessage>(run).run;
 
