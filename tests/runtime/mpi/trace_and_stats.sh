@@ -13,9 +13,11 @@ import json, sys
 stats = json.load(open(sys.argv[1]))
 keys = ["instances_issued", "instances_committed", "instances_squashed", "value_predictions",
         "value_mispredictions", "branch_predictions", "branch_mispredictions", "bytes_sent",
-        "bytes_received", "rows_between_slaves", "fields_relayed", "master_idle_seconds", "wall_seconds"]
+        "bytes_received", "rows_between_slaves", "fields_relayed", "master_idle_seconds", "wall_seconds",
+        "recoveries", "recovery_seconds"]
 missing = [k for k in keys if k not in stats]
 assert not missing, f"stats lack {missing}"
+assert stats["recoveries"] == 0 and stats["recovery_seconds"] == 0, stats
 # 10 iterations x (advance + 2 relax chunks of 8 cells) + 4 settle iterations
 assert stats["instances_committed"] == 34, stats
 assert stats["instances_issued"] == stats["instances_committed"] + stats["instances_squashed"], stats
