@@ -28,7 +28,7 @@ if [ "$mode" = recover ]; then
     >"$work/undisturbed" 2>&1 || { cat "$work/undisturbed"; echo "FAIL: the undisturbed run failed"; exit 1; }
 fi
 
-WALK_SLEEP_US=$sleep_us WALK_PIDFILE="$work/slave.pid" \
+WALK_SLEEP_US=$sleep_us WALK_PIDFILE="$work/slave.pid" MSSP_STATS="$work/stats.json" \
   "${recovery[@]}" $mpirun -np 1 "$bin/walk_master" --limit 50 : -np $slaves "$bin/walk_slave" >"$work/out" 2>&1 &
 job=$!
 for _ in $(seq 100); do
@@ -51,6 +51,8 @@ if [ "$mode" = recover ]; then
     || { echo "FAIL: no line naming the lost slave and the recovery"; exit 1; }
   [ "$(grep '^digest' "$work/out")" = "$(grep '^digest' "$work/undisturbed")" ] \
     || { echo "FAIL: another digest than the undisturbed run's"; exit 1; }
+  python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); assert s["recoveries"] == 1 and s["recovery_seconds"] > 0 and s["slaves"] == 1, s' \
+    "$work/stats.json" || { echo "FAIL: MSSP_STATS does not count the recovery"; exit 1; }
   echo "ok"
   exit 0
 fi
