@@ -10,6 +10,7 @@ endforeach()
 
 # Unit tests: predictors, BTB, reorder buffer, version cache, codecs. No MPI run needed.
 add_executable(runtime_unit_tests
+  unit/block_output_test.cpp
   unit/branch_target_buffer_test.cpp
   unit/broadcast_tree_test.cpp
   unit/cached_test.cpp
