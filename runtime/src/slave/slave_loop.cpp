@@ -60,6 +60,7 @@ class Heartbeat {
     if (thread_.joinable()) thread_.join();
   }
   void set_busy(bool busy) { busy_ = busy; }
+  // pid 0: no more.
   void watch_master(int pid, int my_rank) {
     rank_ = my_rank;
     master_pid_ = pid;
@@ -551,6 +552,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
       in_order.pop_front();
       if (message.tag == kShutdown) {
         if (get_message<ShutdownMessage>(message.body).lost_rank != 0) note_lost_rank();
+        heartbeat.watch_master(0, world.rank);  // it may end before this slave does, without a fence
         break;
       }
       if (message.tag == kDrop) {
