@@ -513,6 +513,8 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
           const auto reset = get_message<ResetOrder>(message->body);
           note_lost_rank();
           in_order.clear();
+          queued_runs.clear();
+          forwards_after.clear();  // relays after runs that will never come
           slave.reset();
           for (MpiChannel* sends : {&peers, &rows_out}) {
             sends->abandon_sends_to(reset.lost_rank);
