@@ -7,7 +7,7 @@
 //   Result    slave -> master  ResultMessage, uint32 n, n x Write {FieldRecord<WriteKind>, data}
 //   Failure   slave -> master  FailureMessage (the block threw)
 //   Heartbeat slave -> master  (empty) while a long block runs
-//   Shutdown  master -> slave  (empty)
+//   Shutdown  master -> slave  ShutdownMessage
 //   Fetch     master -> slave  uint32 n, n x RowRange: kept rows wanted back
 //   Fetched   slave -> master  uint32 n, n x {RowRange, data}
 // Kept partial sums (KeptPartials, ReductionTree), a run's partial named by (field, run):
@@ -17,6 +17,10 @@
 //   Drop      master -> slave  DropOrder
 //   Partial   slave -> slave   PartialHeader, bytes data
 //   Given     slave -> master  GivenHeader, bytes data
+// After a lost slave (master/recovery.h):
+//   Welcome   master -> slave  WelcomeMessage, after the hello: the master's pid and host
+//   Reset     master -> slave  ResetOrder: drop the runs of the program function's lost run
+//   ResetDone slave -> master  ResetDone: what follows is for the run started again
 #pragma once
 
 #include <cstdint>
@@ -33,7 +37,7 @@ namespace mssp {
 
 enum Tag : int {
   kHello = 101, kRun, kResult, kFailure, kHeartbeat, kShutdown, kFetch, kFetched,
-  kMerge, kSend, kGiveBack, kDrop, kPartial, kGiven, kForward, kRows, kForwarded
+  kMerge, kSend, kGiveBack, kDrop, kPartial, kGiven, kForward, kRows, kForwarded, kWelcome, kReset, kResetDone
 };
 
 // Resize: the vector gets a elements. Whole: data is the field. Range: data holds elements [a, b).
