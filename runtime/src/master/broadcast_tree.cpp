@@ -5,7 +5,10 @@ namespace mssp {
 std::optional<Forward> BroadcastTree::route(int field, ElementRange all, const std::shared_ptr<const Buffer>& encoding,
                                             int to, const std::function<bool(int)>& holds) {
   Round& round = rounds_[field];
-  if (round.encoding != encoding) round = Round{encoding};
+  if (round.encoding != encoding) {
+    round = Round();
+    round.encoding = encoding;
+  }
   std::optional<Forward> relayed;
   if (round.from_master >= kFanOut) {
     for (; round.next < round.relays.size(); ++round.next) {
@@ -18,7 +21,7 @@ std::optional<Forward> BroadcastTree::route(int field, ElementRange all, const s
   }
   // With every relay full or gone (a writer went to it), the master sends it itself.
   if (!relayed) ++round.from_master;
-  round.relays.push_back({to});
+  round.relays.push_back(Relay{to, 0});
   return relayed;
 }
 
