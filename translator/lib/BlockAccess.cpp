@@ -55,9 +55,18 @@ class UseClassifier {
  public:
   explicit UseClassifier(clang::ASTContext& ast) : ast_(ast) {}
 
+  /// Inside braces a node has two parents: its place in the initializer list as written, and
+  /// in the list's meaning, which is a constructor call for a class with constructors (`{s.f,
+  /// 3}` inside an aggregate's braces) or the list with elided braces restored. The meaning
+  /// says how the node is used.
   clang::DynTypedNode parent(const clang::DynTypedNode& node) const {
     auto parents = ast_.getParents(node);
-    return parents.empty() ? clang::DynTypedNode() : parents[0];
+    if (parents.empty()) return clang::DynTypedNode();
+    for (const clang::DynTypedNode& up : parents)
+      if (!up.get<clang::InitListExpr>()) return up;
+    for (const clang::DynTypedNode& up : parents)
+      if (up.get<clang::InitListExpr>()->isSemanticForm()) return up;
+    return parents[0];
   }
   const clang::Stmt* parentStatement(const clang::Stmt* statement) const {
     return parent(clang::DynTypedNode::create(*statement)).get<clang::Stmt>();
@@ -123,6 +132,7 @@ class UseClassifier {
       return argumentUse(call, expression, method ? 1 : 0, context);
     }
     if (auto* call = llvm::dyn_cast<clang::CallExpr>(statement)) return argumentUse(call, expression, 0, context);
+    if (auto* list = llvm::dyn_cast<clang::InitListExpr>(statement)) return memberInitUse(list, expression);
     if (auto* construct = llvm::dyn_cast<clang::CXXConstructExpr>(statement)) {
       const clang::CXXConstructorDecl* constructor = construct->getConstructor();
       for (unsigned i = 0; i < construct->getNumArgs() && i < constructor->getNumParams(); ++i)
@@ -137,6 +147,23 @@ class UseClassifier {
  private:
   static bool bindsMutableReference(clang::QualType type) {
     return type->isReferenceType() && !type->getPointeeType().isConstQualified();
+  }
+
+  /// `Outputs out{s.f, s.g};`: an aggregate whose member is a non-const reference may write
+  /// through it, as a constructor taking one may (a context struct handed to a helper).
+  static Use memberInitUse(const clang::InitListExpr* list, const clang::Expr* expression) {
+    const auto* record = list->getType()->getAsRecordDecl();
+    if (!record) return Use::Read;  // an array's elements are values, not references
+    unsigned index = 0;
+    if (auto* cxx = llvm::dyn_cast<clang::CXXRecordDecl>(record)) index = cxx->getNumBases();
+    for (const clang::FieldDecl* member : record->fields()) {
+      if (member->isUnnamedBitfield()) continue;
+      if (index >= list->getNumInits()) break;
+      if (list->getInit(index)->IgnoreParens() == expression->IgnoreParens())
+        return bindsMutableReference(member->getType()) ? Use::PassedMutable : Use::Read;
+      ++index;
+    }
+    return Use::Read;
   }
 
   /// A pointer that is only ever a pointer to const: converted to one where it is used
