@@ -15,7 +15,6 @@
 #include <deque>
 #include <map>
 #include <memory>
-#include <set>
 #include <thread>
 
 #include "process/config.h"
@@ -472,7 +471,6 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
   };
   // Forwards of a field this slave relays down a broadcast tree wait for the queued run that
   // brings it here (ForwardOrder::after_run): run -> orders.
-  std::set<std::int64_t> queued_runs;
   std::map<std::int64_t, std::vector<ForwardOrder>> forwards_after;
   auto forward = [&](const ForwardOrder& order) {
     rows_out.send(order.to_rank, kRows, slave.forwarded(order));
@@ -480,7 +478,6 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
     report_rows_sent();
   };
   auto run_updated = [&](std::int64_t run) {
-    queued_runs.erase(run);
     const auto waiting = forwards_after.find(run);
     if (waiting == forwards_after.end()) return;
     for (const ForwardOrder& order : waiting->second) forward(order);
@@ -513,7 +510,6 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
           const auto reset = get_message<ResetOrder>(message->body);
           note_lost_rank();
           in_order.clear();
-          queued_runs.clear();
           forwards_after.clear();  // relays after runs that will never come
           slave.reset();
           for (MpiChannel* sends : {&peers, &rows_out}) {
@@ -528,13 +524,15 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
         } else if (message->tag == kForward) {
           const auto order = get_message<ForwardOrder>(message->body);
           if (message->body.remaining() != 0) throw ProtocolError("forward order has trailing bytes");
-          if (queued_runs.count(order.after_run)) {
+          const bool queued = std::any_of(in_order.begin(), in_order.end(), [&](Message& m) {
+            return m.tag == kRun && Slave::run_header(m).run == order.after_run;
+          });
+          if (queued) {
             forwards_after[order.after_run].push_back(order);
           } else {
             forward(order);
           }
         } else {
-          if (message->tag == kRun) queued_runs.insert(Slave::run_header(*message).run);
           in_order.push_back(std::move(*message));
         }
       }
