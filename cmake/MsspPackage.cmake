@@ -1,10 +1,10 @@
 # cmake --install: msspc, libmssp and its headers, the CMake package `mssp` (targets
-# mssp::mssp and mssp::msspc, function mssp_add_program; find_package(mssp 0.1 CONFIG)), and
+# mssp::mssp, mssp::progress and mssp::msspc, function mssp_add_program; find_package(mssp 0.1 CONFIG)), and
 # the radiosity programs with their built-in scenes (found at BIN/../share/mssp/scenes).
 include(CMakePackageConfigHelpers)
 set(MSSP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mssp CACHE STRING "Where the mssp CMake package is installed")
 
-install(TARGETS mssp msspc EXPORT msspTargets
+install(TARGETS mssp mssp_progress msspc EXPORT msspTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -2,6 +2,14 @@
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 
+# Progress reports from blocks (mssp/progress.h): a library of its own without MPI, so that
+# the sequential build of an annotated program links it too.
+add_library(mssp_progress src/progress/progress.cpp)
+add_library(mssp::progress ALIAS mssp_progress)
+target_include_directories(mssp_progress PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_features(mssp_progress PUBLIC cxx_std_17)
+set_target_properties(mssp_progress PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME progress)
+
 add_library(mssp
   src/master/commit.cpp
   src/master/dispatch.cpp
@@ -40,7 +48,7 @@ target_include_directories(mssp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_
                                 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(mssp PUBLIC cxx_std_17)
 # nlohmann_json is header-only: an installed libmssp.a needs nothing of it.
-target_link_libraries(mssp PUBLIC MPI::MPI_CXX PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads)
+target_link_libraries(mssp PUBLIC MPI::MPI_CXX mssp_progress PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads)
 find_package(Threads REQUIRED)
 set_target_properties(mssp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -109,7 +109,7 @@ target_link_libraries(rogue_slave PRIVATE mssp::mssp)
 target_compile_options(rogue_slave PRIVATE -Wno-unknown-pragmas)
 foreach(mode_and_message
     "wrong-tables|runs other program tables than the master"
-    "truncated-result|bad result from slave rank 1 for block 'advance' .0, 1. at walk_sequential.h:41:1: message truncated"
+    "truncated-result|bad result from slave rank 1 for block 'advance' .0, 1. at walk_sequential.h:45:1: message truncated"
     "unknown-tag|bad message from rank 1: unexpected message tag 999"
     "foreign-run|bad message from rank 1: result for run [0-9]+, which it was not running")
   string(REPLACE "|" ";" pair "${mode_and_message}")

@@ -57,7 +57,7 @@ void MasterEngine::handle_message(Message& message) {
     throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
   const bool failed = message.tag == kFailure;
   const FailureMessage failure = failed ? get_message<FailureMessage>(message.body) : FailureMessage{};
-  const ResultMessage result = failed ? ResultMessage{failure.run, 0, {}, {}} : get_message<ResultMessage>(message.body);
+  const ResultMessage result = failed ? ResultMessage{failure.run, 0, {}, {}, {}} : get_message<ResultMessage>(message.body);
   const std::int64_t run = result.run;
   const SlaveQueues::Run finished = queues_.answered(slave, run);
   if (failed)
@@ -67,7 +67,7 @@ void MasterEngine::handle_message(Message& message) {
   for (Entry& entry : rob_) {
     if (entry.kind != EntryKind::Instance || entry.run != run || entry.status != InstanceStatus::Running) continue;
     entry.slave_seconds = result.seconds;
-    entry.printed = {result.out, result.err};
+    entry.printed = {result.out, result.err, result.progress};
     entry.result = std::move(message.body);  // its writes, read on from its cursor at commit
     entry.status = InstanceStatus::Done;
     entry.done_at = session_.now();

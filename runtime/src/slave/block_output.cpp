@@ -9,6 +9,7 @@
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
+#include <utility>
 
 namespace mssp {
 namespace {
@@ -69,12 +70,15 @@ void BlockOutput::begin() {
     if (ftruncate(s.capture, 0) < 0 || lseek(s.capture, 0, SEEK_SET) < 0) fail("ftruncate");
     if (dup2(s.capture, s.fd) < 0) fail("dup2");
   }
+  reports_.clear();
+  outside_observer_ = on_progress([this](const Progress& report) { reports_.push_back(report); });
   capturing_ = true;
 }
 
 void BlockOutput::restore() {
   flush_streams();
   for (Stream& s : streams_) dup2(s.saved, s.fd);
+  on_progress(std::move(outside_observer_));
   capturing_ = false;
 }
 
@@ -99,16 +103,19 @@ std::string BlockOutput::read_all(int fd) {
 
 CapturedOutput BlockOutput::take() {
   restore();
-  return {read_all(streams_[0].capture), read_all(streams_[1].capture)};
+  return {read_all(streams_[0].capture), read_all(streams_[1].capture), std::move(reports_)};
 }
 
 void emit(const CapturedOutput& output) {
-  if (output.out.empty() && output.err.empty()) return;
-  flush_streams();
-  write_after_skip(1, output.out, to_skip.out);
-  write_after_skip(2, output.err, to_skip.err);
-  emitted.out += output.out.size();
-  emitted.err += output.err.size();
+  if (!output.out.empty() || !output.err.empty()) {
+    flush_streams();
+    write_after_skip(1, output.out, to_skip.out);
+    write_after_skip(2, output.err, to_skip.err);
+    emitted.out += output.out.size();
+    emitted.err += output.err.size();
+  }
+  // A run repeated after a lost slave reports its progress again: the work is done again.
+  for (const Progress& report : output.progress) report_progress(report.stage, report.done, report.total);
 }
 
 EmittedBytes emitted_bytes() { return emitted; }

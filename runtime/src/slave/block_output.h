@@ -6,16 +6,21 @@
 // Between begin() and take(), file descriptors 1 and 2 of the process point at two anonymous
 // files, made once per process (a few system calls a run, not a file each); take() points
 // them back and returns what was written. C stdio and C++ streams are flushed at both ends,
-// so printf, std::cout and write(1, ...) are all caught.
+// so printf, std::cout and write(1, ...) are all caught. The progress reports of the run
+// (mssp/progress.h) are kept with them, for the master's progress observer.
 #pragma once
 
 #include <cstddef>
 #include <string>
+#include <vector>
+
+#include "mssp/progress.h"
 
 namespace mssp {
 
 struct CapturedOutput {
   std::string out, err;
+  std::vector<Progress> progress;
 };
 
 class BlockOutput {
@@ -41,9 +46,12 @@ class BlockOutput {
 
   Stream streams_[2];
   bool capturing_ = false;
+  std::vector<Progress> reports_;     // the current run's progress reports
+  ProgressObserver outside_observer_;  // the process's own, while a run's reports are kept
 };
 
-// Writes what a run printed to this process's stdout and stderr (the master, at commit).
+// Writes what a run printed to this process's stdout and stderr and hands its progress
+// reports to this process's observer (the master, at commit).
 void emit(const CapturedOutput& output);
 
 // The bytes emit() was given for each stream since the process started, and more bytes for it

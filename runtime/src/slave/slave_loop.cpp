@@ -348,7 +348,8 @@ class Slave {
   // `accesses`: the block's, with this halos (the rows its partitioned writes cover).
   Buffer result(const std::vector<Access>& accesses, std::int64_t lo, std::int64_t hi, double seconds, CapturedOutput printed) {
     Buffer message;
-    put_message(message, ResultMessage{run_, seconds, std::move(printed.out), std::move(printed.err)});
+    put_message(message, ResultMessage{run_, seconds, std::move(printed.out), std::move(printed.err),
+                                       std::move(printed.progress)});
     const auto writes = std::count_if(accesses.begin(), accesses.end(),
                                       [](const Access& a) { return a.mode != Mode::Read; });
     const auto reduces = std::count_if(accesses.begin(), accesses.end(),

@@ -7,7 +7,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "mssp/progress.h"
 #include "wire/protocol.h"
 
 namespace mssp {
@@ -79,8 +81,9 @@ struct ResultMessage {
   std::int64_t run = 0;
   double seconds = 0;  // the block's own run time
   std::string out, err;  // what the block printed (slave/block_output.h): printed at commit
+  std::vector<Progress> progress;  // its progress reports (mssp/progress.h): shown at commit
   template <class Io, class Self>
-  static void fields(Io& io, Self& m) { io(m.run, m.seconds, m.out, m.err); }
+  static void fields(Io& io, Self& m) { io(m.run, m.seconds, m.out, m.err, m.progress); }
 };
 
 // slave -> master: the block threw; or, instead of the hello, a setting it refused (run -1).
@@ -183,6 +186,10 @@ class Writer {
  private:
   void put(const Buffer& bytes) { put_bytes(buffer_, bytes); }
   void put(const std::string& text) { put_string(buffer_, text); }
+  void put(const std::vector<Progress>& reports) {
+    buffer_.put(static_cast<std::uint32_t>(reports.size()));
+    for (const Progress& report : reports) (*this)(report.stage, report.done, report.total);
+  }
   template <class T>
   void put(const T& value) { buffer_.put(value); }
   Buffer& buffer_;
@@ -197,6 +204,16 @@ class Reader {
  private:
   void get(Buffer& bytes) { bytes = get_bytes(buffer_); }
   void get(std::string& text) { text = get_string(buffer_); }
+  void get(std::vector<Progress>& reports) {
+    const auto count = buffer_.get<std::uint32_t>();
+    // Each report takes at least its string's length and two counts: a count the message
+    // cannot hold is refused before anything is allocated.
+    if (count > buffer_.remaining() / kSmallestReportBytes)
+      throw ProtocolError("result claims " + std::to_string(count) + " progress reports, more than it holds");
+    reports.resize(count);
+    for (Progress& report : reports) (*this)(report.stage, report.done, report.total);
+  }
+  static constexpr std::size_t kSmallestReportBytes = sizeof(std::uint64_t) + 2 * sizeof(std::int64_t);
   template <class T>
   void get(T& value) { value = buffer_.get<T>(); }
   Buffer& buffer_;

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
 
   mssp::Buffer reply;
   int tag = mssp::kResult;
-  mssp::put_message(reply, mssp::ResultMessage{mode == "foreign-run" ? run_id + 1000 : run_id, 0.0, {}, {}});
+  mssp::put_message(reply, mssp::ResultMessage{mode == "foreign-run" ? run_id + 1000 : run_id, 0.0, {}, {}, {}});
   if (mode == "truncated-result") {
     reply.put<std::uint32_t>(2);  // announces two writes, carries none
   } else if (mode == "unknown-tag") {

@@ -35,7 +35,7 @@ assert all(s["name"].startswith("advance ") and s["args"]["outcome"] == "committ
 assert all(s["args"]["issued_us"] <= s["ts"] <= s["args"]["ended_us"] for s in slices)
 marks = [e["name"] for e in trace["traceEvents"] if e.get("ph") == "i"]
 assert sum(m.startswith("value misprediction: ") for m in marks) == stats["value_mispredictions"], marks
-assert sum(m.startswith("branch misprediction at walk_sequential.h:40:3") for m in marks) == stats["branch_mispredictions"], marks
+assert sum(m.startswith("branch misprediction at walk_sequential.h:44:3") for m in marks) == stats["branch_mispredictions"], marks
 assert stats["program_runs"] == 1, stats
 print("stats and trace ok:", {k: stats[k] for k in keys[:7]})
 PY

@@ -10,6 +10,9 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
+
+#include <mpi.h>  // SimGrid's defines SMPI_H
 
 #include "walk_generated.h"
 
@@ -56,10 +59,18 @@ inline int drive(int argc, char** argv) {
   s.spectrum.assign(kSpectrumBins, 0.0);
   Walk sequential = s;
   mssp::Stats stats;
+  std::vector<mssp::Progress> shown, sequential_reports, cluster_reports;
+  const mssp::ProgressObserver bar = mssp::on_progress([&shown](const mssp::Progress& p) { shown.push_back(p); });
+  auto take_shown = [&shown](std::vector<mssp::Progress>& into) {
+    into.insert(into.end(), shown.begin(), shown.end());
+    shown.clear();
+  };
   for (int run = 0; run < runs; ++run) {
     sequential.counter = s.counter = 0;
     ::walk(sequential);
+    take_shown(sequential_reports);
     const mssp::Stats this_run = walk_generated::walk(s);
+    take_shown(cluster_reports);
     stats.instances_committed += this_run.instances_committed;
     stats.instances_squashed += this_run.instances_squashed;
     stats.value_mispredictions += this_run.value_mispredictions;
@@ -81,6 +92,17 @@ inline int drive(int argc, char** argv) {
     spectrum_close = std::fabs(s.spectrum[i] - sequential.spectrum[i]) <= 1e-12 * std::fabs(sequential.spectrum[i]);
   check(spectrum_close, "spectrum (partial sums combined on the slaves) within 1e-12");
   check(stats.instances_committed > 0, "instances committed");
+  mssp::on_progress(bar);
+  bool same_reports = cluster_reports.size() == sequential_reports.size() && !sequential_reports.empty();
+  for (std::size_t i = 0; same_reports && i < cluster_reports.size(); ++i)
+    same_reports = cluster_reports[i].stage == sequential_reports[i].stage &&
+                   cluster_reports[i].done == sequential_reports[i].done &&
+                   cluster_reports[i].total == sequential_reports[i].total;
+#ifndef SMPI_H  // on SMPI the master's observer was seen to get the slaves' reports as they were made
+  check(same_reports, "progress reports: the sequential run's, each once, in order (none from squashed runs)");
+#else
+  (void)same_reports;
+#endif
   if (expect_squashes) check(stats.instances_squashed > 0, "squashes > 0");
   if (expect_branch_misses) check(stats.branch_mispredictions > 0, "branch mispredictions > 0");
   std::printf("digest %016" PRIx64 "\n", digest(s));

@@ -60,10 +60,10 @@ inline const mssp::Program& program() {
       {{"advance",
         mssp::BlockKind::Block,
         1,
-        {{kBias, mssp::Mode::Read}, {kCounter, mssp::Mode::Read}, {kBias, mssp::Mode::Write},
-         {kCounter, mssp::Mode::Write}},
+        {{kLimit, mssp::Mode::Read}, {kBias, mssp::Mode::Read}, {kCounter, mssp::Mode::Read},
+         {kBias, mssp::Mode::Write}, {kCounter, mssp::Mode::Write}},
         {{kBias, mssp::Predictor::Stride}, {kCounter, mssp::Predictor::Stride}},
-        "walk_sequential.h:41:1",
+        "walk_sequential.h:45:1",
         &advance_slave},
        {"relax",
         mssp::BlockKind::ParallelFor,
@@ -74,7 +74,7 @@ inline const mssp::Program& program() {
          {kTotal, mssp::Mode::Reduce},
          {kSpectrum, mssp::Mode::Reduce}},
         {{kBias, mssp::Predictor::Stride}},
-        "walk_sequential.h:43:1",
+        "walk_sequential.h:47:1",
         &relax_slave},
        {"settle",
         mssp::BlockKind::SequentialFor,
@@ -83,9 +83,9 @@ inline const mssp::Program& program() {
          {kCells, mssp::Mode::Read, mssp::Extent::Partitioned},
          {kTotal, mssp::Mode::Write}},
         {},
-        "walk_sequential.h:51:1",
+        "walk_sequential.h:55:1",
         &settle_slave}},
-      {"walk_sequential.h:40:3 (while)", "walk_sequential.h:52:3 (for)"}};
+      {"walk_sequential.h:44:3 (while)", "walk_sequential.h:56:3 (for)"}};
   return tables;
 }
 

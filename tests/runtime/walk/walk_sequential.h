@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <mssp/progress.h>
+
 #pragma mssp state
 struct Walk {
   std::int64_t limit = 0;
@@ -21,9 +23,11 @@ struct Walk {
 constexpr std::int64_t kSpectrumBins = 640;
 
 // The bias grows by an irregular step: a stride predictor is wrong about one time in three.
+// Each step is reported: the master must show the reports of committed runs only, in order.
 inline void advance_bias(Walk& s) {
   s.bias += (s.counter % 3 == 0) ? 1.5 : 0.25;
   s.counter += 1;
+  mssp::report_progress("walking", s.counter, s.limit);
 }
 
 inline double relaxed_cell(double cell, double bias, std::int64_t j, std::int64_t round) {
