@@ -43,119 +43,126 @@ namespace radiosity {
 
 // Ids of the state's fields and of the blocks, as the runtime's tables number them.
 namespace mssp_field {
-enum : int { settings, geometryId, patches, sphere, reflectance, emission, emitters, bundles, crossings, shareDivisor, power, unshot, received, sharePerCrossing, emittedPower, unshotLeft, strandedPower, iterations, firstShotSeconds, castSeconds, iterationSeconds, bvhSeconds, transfersStored, hierarchy, hopRows, crossingWeight, entering, leaving, directWeight, transmittance, incomingDivisor, incomingTarget, outgoingTarget, incomingUnshot, outgoingUnshot, incomingReceived, outgoingReceived, incomingShare, outgoingShare, strandedInTransit };
+enum : int { settings, geometryId, patches, sphere, reflectance, emission, emitters, bundles, crossings, shareDivisor, power, unshot, received, sharePerCrossing, emittedPower, unshotLeft, strandedPower, iterations, firstShotSeconds, castSeconds, iterationSeconds, bvhSeconds, transfersStored, hierarchy, lineRows, crossingWeight, entering, leaving, directWeight, transmittance, incomingDivisor, incomingTarget, outgoingTarget, incomingUnshot, outgoingUnshot, incomingReceived, outgoingReceived, incomingShare, outgoingShare, strandedInTransit };
 }  // namespace mssp_field
 namespace mssp_block {
 enum : int { first_shot, accept_first_shot, cast_subscene_lines, transmittance_levels, hierarchy_divisors, hierarchy_shares, hierarchy_deferred_exchange, hierarchy_deferred_absorb, hierarchy_immediate_iteration, cast_lines, share_divisors, deferred_shares, deferred_exchange, deferred_absorb, immediate_iteration };
 }  // namespace mssp_block
 
-// parallel_for first_shot, from radiosity_src/multipath_program.cpp:101
+// parallel_for first_shot, from radiosity_src/multipath_program.cpp:103
 static void mssp_run_first_shot(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:102
-#line 102 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:104
+#line 104 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch bvhWatch;  // the first call on a node builds the BVH; later ones find it
     const EmbreeScene& bvh = sceneBvh(s);
     s.bvhSeconds += bvhWatch.seconds();
     const Stopwatch watch;
-    shootFromEmitters(bvh, s.patches, s.emission, s.reflectance, s.settings.channels, s.emitters,
-                      s.sphere, s.settings.seed, s.settings.firstShotRays, b * s.settings.linesPerBundle,
-                      bundleLength(s.settings.firstShotRays, s.settings.linesPerBundle, b), s.received);
+    const int channels = s.settings.channels;
+    const FirstShotScene scene{bvh, s.patches, {s.emission, channels}, {s.reflectance, channels}, s.emitters, s.sphere};
+    const RayRange rays{s.settings.seed, s.settings.firstShotRays, b * s.settings.linesPerBundle,
+                        bundleLength(s.settings.firstShotRays, s.settings.linesPerBundle, b)};
+    shootFromEmitters(scene, rays, {s.received, channels});
     s.firstShotSeconds += watch.seconds();
   }
-#line 68 "multipath_program_tables.h"
+#line 70 "multipath_program_tables.h"
 }
 
-// block accept_first_shot, from radiosity_src/multipath_program.cpp:113
+// block accept_first_shot, from radiosity_src/multipath_program.cpp:117
 static void mssp_run_accept_first_shot(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:114
-#line 114 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:118
+#line 118 "radiosity_src/multipath_program.cpp"
   s.unshotLeft = absorbReceived(s.received, s.power, s.unshot);
-#line 77 "multipath_program_tables.h"
+#line 79 "multipath_program_tables.h"
 }
 
-// parallel_for cast_subscene_lines, from radiosity_src/multipath_program.cpp:118
+// parallel_for cast_subscene_lines, from radiosity_src/multipath_program.cpp:122
 static void mssp_run_cast_subscene_lines(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:119
-#line 119 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:123
+#line 123 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch bvhWatch;
     const EmbreeScene& bvh = sceneBvh(s);
     s.bvhSeconds += bvhWatch.seconds();
     const Stopwatch watch;
-    const std::vector<LineElement> elements =
-        castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed, b * s.settings.linesPerBundle,
-                          bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering, s.directWeight);
-    countSubsceneCrossings(elements, s.hierarchy, s.crossingWeight, s.entering, s.leaving);
-    s.hopRows[b] = compileHops(elements);
-    s.transfersStored += static_cast<std::int64_t>(s.hopRows[b].size());
+    s.lineRows[b] = castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed,
+                                      b * s.settings.linesPerBundle,
+                                      bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering,
+                                      s.directWeight);
+    countSubsceneCrossings(s.lineRows[b], s.hierarchy, s.crossingWeight, s.entering, s.leaving);
+    s.transfersStored += static_cast<std::int64_t>(s.lineRows[b].size());
     s.castSeconds += watch.seconds();
-    showProgress("casting lines", b + 1, s.settings.bundleCount);
+    mssp::report_progress("casting lines", b + 1, s.settings.bundleCount);
   }
-#line 99 "multipath_program_tables.h"
+#line 101 "multipath_program_tables.h"
 }
 
-// sequential_for transmittance_levels, from radiosity_src/multipath_program.cpp:136
+// sequential_for transmittance_levels, from radiosity_src/multipath_program.cpp:140
 static void mssp_run_transmittance_levels(void* mssp_state, mssp::Buffer& mssp_locals, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
   std::int32_t level;
   mssp::unpack(mssp_locals, level);
-  // from radiosity_src/multipath_program.cpp:138
-#line 138 "radiosity_src/multipath_program.cpp"
-  transmittanceOfLevel(level, s.hopRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
-                       s.incomingTarget, s.outgoingTarget);
-#line 111 "multipath_program_tables.h"
-}
-
-// block hierarchy_divisors, from radiosity_src/multipath_program.cpp:141
-static void mssp_run_hierarchy_divisors(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
-  radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
   // from radiosity_src/multipath_program.cpp:142
 #line 142 "radiosity_src/multipath_program.cpp"
+  transmittanceOfLevel(level, s.lineRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
+                       s.incomingTarget, s.outgoingTarget);
+#line 113 "multipath_program_tables.h"
+}
+
+// block hierarchy_divisors, from radiosity_src/multipath_program.cpp:145
+static void mssp_run_hierarchy_divisors(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
+  radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
+  // from radiosity_src/multipath_program.cpp:146
+#line 146 "radiosity_src/multipath_program.cpp"
   {
-    s.shareDivisor = subsceneShareDivisors(static_cast<ShareBy>(s.settings.shareBy), s.crossingWeight, s.patches);
+    s.shareDivisor = subsceneShareDivisors(s.settings.shareBy, s.crossingWeight, s.patches);
     s.incomingDivisor = incomingDivisors(s.entering, s.directWeight);
   }
-#line 123 "multipath_program_tables.h"
+#line 125 "multipath_program_tables.h"
 }
 
-// block hierarchy_shares, from radiosity_src/multipath_program.cpp:148
+// block hierarchy_shares, from radiosity_src/multipath_program.cpp:152
 static void mssp_run_hierarchy_shares(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:149
-#line 149 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:153
+#line 153 "radiosity_src/multipath_program.cpp"
   {
-    s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
-    regionShares(s.incomingUnshot, s.incomingDivisor, s.settings.channels, s.incomingShare, s.strandedPower);
-    regionShares(s.outgoingUnshot, s.leaving, s.settings.channels, s.outgoingShare, s.strandedPower);
+    const int channels = s.settings.channels;
+    s.sharePerCrossing = sharesPerCrossing({s.unshot, channels}, s.shareDivisor, s.strandedPower);
+    s.incomingShare = sharesPerCrossing({s.incomingUnshot, channels}, s.incomingDivisor, s.strandedPower);
+    s.outgoingShare = sharesPerCrossing({s.outgoingUnshot, channels}, s.leaving, s.strandedPower);
   }
-#line 136 "multipath_program_tables.h"
+#line 139 "multipath_program_tables.h"
 }
 
-// parallel_for hierarchy_deferred_exchange, from radiosity_src/multipath_program.cpp:155
+// parallel_for hierarchy_deferred_exchange, from radiosity_src/multipath_program.cpp:160
 static void mssp_run_hierarchy_deferred_exchange(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:156
-#line 156 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:161
+#line 161 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch watch;
+    const int channels = s.settings.channels;
     const RegionRouting routing{s.transmittance, s.incomingTarget, s.outgoingTarget};
-    exchangeDeferred(s.hopRows[b], s.hierarchy, routing, s.sharePerCrossing, s.incomingShare, s.outgoingShare,
-                     s.reflectance, s.settings.channels, s.received, s.incomingReceived, s.outgoingReceived,
+    const HierarchyPower<ConstColours> shares{
+        {s.sharePerCrossing, channels}, {s.incomingShare, channels}, {s.outgoingShare, channels}};
+    const HierarchyPower<Colours> received{
+        {s.received, channels}, {s.incomingReceived, channels}, {s.outgoingReceived, channels}};
+    exchangeDeferred(s.lineRows[b], s.hierarchy, routing, shares, {s.reflectance, channels}, received,
                      s.strandedInTransit);
     s.iterationSeconds += watch.seconds();
   }
-#line 152 "multipath_program_tables.h"
+#line 159 "multipath_program_tables.h"
 }
 
-// block hierarchy_deferred_absorb, from radiosity_src/multipath_program.cpp:165
+// block hierarchy_deferred_absorb, from radiosity_src/multipath_program.cpp:174
 static void mssp_run_hierarchy_deferred_absorb(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:166
-#line 166 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:175
+#line 175 "radiosity_src/multipath_program.cpp"
   {
     s.unshotLeft = absorbHierarchical(s.received, s.incomingReceived, s.outgoingReceived, s.power, s.unshot,
                                       s.incomingUnshot, s.outgoingUnshot);
@@ -163,32 +170,36 @@ static void mssp_run_hierarchy_deferred_absorb(void* mssp_state, mssp::Buffer&, 
     s.strandedInTransit = 0;
     s.iterations += 1;
   }
-#line 167 "multipath_program_tables.h"
+#line 174 "multipath_program_tables.h"
 }
 
-// block hierarchy_immediate_iteration, from radiosity_src/multipath_program.cpp:174
+// block hierarchy_immediate_iteration, from radiosity_src/multipath_program.cpp:183
 static void mssp_run_hierarchy_immediate_iteration(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:175
-#line 175 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:184
+#line 184 "radiosity_src/multipath_program.cpp"
   {
     const Stopwatch watch;
+    const int channels = s.settings.channels;
     const RegionRouting routing{s.transmittance, s.incomingTarget, s.outgoingTarget};
     const FreshDivisors divisors{s.shareDivisor, s.incomingDivisor, s.leaving};
-    s.unshotLeft = exchangeImmediate(s.hopRows, s.hierarchy, routing, divisors, s.sharePerCrossing,
-                                     s.incomingShare, s.outgoingShare, s.reflectance, s.settings.channels,
-                                     s.unshot, s.incomingUnshot, s.outgoingUnshot, s.power, s.strandedPower);
+    const HierarchyPower<ConstColours> shares{
+        {s.sharePerCrossing, channels}, {s.incomingShare, channels}, {s.outgoingShare, channels}};
+    const HierarchyPower<Colours> unshot{
+        {s.unshot, channels}, {s.incomingUnshot, channels}, {s.outgoingUnshot, channels}};
+    s.unshotLeft = exchangeImmediate(s.lineRows, s.hierarchy, routing, divisors, shares, {s.reflectance, channels},
+                                     unshot, {s.power, channels}, s.strandedPower);
     s.iterations += 1;
     s.iterationSeconds += watch.seconds();
   }
-#line 185 "multipath_program_tables.h"
+#line 196 "multipath_program_tables.h"
 }
 
-// parallel_for cast_lines, from radiosity_src/multipath_program.cpp:189
+// parallel_for cast_lines, from radiosity_src/multipath_program.cpp:202
 static void mssp_run_cast_lines(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:190
-#line 190 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:203
+#line 203 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch bvhWatch;
     const EmbreeScene& bvh = sceneBvh(s);
@@ -199,69 +210,71 @@ static void mssp_run_cast_lines(void* mssp_state, mssp::Buffer&, std::int64_t ms
     countCrossings(s.bundles[b], s.crossings);
     s.transfersStored += static_cast<std::int64_t>(s.bundles[b].size());
     s.castSeconds += watch.seconds();
-    showProgress("casting lines", b + 1, s.settings.bundleCount);
+    mssp::report_progress("casting lines", b + 1, s.settings.bundleCount);
   }
-#line 205 "multipath_program_tables.h"
+#line 216 "multipath_program_tables.h"
 }
 
-// block share_divisors, from radiosity_src/multipath_program.cpp:203
+// block share_divisors, from radiosity_src/multipath_program.cpp:216
 static void mssp_run_share_divisors(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:204
-#line 204 "radiosity_src/multipath_program.cpp"
-  s.shareDivisor = shareDivisors(static_cast<ShareBy>(s.settings.shareBy), s.crossings, s.patches,
+  // from radiosity_src/multipath_program.cpp:217
+#line 217 "radiosity_src/multipath_program.cpp"
+  s.shareDivisor = shareDivisors(s.settings.shareBy, s.crossings, s.patches,
                                  static_cast<double>(s.settings.lines), s.sphere);
-#line 215 "multipath_program_tables.h"
+#line 226 "multipath_program_tables.h"
 }
 
-// block deferred_shares, from radiosity_src/multipath_program.cpp:210
+// block deferred_shares, from radiosity_src/multipath_program.cpp:223
 static void mssp_run_deferred_shares(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:211
-#line 211 "radiosity_src/multipath_program.cpp"
-  s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
-#line 224 "multipath_program_tables.h"
+  // from radiosity_src/multipath_program.cpp:224
+#line 224 "radiosity_src/multipath_program.cpp"
+  s.sharePerCrossing = sharesPerCrossing({s.unshot, s.settings.channels}, s.shareDivisor, s.strandedPower);
+#line 235 "multipath_program_tables.h"
 }
 
-// parallel_for deferred_exchange, from radiosity_src/multipath_program.cpp:213
+// parallel_for deferred_exchange, from radiosity_src/multipath_program.cpp:226
 static void mssp_run_deferred_exchange(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:214
-#line 214 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:227
+#line 227 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch watch;
-    shootDeferred(s.bundles[b], s.sharePerCrossing, s.reflectance, s.settings.channels, s.received);
+    const int channels = s.settings.channels;
+    shootDeferred(s.bundles[b], {s.sharePerCrossing, channels}, {s.reflectance, channels}, {s.received, channels});
     s.iterationSeconds += watch.seconds();
-  }
-#line 237 "multipath_program_tables.h"
-}
-
-// block deferred_absorb, from radiosity_src/multipath_program.cpp:220
-static void mssp_run_deferred_absorb(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
-  radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:221
-#line 221 "radiosity_src/multipath_program.cpp"
-  {
-    s.unshotLeft = absorbReceived(s.received, s.power, s.unshot);
-    s.iterations += 1;
   }
 #line 249 "multipath_program_tables.h"
 }
 
-// block immediate_iteration, from radiosity_src/multipath_program.cpp:226
+// block deferred_absorb, from radiosity_src/multipath_program.cpp:234
+static void mssp_run_deferred_absorb(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
+  radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
+  // from radiosity_src/multipath_program.cpp:235
+#line 235 "radiosity_src/multipath_program.cpp"
+  {
+    s.unshotLeft = absorbReceived(s.received, s.power, s.unshot);
+    s.iterations += 1;
+  }
+#line 261 "multipath_program_tables.h"
+}
+
+// block immediate_iteration, from radiosity_src/multipath_program.cpp:240
 static void mssp_run_immediate_iteration(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:227
-#line 227 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:241
+#line 241 "radiosity_src/multipath_program.cpp"
   {
     const Stopwatch watch;
-    s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
-    s.unshotLeft = shootImmediate(s.bundles, s.sharePerCrossing, s.shareDivisor, s.reflectance,
-                                  s.settings.channels, s.unshot, s.power);
+    const int channels = s.settings.channels;
+    s.sharePerCrossing = sharesPerCrossing({s.unshot, channels}, s.shareDivisor, s.strandedPower);
+    s.unshotLeft = shootImmediate(s.bundles, {s.sharePerCrossing, channels}, s.shareDivisor,
+                                  {s.reflectance, channels}, {s.unshot, channels}, {s.power, channels});
     s.iterations += 1;
     s.iterationSeconds += watch.seconds();
   }
-#line 265 "multipath_program_tables.h"
+#line 278 "multipath_program_tables.h"
 }
 
 // The runtime's tables for this program.
@@ -293,7 +306,7 @@ static const mssp::Program& mssp_program() {
        mssp::field<&radiosity::MultipathState::bvhSeconds>("bvhSeconds"),
        mssp::field<&radiosity::MultipathState::transfersStored>("transfersStored"),
        mssp::field<&radiosity::MultipathState::hierarchy>("hierarchy"),
-       mssp::field<&radiosity::MultipathState::hopRows>("hopRows", mssp::Residence::Slaves),
+       mssp::field<&radiosity::MultipathState::lineRows>("lineRows", mssp::Residence::Slaves),
        mssp::field<&radiosity::MultipathState::crossingWeight>("crossingWeight"),
        mssp::field<&radiosity::MultipathState::entering>("entering"),
        mssp::field<&radiosity::MultipathState::leaving>("leaving"),
@@ -321,7 +334,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::firstShotSeconds, mssp::Mode::Reduce},
          {mssp_field::bvhSeconds, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:101:1", &mssp_run_first_shot},
+        "radiosity_src/multipath_program.cpp:103:1", &mssp_run_first_shot},
        {"accept_first_shot", mssp::BlockKind::Block, 1,
         {{mssp_field::power, mssp::Mode::Read},
          {mssp_field::power, mssp::Mode::Write},
@@ -331,7 +344,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::received, mssp::Mode::Write},
          {mssp_field::unshotLeft, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:113:1", &mssp_run_accept_first_shot},
+        "radiosity_src/multipath_program.cpp:117:1", &mssp_run_accept_first_shot},
        {"cast_subscene_lines", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::geometryId, mssp::Mode::Read},
@@ -340,17 +353,17 @@ static const mssp::Program& mssp_program() {
          {mssp_field::bvhSeconds, mssp::Mode::Reduce},
          {mssp_field::transfersStored, mssp::Mode::Reduce},
          {mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::hopRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
-         {mssp_field::hopRows, mssp::Mode::Write, mssp::Extent::Partitioned},
+         {mssp_field::lineRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
+         {mssp_field::lineRows, mssp::Mode::Write, mssp::Extent::Partitioned},
          {mssp_field::crossingWeight, mssp::Mode::Reduce},
          {mssp_field::entering, mssp::Mode::Reduce},
          {mssp_field::leaving, mssp::Mode::Reduce},
          {mssp_field::directWeight, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:118:1", &mssp_run_cast_subscene_lines},
+        "radiosity_src/multipath_program.cpp:122:1", &mssp_run_cast_subscene_lines},
        {"transmittance_levels", mssp::BlockKind::SequentialFor, 1,
         {{mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::hopRows, mssp::Mode::Read},
+         {mssp_field::lineRows, mssp::Mode::Read},
          {mssp_field::entering, mssp::Mode::Read},
          {mssp_field::leaving, mssp::Mode::Read},
          {mssp_field::directWeight, mssp::Mode::Read},
@@ -362,7 +375,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::outgoingTarget, mssp::Mode::Read},
          {mssp_field::outgoingTarget, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:136:1", &mssp_run_transmittance_levels},
+        "radiosity_src/multipath_program.cpp:140:1", &mssp_run_transmittance_levels},
        {"hierarchy_divisors", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::patches, mssp::Mode::Read},
@@ -372,7 +385,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::directWeight, mssp::Mode::Read},
          {mssp_field::incomingDivisor, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:141:1", &mssp_run_hierarchy_divisors},
+        "radiosity_src/multipath_program.cpp:145:1", &mssp_run_hierarchy_divisors},
        {"hierarchy_shares", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Read},
@@ -384,12 +397,10 @@ static const mssp::Program& mssp_program() {
          {mssp_field::incomingDivisor, mssp::Mode::Read},
          {mssp_field::incomingUnshot, mssp::Mode::Read},
          {mssp_field::outgoingUnshot, mssp::Mode::Read},
-         {mssp_field::incomingShare, mssp::Mode::Read},
          {mssp_field::incomingShare, mssp::Mode::Write},
-         {mssp_field::outgoingShare, mssp::Mode::Read},
          {mssp_field::outgoingShare, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:148:1", &mssp_run_hierarchy_shares},
+        "radiosity_src/multipath_program.cpp:152:1", &mssp_run_hierarchy_shares},
        {"hierarchy_deferred_exchange", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -397,7 +408,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::sharePerCrossing, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Reduce},
          {mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::hopRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
+         {mssp_field::lineRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
          {mssp_field::transmittance, mssp::Mode::Read},
          {mssp_field::incomingTarget, mssp::Mode::Read},
          {mssp_field::outgoingTarget, mssp::Mode::Read},
@@ -407,7 +418,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::outgoingShare, mssp::Mode::Read},
          {mssp_field::strandedInTransit, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:155:1", &mssp_run_hierarchy_deferred_exchange},
+        "radiosity_src/multipath_program.cpp:160:1", &mssp_run_hierarchy_deferred_exchange},
        {"hierarchy_deferred_absorb", mssp::BlockKind::Block, 1,
         {{mssp_field::power, mssp::Mode::Read},
          {mssp_field::power, mssp::Mode::Write},
@@ -431,7 +442,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::strandedInTransit, mssp::Mode::Read},
          {mssp_field::strandedInTransit, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:165:1", &mssp_run_hierarchy_deferred_absorb},
+        "radiosity_src/multipath_program.cpp:174:1", &mssp_run_hierarchy_deferred_absorb},
        {"hierarchy_immediate_iteration", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -449,7 +460,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterationSeconds, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Write},
          {mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::hopRows, mssp::Mode::Read},
+         {mssp_field::lineRows, mssp::Mode::Read},
          {mssp_field::leaving, mssp::Mode::Read},
          {mssp_field::transmittance, mssp::Mode::Read},
          {mssp_field::incomingDivisor, mssp::Mode::Read},
@@ -462,7 +473,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::incomingShare, mssp::Mode::Read},
          {mssp_field::outgoingShare, mssp::Mode::Read}},
         {},
-        "radiosity_src/multipath_program.cpp:174:1", &mssp_run_hierarchy_immediate_iteration},
+        "radiosity_src/multipath_program.cpp:183:1", &mssp_run_hierarchy_immediate_iteration},
        {"cast_lines", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::geometryId, mssp::Mode::Read},
@@ -475,7 +486,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::bvhSeconds, mssp::Mode::Reduce},
          {mssp_field::transfersStored, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:189:1", &mssp_run_cast_lines},
+        "radiosity_src/multipath_program.cpp:202:1", &mssp_run_cast_lines},
        {"share_divisors", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::patches, mssp::Mode::Read},
@@ -483,7 +494,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::crossings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:203:1", &mssp_run_share_divisors},
+        "radiosity_src/multipath_program.cpp:216:1", &mssp_run_share_divisors},
        {"deferred_shares", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Read},
@@ -492,7 +503,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::strandedPower, mssp::Mode::Read},
          {mssp_field::strandedPower, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:210:1", &mssp_run_deferred_shares},
+        "radiosity_src/multipath_program.cpp:223:1", &mssp_run_deferred_shares},
        {"deferred_exchange", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -501,7 +512,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::sharePerCrossing, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:213:1", &mssp_run_deferred_exchange},
+        "radiosity_src/multipath_program.cpp:226:1", &mssp_run_deferred_exchange},
        {"deferred_absorb", mssp::BlockKind::Block, 1,
         {{mssp_field::power, mssp::Mode::Read},
          {mssp_field::power, mssp::Mode::Write},
@@ -513,7 +524,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterations, mssp::Mode::Read},
          {mssp_field::iterations, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:220:1", &mssp_run_deferred_absorb},
+        "radiosity_src/multipath_program.cpp:234:1", &mssp_run_deferred_absorb},
        {"immediate_iteration", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -533,8 +544,8 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterationSeconds, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:226:1", &mssp_run_immediate_iteration}},
-      {"radiosity_src/multipath_program.cpp:116:7 (if)", "radiosity_src/multipath_program.cpp:147:12 (while)", "radiosity_src/multipath_program.cpp:154:11 (if)", "radiosity_src/multipath_program.cpp:187:14 (if)", "radiosity_src/multipath_program.cpp:208:12 (while)", "radiosity_src/multipath_program.cpp:209:11 (if)"}};
+        "radiosity_src/multipath_program.cpp:240:1", &mssp_run_immediate_iteration}},
+      {"radiosity_src/multipath_program.cpp:120:7 (if)", "radiosity_src/multipath_program.cpp:151:12 (while)", "radiosity_src/multipath_program.cpp:159:11 (if)", "radiosity_src/multipath_program.cpp:200:14 (if)", "radiosity_src/multipath_program.cpp:221:12 (while)", "radiosity_src/multipath_program.cpp:222:11 (if)"}};
   return program;
 }
 

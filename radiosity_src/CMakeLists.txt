@@ -18,7 +18,6 @@ add_library(radiosity STATIC
   output_files.cpp
   polygon_geometry.cpp
   power_exchange.cpp
-  progress.cpp
   region_grids.cpp
   run_resources.cpp
   scene.cpp
@@ -42,7 +41,9 @@ target_link_libraries(radiosity PUBLIC embree nlohmann_json::nlohmann_json PkgCo
 
 # The annotated program: the state, the program function and its blocks.
 add_library(radiosity_program STATIC multipath_program.cpp)
-target_link_libraries(radiosity_program PUBLIC radiosity)
+# Blocks report progress through libmssp's progress library (mssp/progress.h), which needs no
+# MPI: the master shows a cluster run's reports, the sequential program its own.
+target_link_libraries(radiosity_program PUBLIC radiosity mssp::progress)
 # The pragmas are for msspc; g++ does not know them.
 target_compile_options(radiosity_program PRIVATE -Wno-unknown-pragmas)
 

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "setting_words.h"
+
 using namespace radiosity;
 
 namespace {
@@ -161,10 +163,10 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& line) {
       ->capture_default_str()->check(numberIn({0, DBL_MAX, true}));
   std::string unshotArg = "immediate", shareByArg = "actual";
   app.add_option("--unshot", unshotArg, "immediate (the original algorithm) or deferred (the parallel form)")
-      ->check(CLI::IsMember({"immediate", "deferred"}))->capture_default_str();
+      ->check(CLI::IsMember(allWords<UnshotMode>()))->capture_default_str();
   app.add_option("--share-by", shareByArg,
                  "split a patch's unshot power by the actual or the expected number of lines crossing it")
-      ->check(CLI::IsMember({"actual", "expected"}))->capture_default_str();
+      ->check(CLI::IsMember(allWords<ShareBy>()))->capture_default_str();
   app.add_option("--tolerance", options.tolerance, "stop when the unshot power left is under this fraction of the emitted")
       ->capture_default_str()->check(numberIn({0, 1, true}));
   app.add_option("--iterations", maxIterations, "stop after this many iterations at the latest")
@@ -186,7 +188,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& line) {
                  "how --lines is shared among subscenes: need (a box's density is the room's times the square root "
                  "of how much smaller its patches are), density (one density everywhere) or patches (sqrt(half box "
                  "surface x patches held) per subscene)")
-      ->check(CLI::IsMember({"density", "patches", "need"}))->capture_default_str();
+      ->check(CLI::IsMember(allWords<HierarchyRequest::Sharing>()))->capture_default_str();
   // An empty path would pass for the option not given: the output asked for, silently not written.
   const CLI::Validator aFile(
       [](std::string& path) { return path.empty() ? std::string("an empty path names no file") : std::string(); },
@@ -219,12 +221,10 @@ std::optional<int> parseCommandLine(int argc, char** argv, CommandLine& line) {
     options.firstShotLines = static_cast<std::int64_t>(firstShotLines);
     options.linesPerBundle = static_cast<std::int64_t>(linesPerBundle);
     options.maxIterations = static_cast<std::int64_t>(maxIterations);
-    options.unshot = unshotArg == "deferred" ? UnshotMode::Deferred : UnshotMode::Immediate;
-    options.shareBy = shareByArg == "expected" ? ShareBy::ExpectedCrossings : ShareBy::ActualCrossings;
+    options.unshot = settingFromWord<UnshotMode>(unshotArg);
+    options.shareBy = settingFromWord<ShareBy>(shareByArg);
     options.hierarchy.mode = parseHierarchyMode(hierarchyArg, options.hierarchy.levels);
-    options.hierarchy.sharing = sharingArg == "patches" ? HierarchyRequest::Sharing::Patches
-                                : sharingArg == "need"  ? HierarchyRequest::Sharing::Need
-                                                        : HierarchyRequest::Sharing::Density;
+    options.hierarchy.sharing = settingFromWord<HierarchyRequest::Sharing>(sharingArg);
     std::tie(line.width, line.height) = parseImageSize(imageSize);
     if (!cameraArg.empty()) line.camera = parseCamera(cameraArg);
   } catch (const InputError& e) {

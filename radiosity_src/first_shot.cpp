@@ -40,13 +40,12 @@ Vec3 cosineDirection(const Vec3& n, double u, double v) {
 
 }  // namespace
 
-EmitterTable tabulateEmitters(const std::vector<Patch>& patches, const std::vector<double>& emission,
-                              int channels, std::int64_t rays) {
+EmitterTable tabulateEmitters(const std::vector<Patch>& patches, ConstColours emission, std::int64_t rays) {
   EmitterTable table;
   double total = 0;
   for (size_t p = 0; p < patches.size(); ++p) {
     double power = 0;
-    for (int c = 0; c < channels; ++c) power += emission[p * channels + c] * patches[p].area;
+    for (int c = 0; c < emission.channels(); ++c) power += emission[p][c] * patches[p].area;
     if (power <= 0) continue;
     total += power;
     table.patch.push_back(static_cast<std::int32_t>(p));
@@ -63,27 +62,27 @@ EmitterTable tabulateEmitters(const std::vector<Patch>& patches, const std::vect
   return table;
 }
 
-void shootFromEmitters(const EmbreeScene& bvh, const std::vector<Patch>& patches,
-                       const std::vector<double>& emission, const std::vector<double>& reflectance,
-                       int channels, const EmitterTable& emitters, const BoundingSphere& sphere,
-                       std::uint64_t seed, std::int64_t totalRays, std::int64_t first, std::int64_t count,
-                       std::vector<double>& received) {
-  const double offset = 1e-7 * sphere.radius;
-  for (std::int64_t r = first; r < first + count; ++r) {
-    const double stratum = (double(r) + 0.5) / double(totalRays);
+void shootFromEmitters(const FirstShotScene& scene, const RayRange& rays, Colours received) {
+  const std::vector<Patch>& patches = scene.patches;
+  const EmitterTable& emitters = scene.emitters;
+  const double offset = 1e-7 * scene.sphere.radius;
+  for (std::int64_t r = rays.first; r < rays.first + rays.count; ++r) {
+    const double stratum = (double(r) + 0.5) / double(rays.total);
     const size_t s = std::min<size_t>(
         std::upper_bound(emitters.cdf.begin(), emitters.cdf.end(), stratum) - emitters.cdf.begin(),
         emitters.cdf.size() - 1);
     const std::int32_t source = emitters.patch[s];
     const Patch& from = patches[source];
-    const auto u = uniform4(seed, RandomStream::FirstShot, static_cast<std::uint64_t>(r));
+    const auto u = uniform4(rays.seed, RandomStream::FirstShot, static_cast<std::uint64_t>(r));
     const Vec3 origin = pointOn(from, u[0], u[1]) + from.normal * offset;
     const Vec3 direction = cosineDirection(from.normal, u[2], u[3]);
-    const RayHit hit = bvh.firstHit(origin, direction, 4 * sphere.radius);
+    const RayHit hit = scene.bvh.firstHit(origin, direction, 4 * scene.sphere.radius);
     if (hit.patch < 0 || dot(patches[hit.patch].normal, direction) >= 0) continue;  // escaped, or a back
-    const size_t to = size_t(hit.patch) * channels, at = size_t(source) * channels;
-    for (int c = 0; c < channels; ++c)
-      received[to + c] += reflectance[to + c] * emission[at + c] * from.area / double(emitters.rays[s]);
+    const auto into = received[hit.patch];
+    const auto rho = scene.reflectance[hit.patch];
+    const auto emitted = scene.emission[source];
+    for (int c = 0; c < received.channels(); ++c)
+      into[c] += rho[c] * emitted[c] * from.area / double(emitters.rays[s]);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "colour_table.h"
 #include "embree_scene.h"
 #include "global_lines.h"
 
@@ -19,17 +20,27 @@ struct EmitterTable {
   std::vector<std::int64_t> rays;
 };
 
-// emission is per patch and channel (W/m^2); emitters with no ray at this N are reported by
-// the caller (their power would be lost).
-EmitterTable tabulateEmitters(const std::vector<Patch>& patches, const std::vector<double>& emission,
-                              int channels, std::int64_t rays);
+// emission is per patch (W/m^2); emitters with no ray at this N are reported by the caller
+// (their power would be lost).
+EmitterTable tabulateEmitters(const std::vector<Patch>& patches, ConstColours emission, std::int64_t rays);
 
-// Rays [first, first + count): adds rho_j * carried power to received[j] for each patch j whose
-// front a ray reaches first.
-void shootFromEmitters(const EmbreeScene& bvh, const std::vector<Patch>& patches,
-                       const std::vector<double>& emission, const std::vector<double>& reflectance,
-                       int channels, const EmitterTable& emitters, const BoundingSphere& sphere,
-                       std::uint64_t seed, std::int64_t totalRays, std::int64_t first, std::int64_t count,
-                       std::vector<double>& received);
+// What the first shot shoots into: the scene, its materials per patch and its emitters.
+struct FirstShotScene {
+  const EmbreeScene& bvh;
+  const std::vector<Patch>& patches;
+  ConstColours emission;     // W/m^2
+  ConstColours reflectance;
+  const EmitterTable& emitters;
+  const BoundingSphere& sphere;
+};
+
+// Rays [first, first + count) of the `total` drawn from `seed` (stratified over all of them).
+struct RayRange {
+  std::uint64_t seed;
+  std::int64_t total, first, count;
+};
+
+// Adds rho_j * carried power to received[j] for each patch j whose front a ray reaches first.
+void shootFromEmitters(const FirstShotScene& scene, const RayRange& rays, Colours received);
 
 }  // namespace radiosity

@@ -11,11 +11,11 @@ namespace {
 using Power = std::array<double, 3>;  // per channel; only the first `channels` are used
 
 // Region power goes to its target region, or is stranded when none can shoot it.
-void depositInRegion(std::int32_t target, const Power& amount, int channels, std::vector<double>& into,
-                     double& stranded) {
-  for (int c = 0; c < channels; ++c)
+template <int kChannels>
+void depositInRegion(std::int32_t target, const Power& amount, Colours into, double& stranded) {
+  for (int c = 0; c < kChannels; ++c)
     if (target < 0) stranded += amount[c];
-    else into[size_t(target) * channels + c] += amount[c];
+    else into[target][c] += amount[c];
 }
 
 // Shoots the shares of the iteration (the deferred part of both forms) and collects arrivals.
@@ -23,44 +23,45 @@ void depositInRegion(std::int32_t target, const Power& amount, int channels, std
 template <int kChannels>
 class DeferredLedger {
  public:
-  DeferredLedger(const RegionRouting& routing, const std::vector<double>& patchShare,
-                 const std::vector<double>& incomingShare, const std::vector<double>& outgoingShare,
-                 const std::vector<double>& reflectance, std::vector<double>& received,
-                 std::vector<double>& incomingReceived, std::vector<double>& outgoingReceived, double& stranded)
-      : routing_(routing), patchShare_(patchShare), incomingShare_(incomingShare), outgoingShare_(outgoingShare),
-        reflectance_(reflectance), received_(received), incomingReceived_(incomingReceived),
-        outgoingReceived_(outgoingReceived), stranded_(stranded) {}
+  DeferredLedger(const RegionRouting& routing, const HierarchyPower<ConstColours>& shares, ConstColours reflectance,
+                 const HierarchyPower<Colours>& received, double& stranded)
+      : routing_(routing), shares_(shares), reflectance_(reflectance), received_(received), stranded_(stranded) {}
 
   void emitPatch(std::int32_t p, double weight, Power& carried) {
-    for (int c = 0; c < channels_; ++c) carried[c] = patchShare_[size_t(p) * channels_ + c] * weight;
+    const auto share = shares_.patch[p];
+    for (int c = 0; c < channels_; ++c) carried[c] = share[c] * weight;
   }
   void emitEntry(std::int32_t r, Power& entryShare, Power& entryFresh) {
-    for (int c = 0; c < channels_; ++c) entryShare[c] = incomingShare_[size_t(r) * channels_ + c], entryFresh[c] = 0;
+    const auto share = shares_.incoming[r];
+    for (int c = 0; c < channels_; ++c) entryShare[c] = share[c], entryFresh[c] = 0;
   }
   void returnEntry(std::int32_t, const Power&) {}
   void emitOutgoing(std::int32_t r, Power& carried) {
-    for (int c = 0; c < channels_; ++c) carried[c] += outgoingShare_[size_t(r) * channels_ + c];
+    const auto share = shares_.outgoing[r];
+    for (int c = 0; c < channels_; ++c) carried[c] += share[c];
   }
   void depositPatch(std::int32_t p, const Power& amount) {
-    const size_t at = size_t(p) * channels_;
-    for (int c = 0; c < channels_; ++c) received_[at + c] += reflectance_[at + c] * amount[c];
+    const auto into = received_.patch[p];
+    const auto rho = reflectance_[p];
+    for (int c = 0; c < channels_; ++c) into[c] += rho[c] * amount[c];
   }
   void depositIncoming(std::int32_t r, const Power& amount) {
-    deposit(routing_.incomingTarget[r], amount, incomingReceived_);
+    deposit(routing_.incomingTarget[r], amount, received_.incoming);
   }
   void depositOutgoing(std::int32_t r, const Power& amount) {
-    deposit(routing_.outgoingTarget[r], amount, outgoingReceived_);
+    deposit(routing_.outgoingTarget[r], amount, received_.outgoing);
   }
 
  private:
-  void deposit(std::int32_t target, const Power& amount, std::vector<double>& into) {
-    depositInRegion(target, amount, channels_, into, stranded_);
+  void deposit(std::int32_t target, const Power& amount, Colours into) {
+    depositInRegion<kChannels>(target, amount, into, stranded_);
   }
 
   const RegionRouting& routing_;
-  const std::vector<double>&patchShare_, &incomingShare_, &outgoingShare_, &reflectance_;
+  const HierarchyPower<ConstColours> shares_;  // views, held by value: one load less an access
+  const ConstColours reflectance_;
   static constexpr int channels_ = kChannels;
-  std::vector<double>&received_, &incomingReceived_, &outgoingReceived_;
+  const HierarchyPower<Colours> received_;
   double& stranded_;
 };
 
@@ -69,70 +70,75 @@ class DeferredLedger {
 template <int kChannels>
 class ImmediateLedger {
  public:
-  ImmediateLedger(const RegionRouting& routing, const FreshDivisors& divisors, const std::vector<double>& patchShare,
-                  const std::vector<double>& incomingShare, const std::vector<double>& outgoingShare,
-                  const std::vector<double>& reflectance, std::vector<double>& fresh,
-                  std::vector<double>& incomingFresh, std::vector<double>& outgoingFresh, std::vector<double>& power,
-                  double& stranded)
-      : routing_(routing), divisors_(divisors), patchShare_(patchShare), incomingShare_(incomingShare),
-        outgoingShare_(outgoingShare), reflectance_(reflectance), fresh_(fresh),
-        incomingFresh_(incomingFresh), outgoingFresh_(outgoingFresh), power_(power), stranded_(stranded) {}
+  ImmediateLedger(const RegionRouting& routing, const FreshDivisors& divisors,
+                  const HierarchyPower<ConstColours>& shares, ConstColours reflectance,
+                  const HierarchyPower<Colours>& fresh, Colours power, double& stranded)
+      : routing_(routing), divisors_(divisors), shares_(shares), reflectance_(reflectance), fresh_(fresh),
+        power_(power), stranded_(stranded) {}
 
   void emitPatch(std::int32_t p, double weight, Power& carried) {
     const double fraction = std::min(1.0, weight / divisors_.patch[p]);
+    const auto fresh = fresh_.patch[p];
+    const auto share = shares_.patch[p];
     for (int c = 0; c < channels_; ++c) {
-      const size_t at = size_t(p) * channels_ + c;
-      const double take = fresh_[at] * fraction;
-      fresh_[at] -= take;
-      carried[c] = patchShare_[at] * weight + take;
+      const double take = fresh[c] * fraction;
+      fresh[c] -= take;
+      carried[c] = share[c] * weight + take;
     }
   }
   void emitEntry(std::int32_t r, Power& entryShare, Power& entryFresh) {
     const double divisor = divisors_.incoming[r];
     const double fraction = divisor > 0 ? std::min(1.0, 1 / divisor) : 0;
+    const auto fresh = fresh_.incoming[r];
+    const auto share = shares_.incoming[r];
     for (int c = 0; c < channels_; ++c) {
-      const size_t at = size_t(r) * channels_ + c;
-      entryShare[c] = incomingShare_[at];
-      entryFresh[c] = incomingFresh_[at] * fraction;
-      incomingFresh_[at] -= entryFresh[c];
+      entryShare[c] = share[c];
+      entryFresh[c] = fresh[c] * fraction;
+      fresh[c] -= entryFresh[c];
     }
   }
   // The fresh power a line took at its near wall and carried across untouched goes back: it
   // was passed on by the parent line already.
   void returnEntry(std::int32_t r, const Power& entryFresh) {
-    for (int c = 0; c < channels_; ++c) incomingFresh_[size_t(r) * channels_ + c] += entryFresh[c];
+    const auto fresh = fresh_.incoming[r];
+    for (int c = 0; c < channels_; ++c) fresh[c] += entryFresh[c];
   }
   void emitOutgoing(std::int32_t r, Power& carried) {
     const double divisor = divisors_.outgoing[r];
     const double fraction = divisor > 0 ? std::min(1.0, 1 / divisor) : 0;
+    const auto fresh = fresh_.outgoing[r];
+    const auto share = shares_.outgoing[r];
     for (int c = 0; c < channels_; ++c) {
-      const size_t at = size_t(r) * channels_ + c;
-      const double take = outgoingFresh_[at] * fraction;
-      outgoingFresh_[at] -= take;
-      carried[c] += outgoingShare_[at] + take;
+      const double take = fresh[c] * fraction;
+      fresh[c] -= take;
+      carried[c] += share[c] + take;
     }
   }
   void depositPatch(std::int32_t p, const Power& amount) {
-    const size_t at = size_t(p) * channels_;
+    const auto fresh = fresh_.patch[p];
+    const auto power = power_[p];
+    const auto rho = reflectance_[p];
     for (int c = 0; c < channels_; ++c) {
-      const double reflected = reflectance_[at + c] * amount[c];
-      fresh_[at + c] += reflected;
-      power_[at + c] += reflected;
+      const double reflected = rho[c] * amount[c];
+      fresh[c] += reflected;
+      power[c] += reflected;
     }
   }
-  void depositIncoming(std::int32_t r, const Power& amount) { deposit(routing_.incomingTarget[r], amount, incomingFresh_); }
-  void depositOutgoing(std::int32_t r, const Power& amount) { deposit(routing_.outgoingTarget[r], amount, outgoingFresh_); }
+  void depositIncoming(std::int32_t r, const Power& amount) { deposit(routing_.incomingTarget[r], amount, fresh_.incoming); }
+  void depositOutgoing(std::int32_t r, const Power& amount) { deposit(routing_.outgoingTarget[r], amount, fresh_.outgoing); }
 
  private:
-  void deposit(std::int32_t target, const Power& amount, std::vector<double>& into) {
-    depositInRegion(target, amount, channels_, into, stranded_);
+  void deposit(std::int32_t target, const Power& amount, Colours into) {
+    depositInRegion<kChannels>(target, amount, into, stranded_);
   }
 
   const RegionRouting& routing_;
   const FreshDivisors& divisors_;
-  const std::vector<double>&patchShare_, &incomingShare_, &outgoingShare_, &reflectance_;
+  const HierarchyPower<ConstColours> shares_;  // views, held by value as in DeferredLedger
+  const ConstColours reflectance_;
   static constexpr int channels_ = kChannels;
-  std::vector<double>&fresh_, &incomingFresh_, &outgoingFresh_, &power_;
+  const HierarchyPower<Colours> fresh_;
+  const Colours power_;
   double& stranded_;
 };
 
@@ -231,53 +237,40 @@ std::vector<double> incomingDivisors(const std::vector<double>& entering, const 
   return divisors;
 }
 
-void regionShares(const std::vector<double>& unshot, const std::vector<double>& divisors, int channels,
-                  std::vector<double>& shares, double& stranded) {
-  shares.assign(unshot.size(), 0.0);
-  for (size_t i = 0; i < unshot.size(); ++i) {
-    const double divisor = divisors[i / channels];
-    if (divisor > 0) shares[i] = unshot[i] / divisor;
-    else stranded += unshot[i];
-  }
-}
-
 void exchangeDeferred(const std::vector<Hop>& hops, const Hierarchy& hierarchy, const RegionRouting& routing,
-                      const std::vector<double>& patchShare, const std::vector<double>& incomingShare,
-                      const std::vector<double>& outgoingShare, const std::vector<double>& reflectance, int channels,
-                      std::vector<double>& received, std::vector<double>& incomingReceived,
-                      std::vector<double>& outgoingReceived, double& stranded) {
+                      const HierarchyPower<ConstColours>& shares, ConstColours reflectance,
+                      const HierarchyPower<Colours>& received, double& stranded) {
   auto run = [&](auto channelCount) {
     constexpr int kChannels = decltype(channelCount)::value;
-    DeferredLedger<kChannels> ledger(routing, patchShare, incomingShare, outgoingShare, reflectance, received,
-                                     incomingReceived, outgoingReceived, stranded);
+    DeferredLedger<kChannels> ledger(routing, shares, reflectance, received, stranded);
     followHops<kChannels>(hops, hierarchy, routing.transmittance, ledger);
   };
-  if (channels == 1) run(std::integral_constant<int, 1>{});
+  if (reflectance.channels() == 1) run(std::integral_constant<int, 1>{});
   else run(std::integral_constant<int, 3>{});
 }
 
 double exchangeImmediate(const std::vector<std::vector<Hop>>& rows, const Hierarchy& hierarchy,
                          const RegionRouting& routing, const FreshDivisors& divisors,
-                         const std::vector<double>& patchShare, const std::vector<double>& incomingShare,
-                         const std::vector<double>& outgoingShare, const std::vector<double>& reflectance,
-                         int channels, std::vector<double>& unshot, std::vector<double>& incomingUnshot,
-                         std::vector<double>& outgoingUnshot, std::vector<double>& power, double& stranded) {
-  std::vector<double> fresh(unshot.size(), 0.0), incomingFresh(incomingUnshot.size(), 0.0),
-      outgoingFresh(outgoingUnshot.size(), 0.0);
+                         const HierarchyPower<ConstColours>& shares, ConstColours reflectance,
+                         const HierarchyPower<Colours>& unshot, Colours power, double& stranded) {
+  std::vector<double> patchFresh(unshot.patch.valueCount(), 0.0), incomingFresh(unshot.incoming.valueCount(), 0.0),
+      outgoingFresh(unshot.outgoing.valueCount(), 0.0);
+  const int channels = reflectance.channels();
+  const HierarchyPower<Colours> fresh{{patchFresh, channels}, {incomingFresh, channels}, {outgoingFresh, channels}};
   auto run = [&](auto channelCount) {
     constexpr int kChannels = decltype(channelCount)::value;
-    ImmediateLedger<kChannels> ledger(routing, divisors, patchShare, incomingShare, outgoingShare, reflectance, fresh,
-                                      incomingFresh, outgoingFresh, power, stranded);
+    ImmediateLedger<kChannels> ledger(routing, divisors, shares, reflectance, fresh, power, stranded);
     for (const auto& row : rows) followHops<kChannels>(row, hierarchy, routing.transmittance, ledger);
   };
   if (channels == 1) run(std::integral_constant<int, 1>{});
   else run(std::integral_constant<int, 3>{});
-  unshot = std::move(fresh);
-  incomingUnshot = std::move(incomingFresh);
-  outgoingUnshot = std::move(outgoingFresh);
-  return std::accumulate(unshot.begin(), unshot.end(), 0.0) +
-         std::accumulate(incomingUnshot.begin(), incomingUnshot.end(), 0.0) +
-         std::accumulate(outgoingUnshot.begin(), outgoingUnshot.end(), 0.0);
+  double left = 0;
+  for (auto [from, to] : {std::pair{&patchFresh, unshot.patch}, {&incomingFresh, unshot.incoming},
+                          {&outgoingFresh, unshot.outgoing}}) {
+    std::copy(from->begin(), from->end(), to.values());
+    left += std::accumulate(from->begin(), from->end(), 0.0);
+  }
+  return left;
 }
 
 double absorbHierarchical(std::vector<double>& received, std::vector<double>& incomingReceived,

@@ -10,8 +10,7 @@
 //     among the box's lines that meet something from there (the fraction that crosses the box
 //     untouched was passed on by the parent line: it is dropped at the far wall); at its far
 //     wall what it carries becomes outgoing power of the region there.
-// Power per patch and channel at p*channels + c; per region and channel at r*channels + c.
-// Patch shares are per unit of line weight (a crossing by a line of box S carries share times
+// Power per patch and per region is a ColourTable (colour_table.h). Patch shares are per unit of line weight (a crossing by a line of box S carries share times
 // S's line weight), so subscenes of different densities shoot consistently.
 #pragma once
 
@@ -31,11 +30,6 @@ std::vector<double> subsceneShareDivisors(ShareBy rule, const std::vector<double
 // something), and its outgoing power (parent lines leaving there).
 std::vector<double> incomingDivisors(const std::vector<double>& entering, const std::vector<double>& directWeight);
 
-// Region power at the start of an iteration, per line that shoots it; power in a region no
-// line shoots from is added to `stranded`.
-void regionShares(const std::vector<double>& unshot, const std::vector<double>& divisors, int channels,
-                  std::vector<double>& shares, double& stranded);
-
 // What region power is shot along (the tables set by transmittanceOfLevel).
 struct RegionRouting {
   const std::vector<double>& transmittance;
@@ -43,14 +37,20 @@ struct RegionRouting {
   const std::vector<std::int32_t>& outgoingTarget;
 };
 
+// Power in the three places it is kept: per patch, and per angular region the power coming
+// into a box there (incoming) and going out of it (outgoing). Shares of an iteration (read),
+// or what arrives during it (written).
+template <class Table>
+struct HierarchyPower {
+  Table patch, incoming, outgoing;
+};
+
 // Deferred form, one row of hops: shoots the shares of this iteration and adds what arrives
-// to the received arrays (patches: times rho; regions: as it comes). Power deposited in a
-// region that nothing can shoot from is added to `stranded`.
+// to `received` (patches: times rho; regions: as it comes). Power deposited in a region that
+// nothing can shoot from is added to `stranded`.
 void exchangeDeferred(const std::vector<Hop>& hops, const Hierarchy& hierarchy, const RegionRouting& routing,
-                      const std::vector<double>& patchShare, const std::vector<double>& incomingShare,
-                      const std::vector<double>& outgoingShare, const std::vector<double>& reflectance, int channels,
-                      std::vector<double>& received, std::vector<double>& incomingReceived,
-                      std::vector<double>& outgoingReceived, double& stranded);
+                      const HierarchyPower<ConstColours>& shares, ConstColours reflectance,
+                      const HierarchyPower<Colours>& received, double& stranded);
 
 // The divisors the immediate form shoots fresh arrivals with: patches, incoming and outgoing
 // regions (fixed fraction 1/divisor per later crossing, as in the flat immediate form).
@@ -66,10 +66,8 @@ struct FreshDivisors {
 // regions); returns it, all channels. `power` gains every reflected watt.
 double exchangeImmediate(const std::vector<std::vector<Hop>>& rows, const Hierarchy& hierarchy,
                          const RegionRouting& routing, const FreshDivisors& divisors,
-                         const std::vector<double>& patchShare, const std::vector<double>& incomingShare,
-                         const std::vector<double>& outgoingShare, const std::vector<double>& reflectance,
-                         int channels, std::vector<double>& unshot, std::vector<double>& incomingUnshot,
-                         std::vector<double>& outgoingUnshot, std::vector<double>& power, double& stranded);
+                         const HierarchyPower<ConstColours>& shares, ConstColours reflectance,
+                         const HierarchyPower<Colours>& unshot, Colours power, double& stranded);
 
 // Deferred form, end of an iteration: received power (patches and regions) becomes unshot,
 // patches' received power is added to their reflected power. Returns the unshot power left.

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "patch.h"
+#include "mesh.h"
 #include "polygon_geometry.h"
 #include "scene.h"
 

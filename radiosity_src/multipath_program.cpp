@@ -5,14 +5,18 @@
 #include <atomic>
 #include <memory>
 
+#include <mssp/progress.h>
+
+#include "colour_table.h"
 #include "embree_scene.h"
 #include "first_shot.h"
 #include "hierarchical_exchange.h"
 #include "line_hops.h"
 #include "line_casting.h"
+#include "mesh.h"
 #include "power_exchange.h"
-#include "progress.h"
 #include "region_grids.h"
+#include "setting_words.h"
 #include "solver.h"
 #include "stopwatch.h"
 #include "subscene_hierarchy.h"
@@ -31,10 +35,10 @@ struct SolverSettings {
   std::int64_t maxIterations = 0;
   std::uint64_t seed = 0;
   std::int32_t channels = 3;
-  std::int32_t unshotMode = 0;  // UnshotMode
-  std::int32_t shareBy = 0;     // ShareBy
-  std::int32_t iterate = 1;     // some surface reflects: indirect light exists
-  std::int32_t hierarchical = 0;  // lines per subscene through virtual walls (else the flat solver)
+  UnshotMode unshotMode = UnshotMode::Immediate;
+  ShareBy shareBy = ShareBy::ActualCrossings;
+  bool iterate = true;        // some surface reflects: indirect light exists
+  bool hierarchical = false;  // lines per subscene through virtual walls (else the flat solver)
   double tolerance = 0;
 };
 
@@ -104,9 +108,11 @@ void solveMultipath(MultipathState& s) {
     const EmbreeScene& bvh = sceneBvh(s);
     s.bvhSeconds += bvhWatch.seconds();
     const Stopwatch watch;
-    shootFromEmitters(bvh, s.patches, s.emission, s.reflectance, s.settings.channels, s.emitters,
-                      s.sphere, s.settings.seed, s.settings.firstShotRays, b * s.settings.linesPerBundle,
-                      bundleLength(s.settings.firstShotRays, s.settings.linesPerBundle, b), s.received);
+    const int channels = s.settings.channels;
+    const FirstShotScene scene{bvh, s.patches, {s.emission, channels}, {s.reflectance, channels}, s.emitters, s.sphere};
+    const RayRange rays{s.settings.seed, s.settings.firstShotRays, b * s.settings.linesPerBundle,
+                        bundleLength(s.settings.firstShotRays, s.settings.linesPerBundle, b)};
+    shootFromEmitters(scene, rays, {s.received, channels});
     s.firstShotSeconds += watch.seconds();
   }
 
@@ -128,7 +134,7 @@ void solveMultipath(MultipathState& s) {
       s.hopRows[b] = compileHops(elements);
       s.transfersStored += static_cast<std::int64_t>(s.hopRows[b].size());
       s.castSeconds += watch.seconds();
-      showProgress("casting lines", b + 1, s.settings.bundleCount);
+      mssp::report_progress("casting lines", b + 1, s.settings.bundleCount);
     }
 
     // Transmittance per angular region, deepest boxes first (a line crossing a deeper box
@@ -140,24 +146,29 @@ void solveMultipath(MultipathState& s) {
 
 #pragma mssp block hierarchy_divisors
     {
-      s.shareDivisor = subsceneShareDivisors(static_cast<ShareBy>(s.settings.shareBy), s.crossingWeight, s.patches);
+      s.shareDivisor = subsceneShareDivisors(s.settings.shareBy, s.crossingWeight, s.patches);
       s.incomingDivisor = incomingDivisors(s.entering, s.directWeight);
     }
 
     while (s.unshotLeft > s.settings.tolerance * s.emittedPower && s.iterations < s.settings.maxIterations) {
 #pragma mssp block hierarchy_shares
       {
-        s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
-        regionShares(s.incomingUnshot, s.incomingDivisor, s.settings.channels, s.incomingShare, s.strandedPower);
-        regionShares(s.outgoingUnshot, s.leaving, s.settings.channels, s.outgoingShare, s.strandedPower);
+        const int channels = s.settings.channels;
+        s.sharePerCrossing = sharesPerCrossing({s.unshot, channels}, s.shareDivisor, s.strandedPower);
+        s.incomingShare = sharesPerCrossing({s.incomingUnshot, channels}, s.incomingDivisor, s.strandedPower);
+        s.outgoingShare = sharesPerCrossing({s.outgoingUnshot, channels}, s.leaving, s.strandedPower);
       }
-      if (s.settings.unshotMode == static_cast<std::int32_t>(UnshotMode::Deferred)) {
+      if (s.settings.unshotMode == UnshotMode::Deferred) {
 #pragma mssp parallel_for hierarchy_deferred_exchange chunk(1) reduce(+: received, incomingReceived, outgoingReceived, strandedInTransit, iterationSeconds)
         for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
           const Stopwatch watch;
+          const int channels = s.settings.channels;
           const RegionRouting routing{s.transmittance, s.incomingTarget, s.outgoingTarget};
-          exchangeDeferred(s.hopRows[b], s.hierarchy, routing, s.sharePerCrossing, s.incomingShare, s.outgoingShare,
-                           s.reflectance, s.settings.channels, s.received, s.incomingReceived, s.outgoingReceived,
+          const HierarchyPower<ConstColours> shares{
+              {s.sharePerCrossing, channels}, {s.incomingShare, channels}, {s.outgoingShare, channels}};
+          const HierarchyPower<Colours> received{
+              {s.received, channels}, {s.incomingReceived, channels}, {s.outgoingReceived, channels}};
+          exchangeDeferred(s.hopRows[b], s.hierarchy, routing, shares, {s.reflectance, channels}, received,
                            s.strandedInTransit);
           s.iterationSeconds += watch.seconds();
         }
@@ -174,11 +185,15 @@ void solveMultipath(MultipathState& s) {
 #pragma mssp block hierarchy_immediate_iteration
         {
           const Stopwatch watch;
+          const int channels = s.settings.channels;
           const RegionRouting routing{s.transmittance, s.incomingTarget, s.outgoingTarget};
           const FreshDivisors divisors{s.shareDivisor, s.incomingDivisor, s.leaving};
-          s.unshotLeft = exchangeImmediate(s.hopRows, s.hierarchy, routing, divisors, s.sharePerCrossing,
-                                           s.incomingShare, s.outgoingShare, s.reflectance, s.settings.channels,
-                                           s.unshot, s.incomingUnshot, s.outgoingUnshot, s.power, s.strandedPower);
+          const HierarchyPower<ConstColours> shares{
+              {s.sharePerCrossing, channels}, {s.incomingShare, channels}, {s.outgoingShare, channels}};
+          const HierarchyPower<Colours> unshot{
+              {s.unshot, channels}, {s.incomingUnshot, channels}, {s.outgoingUnshot, channels}};
+          s.unshotLeft = exchangeImmediate(s.hopRows, s.hierarchy, routing, divisors, shares, {s.reflectance, channels},
+                                           unshot, {s.power, channels}, s.strandedPower);
           s.iterations += 1;
           s.iterationSeconds += watch.seconds();
         }
@@ -197,23 +212,24 @@ void solveMultipath(MultipathState& s) {
       countCrossings(s.bundles[b], s.crossings);
       s.transfersStored += static_cast<std::int64_t>(s.bundles[b].size());
       s.castSeconds += watch.seconds();
-      showProgress("casting lines", b + 1, s.settings.bundleCount);
+      mssp::report_progress("casting lines", b + 1, s.settings.bundleCount);
     }
 
 #pragma mssp block share_divisors
-    s.shareDivisor = shareDivisors(static_cast<ShareBy>(s.settings.shareBy), s.crossings, s.patches,
+    s.shareDivisor = shareDivisors(s.settings.shareBy, s.crossings, s.patches,
                                    static_cast<double>(s.settings.lines), s.sphere);
 
     // Indirect light: iterate until the unshot power left is small.
     while (s.unshotLeft > s.settings.tolerance * s.emittedPower && s.iterations < s.settings.maxIterations) {
-      if (s.settings.unshotMode == static_cast<std::int32_t>(UnshotMode::Deferred)) {
+      if (s.settings.unshotMode == UnshotMode::Deferred) {
 #pragma mssp block deferred_shares
-        s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
+        s.sharePerCrossing = sharesPerCrossing({s.unshot, s.settings.channels}, s.shareDivisor, s.strandedPower);
 
 #pragma mssp parallel_for deferred_exchange chunk(1) reduce(+: received, iterationSeconds)
         for (std::int64_t b = 0; b < s.settings.bundleCount; ++b) {
           const Stopwatch watch;
-          shootDeferred(s.bundles[b], s.sharePerCrossing, s.reflectance, s.settings.channels, s.received);
+          const int channels = s.settings.channels;
+          shootDeferred(s.bundles[b], {s.sharePerCrossing, channels}, {s.reflectance, channels}, {s.received, channels});
           s.iterationSeconds += watch.seconds();
         }
 
@@ -226,9 +242,10 @@ void solveMultipath(MultipathState& s) {
 #pragma mssp block immediate_iteration
         {
           const Stopwatch watch;
-          s.sharePerCrossing = sharesPerCrossing(s.unshot, s.shareDivisor, s.settings.channels, s.strandedPower);
-          s.unshotLeft = shootImmediate(s.bundles, s.sharePerCrossing, s.shareDivisor, s.reflectance,
-                                        s.settings.channels, s.unshot, s.power);
+          const int channels = s.settings.channels;
+          s.sharePerCrossing = sharesPerCrossing({s.unshot, channels}, s.shareDivisor, s.strandedPower);
+          s.unshotLeft = shootImmediate(s.bundles, {s.sharePerCrossing, channels}, s.shareDivisor,
+                                        {s.reflectance, channels}, {s.unshot, channels}, {s.power, channels});
           s.iterations += 1;
           s.iterationSeconds += watch.seconds();
         }
@@ -265,7 +282,7 @@ void allocateHierarchy(MultipathState& s, HierarchyPlan& plan, std::int64_t line
   shareLines(plan.hierarchy, lines, request.sharing);
   if (request.gridsByBudget()) sizeRegionGrids(plan.hierarchy);
   s.hierarchy = plan.hierarchy;
-  s.settings.hierarchical = 1;
+  s.settings.hierarchical = true;
   s.hopRows.resize(s.settings.bundleCount);
   s.crossingWeight.assign(s.patches.size(), 0);
   const size_t regions = static_cast<size_t>(s.hierarchy.regionCount);
@@ -293,13 +310,14 @@ MultipathState initialState(const Scene& scene, const SolverOptions& options, Hi
   const int channels = settings.channels;
   s.reflectance.resize(patchCount * channels);
   s.emission.resize(patchCount * channels);
+  const Colours reflectance(s.reflectance, channels), emission(s.emission, channels);
   bool anyReflects = false;
   for (size_t p = 0; p < patchCount; ++p) {
     const Material& m = scene.materials[s.patches[p].material];
     anyReflects = anyReflects || m.reflects();
     for (int c = 0; c < channels; ++c) {
-      s.reflectance[p * channels + c] = m.reflectance[c];
-      s.emission[p * channels + c] = m.emission[c];
+      reflectance[p][c] = m.reflectance[c];
+      emission[p][c] = m.emission[c];
       s.emittedPower += m.emission[c] * s.patches[p].area;
     }
   }
@@ -310,15 +328,15 @@ MultipathState initialState(const Scene& scene, const SolverOptions& options, Hi
   settings.linesPerBundle = options.linesPerBundle;
   settings.firstShotRays = options.firstShotLines >= 0 ? options.firstShotLines : options.lines;
   settings.firstShotBundleCount = (settings.firstShotRays + settings.linesPerBundle - 1) / settings.linesPerBundle;
-  settings.iterate = anyReflects ? 1 : 0;
+  settings.iterate = anyReflects;
   settings.bundleCount = settings.iterate ? (settings.lines + settings.linesPerBundle - 1) / settings.linesPerBundle : 0;
   settings.maxIterations = options.maxIterations;
   settings.seed = options.seed;
-  settings.unshotMode = static_cast<std::int32_t>(options.unshot);
-  settings.shareBy = static_cast<std::int32_t>(options.shareBy);
+  settings.unshotMode = options.unshot;
+  settings.shareBy = options.shareBy;
   settings.tolerance = options.tolerance;
 
-  s.emitters = tabulateEmitters(s.patches, s.emission, channels, settings.firstShotRays);
+  s.emitters = tabulateEmitters(s.patches, emission, settings.firstShotRays);
   plan = chooseHierarchy(scene, s.patches, options);
   if (plan.hierarchical && !settings.iterate) {
     plan.hierarchical = false;
@@ -378,8 +396,7 @@ RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOp
                     std::to_string(s.emitters.patch.size()) + " emitting patches (direct light)");
   if (s.settings.iterate) {
     effects.push_back(std::string("multipath: ") + std::to_string(s.iterations) + " iterations, " +
-                      (options.unshot == UnshotMode::Deferred ? "deferred" : "immediate") +
-                      " unshot power (indirect light)");
+                      wordFor(options.unshot) + " unshot power (indirect light)");
   } else {
     effects.push_back("multipath skipped: every reflectance is zero, so there is no indirect light");
   }
@@ -414,11 +431,12 @@ Solution solve(const Scene& scene, const SolverOptions& options) {
   solution.summary.meshSeconds = meshSeconds;
   solution.summary.prepareSeconds = prepareSeconds;
   const int channels = s.settings.channels;
+  const ConstColours emission(s.emission, channels), power(s.power, channels);
   solution.radiosity.resize(s.patches.size());
   for (size_t p = 0; p < s.patches.size(); ++p)
     for (int c = 0; c < 3; ++c) {
-      const size_t at = p * channels + (channels == 1 ? 0 : c);
-      solution.radiosity[p][c] = s.emission[at] + s.power[at] / s.patches[p].area;
+      const int channel = channels == 1 ? 0 : c;  // a grey scene's one channel is all three
+      solution.radiosity[p][c] = emission[p][channel] + power[p][channel] / s.patches[p].area;
     }
   solution.patches = std::move(s.patches);
   return solution;

@@ -16,6 +16,7 @@
 
 #include "embree_scene.h"
 #include "global_lines.h"
+#include "setting_words.h"
 
 namespace radiosity {
 
@@ -41,8 +42,8 @@ std::string jsonSummaryText(const Solution& solution, const SolverOptions& optio
   json["patches"] = s.patches;
   json["channels"] = s.channels;
   json["seed"] = options.seed;
-  json["unshot"] = options.unshot == UnshotMode::Deferred ? "deferred" : "immediate";
-  json["share_by"] = options.shareBy == ShareBy::ActualCrossings ? "actual" : "expected";
+  json["unshot"] = wordFor(options.unshot);
+  json["share_by"] = wordFor(options.shareBy);
   json["first_shot_rays"] = s.firstShotRays;
   json["lines_cast"] = s.linesCast;
   json["hits"] = s.transfersStored;

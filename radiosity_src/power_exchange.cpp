@@ -16,23 +16,25 @@ std::vector<double> shareDivisors(ShareBy rule, const std::vector<double>& cross
   return divisors;
 }
 
-std::vector<double> sharesPerCrossing(const std::vector<double>& unshot, const std::vector<double>& divisors,
-                                      int channels, double& stranded) {
-  std::vector<double> shares(unshot.size());
-  for (size_t i = 0; i < unshot.size(); ++i) {
-    const double divisor = divisors[i / channels];
-    if (divisor > 0) shares[i] = unshot[i] / divisor;
-    else stranded += unshot[i];
-  }
-  return shares;
+std::vector<double> sharesPerCrossing(ConstColours unshot, const std::vector<double>& divisors, double& stranded) {
+  std::vector<double> shareValues(unshot.valueCount());
+  const Colours shares(shareValues, unshot.channels());
+  for (size_t i = 0; i < unshot.items(); ++i)
+    for (int c = 0; c < unshot.channels(); ++c) {
+      if (divisors[i] > 0) shares[i][c] = unshot[i][c] / divisors[i];
+      else stranded += unshot[i][c];
+    }
+  return shareValues;
 }
 
-void shootDeferred(const std::vector<Transfer>& transfers, const std::vector<double>& sharePerCrossing,
-                   const std::vector<double>& reflectance, int channels, std::vector<double>& received) {
+void shootDeferred(const std::vector<Transfer>& transfers, ConstColours sharePerCrossing, ConstColours reflectance,
+                   Colours received) {
   for (const Transfer& t : transfers) {
     if (t.to == kNowhere) continue;
-    const size_t from = size_t(t.from) * channels, to = size_t(t.to) * channels;
-    for (int c = 0; c < channels; ++c) received[to + c] += reflectance[to + c] * sharePerCrossing[from + c];
+    const auto share = sharePerCrossing[t.from];
+    const auto rho = reflectance[t.to];
+    const auto into = received[t.to];
+    for (int c = 0; c < received.channels(); ++c) into[c] += rho[c] * share[c];
   }
 }
 
@@ -47,25 +49,26 @@ double absorbReceived(std::vector<double>& received, std::vector<double>& power,
   return left;
 }
 
-double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, const std::vector<double>& sharePerCrossing,
-                      const std::vector<double>& divisors, const std::vector<double>& reflectance, int channels,
-                      std::vector<double>& unshot, std::vector<double>& power) {
-  std::vector<double> fresh(unshot.size(), 0.0);
+double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, ConstColours sharePerCrossing,
+                      const std::vector<double>& divisors, ConstColours reflectance, Colours unshot, Colours power) {
+  std::vector<double> freshValues(unshot.valueCount(), 0.0);
+  const Colours fresh(freshValues, unshot.channels());
   for (const auto& transfers : bundles)
     for (const Transfer& t : transfers) {
       const double freshFraction = std::min(1.0, 1 / divisors[t.from]);
-      const size_t from = size_t(t.from) * channels, to = size_t(t.to) * channels;
-      for (int c = 0; c < channels; ++c) {
-        const double freshShare = fresh[from + c] * freshFraction;
-        fresh[from + c] -= freshShare;
+      const auto freshFrom = fresh[t.from];
+      const auto share = sharePerCrossing[t.from];
+      for (int c = 0; c < fresh.channels(); ++c) {
+        const double freshShare = freshFrom[c] * freshFraction;
+        freshFrom[c] -= freshShare;
         if (t.to == kNowhere) continue;
-        const double reflected = reflectance[to + c] * (sharePerCrossing[from + c] + freshShare);
-        fresh[to + c] += reflected;
-        power[to + c] += reflected;
+        const double reflected = reflectance[t.to][c] * (share[c] + freshShare);
+        fresh[t.to][c] += reflected;
+        power[t.to][c] += reflected;
       }
     }
-  unshot = std::move(fresh);
-  return std::accumulate(unshot.begin(), unshot.end(), 0.0);
+  std::copy(freshValues.begin(), freshValues.end(), unshot.values());
+  return std::accumulate(freshValues.begin(), freshValues.end(), 0.0);
 }
 
 }  // namespace radiosity

@@ -1,9 +1,10 @@
-// Moving power along stored transfers: the multipath iterations, in both forms.
-// Arrays of per-patch power are laid out patch-major: value (patch p, channel c) at p*channels+c.
+// Moving power along stored transfers: the multipath iterations, in both forms. Per-patch
+// power is a ColourTable over the state's flat vectors.
 #pragma once
 
 #include <vector>
 
+#include "colour_table.h"
 #include "line_casting.h"
 
 namespace radiosity {
@@ -19,15 +20,15 @@ std::vector<double> shareDivisors(ShareBy rule, const std::vector<double>& cross
                                   const std::vector<Patch>& patches, double lines,
                                   const BoundingSphere& sphere);
 
-// Deferred form, step 1: the power each crossing of a patch carries this iteration (unshot /
-// divisor). Unshot power on patches that cannot shoot is added to `stranded`.
-std::vector<double> sharesPerCrossing(const std::vector<double>& unshot, const std::vector<double>& divisors,
-                                      int channels, double& stranded);
+// Deferred form, step 1: the power each crossing of an item (a patch, or a region of the
+// hierarchy) carries this iteration (unshot / divisor), in unshot's layout. Unshot power on
+// items that cannot shoot (divisor 0) is added to `stranded`.
+std::vector<double> sharesPerCrossing(ConstColours unshot, const std::vector<double>& divisors, double& stranded);
 
 // Deferred form, step 2 (one bundle of lines; bundles are independent): adds rho_to * share_from
 // to received[to] for every transfer that lands.
-void shootDeferred(const std::vector<Transfer>& transfers, const std::vector<double>& sharePerCrossing,
-                   const std::vector<double>& reflectance, int channels, std::vector<double>& received);
+void shootDeferred(const std::vector<Transfer>& transfers, ConstColours sharePerCrossing, ConstColours reflectance,
+                   Colours received);
 
 // Deferred form, step 3: received power becomes the next iteration's unshot power and is added
 // to the patches' reflected power. Returns the unshot power left (all channels).
@@ -39,8 +40,7 @@ double absorbReceived(std::vector<double>& received, std::vector<double>& power,
 // the fraction 1/divisor of it, so late arrivals are spread over many lines rather than loaded
 // onto the last few. What is still fresh at the end becomes the next iteration's unshot power,
 // which is returned (all channels).
-double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, const std::vector<double>& sharePerCrossing,
-                      const std::vector<double>& divisors, const std::vector<double>& reflectance, int channels,
-                      std::vector<double>& unshot, std::vector<double>& power);
+double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, ConstColours sharePerCrossing,
+                      const std::vector<double>& divisors, ConstColours reflectance, Colours unshot, Colours power);
 
 }  // namespace radiosity

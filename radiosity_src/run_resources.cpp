@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "global_lines.h"
+#include "mesh.h"
 #include "patch.h"
 #include "polygon_geometry.h"
 #include "region_grids.h"

@@ -7,6 +7,7 @@
 
 #include "embree_scene.h"
 #include "line_casting.h"
+#include "mesh.h"
 #include "power_exchange.h"
 #include "scene.h"
 
@@ -69,7 +70,7 @@ void BM_DeferredIteration(benchmark::State& state) {
   const std::vector<double> share(values, 1e-3), reflectance(values, 0.5);
   std::vector<double> received(values, 0.0);
   for (auto _ : state) {
-    shootDeferred(transfers, share, reflectance, 3, received);
+    shootDeferred(transfers, {share, 3}, {reflectance, 3}, {received, 3});
     benchmark::DoNotOptimize(received.data());
   }
   state.SetItemsProcessed(state.iterations() * kLines);

@@ -4,6 +4,7 @@
 
 #include "embree_scene.h"
 #include "line_casting.h"
+#include "mesh.h"
 #include "test_scenes.h"
 
 namespace radiosity::testing {

@@ -7,6 +7,7 @@
 
 #include "embree_scene.h"
 #include "line_hops.h"
+#include "mesh.h"
 #include "subscene_lines.h"
 #include "test_scenes.h"
 #include "transmittance.h"

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "mesh.h"
 #include "mesh_export.h"
 #include "test_scenes.h"
 

@@ -2,6 +2,7 @@
 // meshing and casting, and a camera that cannot render.
 #include <gtest/gtest.h>
 
+#include "mesh.h"
 #include "patch.h"
 #include "run_resources.h"
 #include "scene.h"

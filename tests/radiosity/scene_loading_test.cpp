@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "mesh.h"
 #include "patch.h"
 #include "scene.h"
 

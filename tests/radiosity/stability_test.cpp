@@ -6,6 +6,7 @@
 
 #include "embree_scene.h"
 #include "line_casting.h"
+#include "mesh.h"
 #include "test_scenes.h"
 
 namespace radiosity::testing {
@@ -107,7 +108,7 @@ TEST(Stability, HundredMillionExchangesDoNotDrift) {
   const std::vector<double> share = {0.1, 0.0};
   const std::vector<double> reflectance = {1.0, 0.7};
   std::vector<double> received = {0.0, 0.0};
-  for (int pass = 0; pass < 10; ++pass) shootDeferred(transfers, share, reflectance, 1, received);
+  for (int pass = 0; pass < 10; ++pass) shootDeferred(transfers, {share, 1}, {reflectance, 1}, {received, 1});
   const double exact = 1e8 * 0.1 * 0.7;
   EXPECT_NEAR(received[1], exact, 1e-8 * exact);
   float drifting = 0;  // what a float accumulator would give, to show the test can tell

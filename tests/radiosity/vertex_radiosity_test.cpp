@@ -6,6 +6,7 @@
 #include <map>
 #include <tuple>
 
+#include "mesh.h"
 #include "test_scenes.h"
 #include "vertex_radiosity.h"
 
