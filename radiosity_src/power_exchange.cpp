@@ -49,24 +49,44 @@ double absorbReceived(std::vector<double>& received, std::vector<double>& power,
   return left;
 }
 
-double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, ConstColours sharePerCrossing,
-                      const std::vector<double>& divisors, ConstColours reflectance, Colours unshot, Colours power) {
-  std::vector<double> freshValues(unshot.valueCount(), 0.0);
-  const Colours fresh(freshValues, unshot.channels());
+namespace {
+
+// The channel count is a template parameter so that the per-channel loops unroll, as in the
+// hierarchy's ledgers (a loop over a run-time count of 1 or 3 was vectorised behind alias
+// checks of every table, and the immediate iterations took 1.2 to 1.3 times as long).
+template <int kChannels>
+void shootImmediateWith(const std::vector<std::vector<Transfer>>& bundles, ConstColours sharePerCrossing,
+                        const std::vector<double>& divisors, ConstColours reflectance, Colours fresh, Colours power) {
   for (const auto& transfers : bundles)
     for (const Transfer& t : transfers) {
       const double freshFraction = std::min(1.0, 1 / divisors[t.from]);
       const auto freshFrom = fresh[t.from];
+      if (t.to == kNowhere) {  // what the line takes escapes or meets a back
+        for (int c = 0; c < kChannels; ++c) freshFrom[c] -= freshFrom[c] * freshFraction;
+        continue;
+      }
       const auto share = sharePerCrossing[t.from];
-      for (int c = 0; c < fresh.channels(); ++c) {
+      const auto rho = reflectance[t.to];
+      const auto freshTo = fresh[t.to];
+      const auto powerTo = power[t.to];
+      for (int c = 0; c < kChannels; ++c) {
         const double freshShare = freshFrom[c] * freshFraction;
         freshFrom[c] -= freshShare;
-        if (t.to == kNowhere) continue;
-        const double reflected = reflectance[t.to][c] * (share[c] + freshShare);
-        fresh[t.to][c] += reflected;
-        power[t.to][c] += reflected;
+        const double reflected = rho[c] * (share[c] + freshShare);
+        freshTo[c] += reflected;
+        powerTo[c] += reflected;
       }
     }
+}
+
+}  // namespace
+
+double shootImmediate(const std::vector<std::vector<Transfer>>& bundles, ConstColours sharePerCrossing,
+                      const std::vector<double>& divisors, ConstColours reflectance, Colours unshot, Colours power) {
+  std::vector<double> freshValues(unshot.valueCount(), 0.0);
+  const Colours fresh(freshValues, unshot.channels());
+  if (unshot.channels() == 1) shootImmediateWith<1>(bundles, sharePerCrossing, divisors, reflectance, fresh, power);
+  else shootImmediateWith<3>(bundles, sharePerCrossing, divisors, reflectance, fresh, power);
   std::copy(freshValues.begin(), freshValues.end(), unshot.values());
   return std::accumulate(freshValues.begin(), freshValues.end(), 0.0);
 }
