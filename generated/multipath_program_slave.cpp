@@ -15,16 +15,16 @@
 #include "colour_table.h"
 #include "embree_scene.h"
 #include "first_shot.h"
-#include "hierarchical_exchange.h"
+#include "hierarchy/hierarchical_exchange.h"
+#include "hierarchy/line_hops.h"
+#include "hierarchy/region_grids.h"
+#include "hierarchy/transmittance.h"
 #include "line_casting.h"
 #include "mesh.h"
 #include "power_exchange.h"
 #include "setting_words.h"
 #include "solver.h"
 #include "stopwatch.h"
-#include "subscene_hierarchy.h"
-#include "subscene_lines.h"
-#include "transmittance.h"
 
 namespace radiosity {
 
@@ -75,7 +75,7 @@ struct MultipathState {
   // The hierarchy (settings.hierarchical): subscenes, their lines, and per angular region
   // (r * channels + c for power) the tables and the power in transit through virtual walls.
   Hierarchy hierarchy;
-  std::vector<std::vector<LineElement>> lineRows;  // row b: the elements of the lines of bundle b
+  std::vector<std::vector<Hop>> hopRows;           // row b: the lines of bundle b, compiled into hops
   std::vector<double> crossingWeight;              // per patch: line weight of its crossings
   std::vector<double> entering, leaving, directWeight, transmittance, incomingDivisor;
   std::vector<std::int32_t> incomingTarget, outgoingTarget;
@@ -116,7 +116,7 @@ std::int64_t bundleLength(std::int64_t total, std::int64_t size, std::int64_t bu
 // ---- end of the generated section ----
 
 #line 100 "radiosity_src/multipath_program.cpp"
-// #pragma mssp program scratch(bundles, lineRows)
+// #pragma mssp program scratch(bundles, hopRows)
 void solveMultipath(MultipathState& s) {
 #line 122 "multipath_program_slave.cpp"
   // msspc: the program function runs on the master; a slave runs its blocks.
@@ -134,24 +134,24 @@ namespace {
 // (msspc: master only, removed from the slave)
 
 // The hierarchy the run uses: boxes given by the caller, or what planHierarchy decides.
-#line 276 "radiosity_src/multipath_program.cpp"
+#line 277 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 292 "radiosity_src/multipath_program.cpp"
+#line 294 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 346 "radiosity_src/multipath_program.cpp"
+#line 348 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 370 "radiosity_src/multipath_program.cpp"
+#line 372 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 413 "radiosity_src/multipath_program.cpp"
+#line 415 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
 }  // namespace
 
-#line 439 "radiosity_src/multipath_program.cpp"
+#line 441 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
 }  // namespace radiosity

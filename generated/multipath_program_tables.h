@@ -43,7 +43,7 @@ namespace radiosity {
 
 // Ids of the state's fields and of the blocks, as the runtime's tables number them.
 namespace mssp_field {
-enum : int { settings, geometryId, patches, sphere, reflectance, emission, emitters, bundles, crossings, shareDivisor, power, unshot, received, sharePerCrossing, emittedPower, unshotLeft, strandedPower, iterations, firstShotSeconds, castSeconds, iterationSeconds, bvhSeconds, transfersStored, hierarchy, lineRows, crossingWeight, entering, leaving, directWeight, transmittance, incomingDivisor, incomingTarget, outgoingTarget, incomingUnshot, outgoingUnshot, incomingReceived, outgoingReceived, incomingShare, outgoingShare, strandedInTransit };
+enum : int { settings, geometryId, patches, sphere, reflectance, emission, emitters, bundles, crossings, shareDivisor, power, unshot, received, sharePerCrossing, emittedPower, unshotLeft, strandedPower, iterations, firstShotSeconds, castSeconds, iterationSeconds, bvhSeconds, transfersStored, hierarchy, hopRows, crossingWeight, entering, leaving, directWeight, transmittance, incomingDivisor, incomingTarget, outgoingTarget, incomingUnshot, outgoingUnshot, incomingReceived, outgoingReceived, incomingShare, outgoingShare, strandedInTransit };
 }  // namespace mssp_field
 namespace mssp_block {
 enum : int { first_shot, accept_first_shot, cast_subscene_lines, transmittance_levels, hierarchy_divisors, hierarchy_shares, hierarchy_deferred_exchange, hierarchy_deferred_absorb, hierarchy_immediate_iteration, cast_lines, share_divisors, deferred_shares, deferred_exchange, deferred_absorb, immediate_iteration };
@@ -88,12 +88,12 @@ static void mssp_run_cast_subscene_lines(void* mssp_state, mssp::Buffer&, std::i
     const EmbreeScene& bvh = sceneBvh(s);
     s.bvhSeconds += bvhWatch.seconds();
     const Stopwatch watch;
-    s.lineRows[b] = castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed,
-                                      b * s.settings.linesPerBundle,
-                                      bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering,
-                                      s.directWeight);
-    countSubsceneCrossings(s.lineRows[b], s.hierarchy, s.crossingWeight, s.entering, s.leaving);
-    s.transfersStored += static_cast<std::int64_t>(s.lineRows[b].size());
+    const std::vector<LineElement> elements =
+        castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed, b * s.settings.linesPerBundle,
+                          bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering, s.directWeight);
+    countSubsceneCrossings(elements, s.hierarchy, s.crossingWeight, s.entering, s.leaving);
+    s.hopRows[b] = compileHops(elements);
+    s.transfersStored += static_cast<std::int64_t>(s.hopRows[b].size());
     s.castSeconds += watch.seconds();
     mssp::report_progress("casting lines", b + 1, s.settings.bundleCount);
   }
@@ -107,7 +107,7 @@ static void mssp_run_transmittance_levels(void* mssp_state, mssp::Buffer& mssp_l
   mssp::unpack(mssp_locals, level);
   // from radiosity_src/multipath_program.cpp:142
 #line 142 "radiosity_src/multipath_program.cpp"
-  transmittanceOfLevel(level, s.lineRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
+  transmittanceOfLevel(level, s.hopRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
                        s.incomingTarget, s.outgoingTarget);
 #line 113 "multipath_program_tables.h"
 }
@@ -151,7 +151,7 @@ static void mssp_run_hierarchy_deferred_exchange(void* mssp_state, mssp::Buffer&
         {s.sharePerCrossing, channels}, {s.incomingShare, channels}, {s.outgoingShare, channels}};
     const HierarchyPower<Colours> received{
         {s.received, channels}, {s.incomingReceived, channels}, {s.outgoingReceived, channels}};
-    exchangeDeferred(s.lineRows[b], s.hierarchy, routing, shares, {s.reflectance, channels}, received,
+    exchangeDeferred(s.hopRows[b], s.hierarchy, routing, shares, {s.reflectance, channels}, received,
                      s.strandedInTransit);
     s.iterationSeconds += watch.seconds();
   }
@@ -187,7 +187,7 @@ static void mssp_run_hierarchy_immediate_iteration(void* mssp_state, mssp::Buffe
         {s.sharePerCrossing, channels}, {s.incomingShare, channels}, {s.outgoingShare, channels}};
     const HierarchyPower<Colours> unshot{
         {s.unshot, channels}, {s.incomingUnshot, channels}, {s.outgoingUnshot, channels}};
-    s.unshotLeft = exchangeImmediate(s.lineRows, s.hierarchy, routing, divisors, shares, {s.reflectance, channels},
+    s.unshotLeft = exchangeImmediate(s.hopRows, s.hierarchy, routing, divisors, shares, {s.reflectance, channels},
                                      unshot, {s.power, channels}, s.strandedPower);
     s.iterations += 1;
     s.iterationSeconds += watch.seconds();
@@ -306,7 +306,7 @@ static const mssp::Program& mssp_program() {
        mssp::field<&radiosity::MultipathState::bvhSeconds>("bvhSeconds"),
        mssp::field<&radiosity::MultipathState::transfersStored>("transfersStored"),
        mssp::field<&radiosity::MultipathState::hierarchy>("hierarchy"),
-       mssp::field<&radiosity::MultipathState::lineRows>("lineRows", mssp::Residence::Slaves),
+       mssp::field<&radiosity::MultipathState::hopRows>("hopRows", mssp::Residence::Slaves),
        mssp::field<&radiosity::MultipathState::crossingWeight>("crossingWeight"),
        mssp::field<&radiosity::MultipathState::entering>("entering"),
        mssp::field<&radiosity::MultipathState::leaving>("leaving"),
@@ -353,8 +353,8 @@ static const mssp::Program& mssp_program() {
          {mssp_field::bvhSeconds, mssp::Mode::Reduce},
          {mssp_field::transfersStored, mssp::Mode::Reduce},
          {mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::lineRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
-         {mssp_field::lineRows, mssp::Mode::Write, mssp::Extent::Partitioned},
+         {mssp_field::hopRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
+         {mssp_field::hopRows, mssp::Mode::Write, mssp::Extent::Partitioned},
          {mssp_field::crossingWeight, mssp::Mode::Reduce},
          {mssp_field::entering, mssp::Mode::Reduce},
          {mssp_field::leaving, mssp::Mode::Reduce},
@@ -363,7 +363,7 @@ static const mssp::Program& mssp_program() {
         "radiosity_src/multipath_program.cpp:122:1", &mssp_run_cast_subscene_lines},
        {"transmittance_levels", mssp::BlockKind::SequentialFor, 1,
         {{mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::lineRows, mssp::Mode::Read},
+         {mssp_field::hopRows, mssp::Mode::Read},
          {mssp_field::entering, mssp::Mode::Read},
          {mssp_field::leaving, mssp::Mode::Read},
          {mssp_field::directWeight, mssp::Mode::Read},
@@ -408,7 +408,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::sharePerCrossing, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Reduce},
          {mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::lineRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
+         {mssp_field::hopRows, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
          {mssp_field::transmittance, mssp::Mode::Read},
          {mssp_field::incomingTarget, mssp::Mode::Read},
          {mssp_field::outgoingTarget, mssp::Mode::Read},
@@ -460,7 +460,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterationSeconds, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Write},
          {mssp_field::hierarchy, mssp::Mode::Read},
-         {mssp_field::lineRows, mssp::Mode::Read},
+         {mssp_field::hopRows, mssp::Mode::Read},
          {mssp_field::leaving, mssp::Mode::Read},
          {mssp_field::transmittance, mssp::Mode::Read},
          {mssp_field::incomingDivisor, mssp::Mode::Read},

@@ -10,22 +10,22 @@ add_library(radiosity STATIC
   embree_scene.cpp
   first_shot.cpp
   global_lines.cpp
-  hierarchical_exchange.cpp
+  hierarchy/hierarchical_exchange.cpp
+  hierarchy/line_hops.cpp
+  hierarchy/region_grids.cpp
+  hierarchy/subscene_hierarchy.cpp
+  hierarchy/subscene_lines.cpp
+  hierarchy/transmittance.cpp
+  hierarchy/virtual_walls.cpp
   line_casting.cpp
-  line_hops.cpp
   mesh.cpp
   mesh_export.cpp
   output_files.cpp
   polygon_geometry.cpp
   power_exchange.cpp
-  region_grids.cpp
   run_resources.cpp
   scene.cpp
-  subscene_hierarchy.cpp
-  subscene_lines.cpp
-  transmittance.cpp
   vertex_radiosity.cpp
-  virtual_walls.cpp
 )
 target_include_directories(radiosity PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The built-in scenes: installed, beside the program (bin/../share/mssp/scenes: the top level

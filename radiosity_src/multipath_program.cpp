@@ -10,18 +10,16 @@
 #include "colour_table.h"
 #include "embree_scene.h"
 #include "first_shot.h"
-#include "hierarchical_exchange.h"
-#include "line_hops.h"
+#include "hierarchy/hierarchical_exchange.h"
+#include "hierarchy/line_hops.h"
+#include "hierarchy/region_grids.h"
+#include "hierarchy/transmittance.h"
 #include "line_casting.h"
 #include "mesh.h"
 #include "power_exchange.h"
-#include "region_grids.h"
 #include "setting_words.h"
 #include "solver.h"
 #include "stopwatch.h"
-#include "subscene_hierarchy.h"
-#include "subscene_lines.h"
-#include "transmittance.h"
 
 namespace radiosity {
 

@@ -11,11 +11,11 @@
 #include <sstream>
 
 #include "global_lines.h"
+#include "hierarchy/region_grids.h"
+#include "hierarchy/subscene_hierarchy.h"
 #include "mesh.h"
 #include "patch.h"
 #include "polygon_geometry.h"
-#include "region_grids.h"
-#include "subscene_hierarchy.h"
 
 namespace radiosity {
 namespace {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "hierarchy/subscene_hierarchy.h"
 #include "patch.h"
 #include "power_exchange.h"
 #include "scene.h"
-#include "subscene_hierarchy.h"
 
 namespace radiosity {
 

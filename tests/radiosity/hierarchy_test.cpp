@@ -6,12 +6,12 @@
 #include <cstring>
 
 #include "embree_scene.h"
-#include "line_hops.h"
+#include "hierarchy/line_hops.h"
+#include "hierarchy/subscene_lines.h"
+#include "hierarchy/transmittance.h"
+#include "hierarchy/virtual_walls.h"
 #include "mesh.h"
-#include "subscene_lines.h"
 #include "test_scenes.h"
-#include "transmittance.h"
-#include "virtual_walls.h"
 
 namespace radiosity::testing {
 namespace {

@@ -2,7 +2,7 @@
 // their power reaches, and elements that move nothing leave no hop.
 #include <gtest/gtest.h>
 
-#include "line_hops.h"
+#include "hierarchy/line_hops.h"
 
 namespace radiosity::testing {
 namespace {

@@ -2,7 +2,8 @@
 // parent's crossings, grids given by hand are kept.
 #include <gtest/gtest.h>
 
-#include "region_grids.h"
+#include "hierarchy/region_grids.h"
+#include "mesh.h"
 #include "test_scenes.h"
 
 namespace radiosity::testing {

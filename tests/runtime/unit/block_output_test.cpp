@@ -17,17 +17,17 @@ TEST(Emit, LeavesOutWhatLostRunsPrinted) {
   testing::internal::CaptureStdout();
   testing::internal::CaptureStderr();
   EmittedBytes start = emitted_bytes();
-  emit({"one\n", "warning\n"});
-  emit({"two\n", ""});
+  emit({"one\n", "warning\n", {}});
+  emit({"two\n", "", {}});
   skip_emitted(since(start));  // lost after two lines
 
   start = emitted_bytes();
-  emit({"one\n", "warning\n"});
+  emit({"one\n", "warning\n", {}});
   skip_emitted(since(start));  // lost again, after one line only
 
-  emit({"one\n", "warning\n"});
-  emit({"two\n", ""});
-  emit({"three\n", "done\n"});
+  emit({"one\n", "warning\n", {}});
+  emit({"two\n", "", {}});
+  emit({"three\n", "done\n", {}});
   EXPECT_EQ(testing::internal::GetCapturedStdout(), "one\ntwo\nthree\n");
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "warning\ndone\n");
 }

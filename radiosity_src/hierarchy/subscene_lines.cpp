@@ -1,9 +1,9 @@
-#include "subscene_lines.h"
+#include "hierarchy/subscene_lines.h"
 
 #include <algorithm>
 
+#include "hierarchy/virtual_walls.h"
 #include "line_casting.h"
-#include "virtual_walls.h"
 
 namespace radiosity {
 namespace {

@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "subscene_hierarchy.h"
-#include "line_hops.h"
+#include "hierarchy/subscene_hierarchy.h"
+#include "hierarchy/line_hops.h"
 
 namespace radiosity {
 

@@ -15,8 +15,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "subscene_hierarchy.h"
-#include "subscene_lines.h"
+#include "hierarchy/subscene_hierarchy.h"
+#include "hierarchy/subscene_lines.h"
 
 namespace radiosity {
 

@@ -1,4 +1,4 @@
-#include "line_hops.h"
+#include "hierarchy/line_hops.h"
 
 namespace radiosity {
 namespace {

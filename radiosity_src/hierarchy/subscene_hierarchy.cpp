@@ -1,4 +1,4 @@
-#include "subscene_hierarchy.h"
+#include "hierarchy/subscene_hierarchy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <numeric>
 #include <tuple>
 
+#include "hierarchy/virtual_walls.h"
 #include "scene.h"
-#include "virtual_walls.h"
 
 namespace radiosity {
 namespace {

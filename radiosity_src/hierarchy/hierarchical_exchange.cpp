@@ -1,4 +1,4 @@
-#include "hierarchical_exchange.h"
+#include "hierarchy/hierarchical_exchange.h"
 
 #include <algorithm>
 #include <array>

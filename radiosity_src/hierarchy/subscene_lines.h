@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "embree_scene.h"
-#include "subscene_hierarchy.h"
+#include "hierarchy/subscene_hierarchy.h"
 
 namespace radiosity {
 

@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "global_lines.h"
-#include "subscene_hierarchy.h"
+#include "hierarchy/subscene_hierarchy.h"
 
 namespace radiosity {
 

@@ -16,7 +16,7 @@
 
 #include <vector>
 
-#include "line_hops.h"
+#include "hierarchy/line_hops.h"
 #include "power_exchange.h"
 
 namespace radiosity {

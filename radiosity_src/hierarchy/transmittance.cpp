@@ -1,9 +1,9 @@
-#include "transmittance.h"
+#include "hierarchy/transmittance.h"
 
 #include <algorithm>
 #include <functional>
 
-#include "virtual_walls.h"
+#include "hierarchy/virtual_walls.h"
 
 namespace radiosity {
 namespace {

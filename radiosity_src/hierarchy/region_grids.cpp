@@ -1,9 +1,9 @@
-#include "region_grids.h"
+#include "hierarchy/region_grids.h"
 
 #include <algorithm>
 #include <vector>
 
-#include "virtual_walls.h"
+#include "hierarchy/virtual_walls.h"
 
 namespace radiosity {
 

@@ -1,4 +1,4 @@
-#include "virtual_walls.h"
+#include "hierarchy/virtual_walls.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 // about kParentLinesPerRegion of its parent's crossings.
 #pragma once
 
-#include "subscene_hierarchy.h"
+#include "hierarchy/subscene_hierarchy.h"
 
 namespace radiosity {
 
