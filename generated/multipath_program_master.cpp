@@ -122,7 +122,7 @@ struct MsspFrame {
 
 // The pc states of the step function below, in the order the program runs them.
 namespace mssp_pc {
-enum : int { wait_104, issue_first_shot, issue_accept_first_shot, if_120, wait_123, issue_cast_subscene_lines, wait_141, for_141, issue_transmittance_levels, issue_hierarchy_divisors, while_151, issue_hierarchy_shares, if_159, wait_161, issue_hierarchy_deferred_exchange, issue_hierarchy_deferred_absorb, issue_hierarchy_immediate_iteration, done, if_200, wait_203, issue_cast_lines, issue_share_divisors, while_221, if_222, issue_deferred_shares, wait_227, issue_deferred_exchange, issue_deferred_absorb, issue_immediate_iteration };
+enum : int { wait_104, issue_first_shot, issue_accept_first_shot, if_120, wait_123, issue_cast_subscene_lines, wait_141, for_141, issue_transmittance_levels, issue_hierarchy_divisors, while_153, issue_hierarchy_shares, if_161, wait_163, issue_hierarchy_deferred_exchange, issue_hierarchy_deferred_absorb, issue_hierarchy_immediate_iteration, done, if_206, wait_209, issue_cast_lines, issue_share_divisors, while_227, if_228, issue_deferred_shares, wait_233, issue_deferred_exchange, issue_deferred_absorb, issue_immediate_iteration };
 }  // namespace mssp_pc
 
 // branch site 0, from radiosity_src/multipath_program.cpp:120
@@ -133,42 +133,42 @@ static bool mssp_condition_0(const void* mssp_state, const void*) {
 #line 134 "multipath_program_master.cpp"
 }
 
-// branch site 1, from radiosity_src/multipath_program.cpp:151
+// branch site 1, from radiosity_src/multipath_program.cpp:153
 static bool mssp_condition_1(const void* mssp_state, const void*) {
   const radiosity::MultipathState& s = *static_cast<const radiosity::MultipathState*>(mssp_state);
-#line 151 "radiosity_src/multipath_program.cpp"
+#line 153 "radiosity_src/multipath_program.cpp"
   return s.unshotLeft > s.settings.tolerance * s.emittedPower && s.iterations < s.settings.maxIterations;
 #line 142 "multipath_program_master.cpp"
 }
 
-// branch site 2, from radiosity_src/multipath_program.cpp:159
+// branch site 2, from radiosity_src/multipath_program.cpp:161
 static bool mssp_condition_2(const void* mssp_state, const void*) {
   const radiosity::MultipathState& s = *static_cast<const radiosity::MultipathState*>(mssp_state);
-#line 159 "radiosity_src/multipath_program.cpp"
+#line 161 "radiosity_src/multipath_program.cpp"
   return s.settings.unshotMode == UnshotMode::Deferred;
 #line 150 "multipath_program_master.cpp"
 }
 
-// branch site 3, from radiosity_src/multipath_program.cpp:200
+// branch site 3, from radiosity_src/multipath_program.cpp:206
 static bool mssp_condition_3(const void* mssp_state, const void*) {
   const radiosity::MultipathState& s = *static_cast<const radiosity::MultipathState*>(mssp_state);
-#line 200 "radiosity_src/multipath_program.cpp"
+#line 206 "radiosity_src/multipath_program.cpp"
   return s.settings.iterate;
 #line 158 "multipath_program_master.cpp"
 }
 
-// branch site 4, from radiosity_src/multipath_program.cpp:221
+// branch site 4, from radiosity_src/multipath_program.cpp:227
 static bool mssp_condition_4(const void* mssp_state, const void*) {
   const radiosity::MultipathState& s = *static_cast<const radiosity::MultipathState*>(mssp_state);
-#line 221 "radiosity_src/multipath_program.cpp"
+#line 227 "radiosity_src/multipath_program.cpp"
   return s.unshotLeft > s.settings.tolerance * s.emittedPower && s.iterations < s.settings.maxIterations;
 #line 166 "multipath_program_master.cpp"
 }
 
-// branch site 5, from radiosity_src/multipath_program.cpp:222
+// branch site 5, from radiosity_src/multipath_program.cpp:228
 static bool mssp_condition_5(const void* mssp_state, const void*) {
   const radiosity::MultipathState& s = *static_cast<const radiosity::MultipathState*>(mssp_state);
-#line 222 "radiosity_src/multipath_program.cpp"
+#line 228 "radiosity_src/multipath_program.cpp"
   return s.settings.unshotMode == UnshotMode::Deferred;
 #line 174 "multipath_program_master.cpp"
 }
@@ -194,7 +194,7 @@ static bool mssp_step(mssp::Master& mssp_master, radiosity::MultipathState& s, M
       mssp_frame.pc = mssp_pc::if_120;
       return true;
     case mssp_pc::if_120:  // from radiosity_src/multipath_program.cpp:120
-      mssp_frame.pc = mssp_master.branch(0, {mssp_field::settings}, &mssp_condition_0) ? mssp_pc::wait_123 : mssp_pc::if_200;
+      mssp_frame.pc = mssp_master.branch(0, {mssp_field::settings}, &mssp_condition_0) ? mssp_pc::wait_123 : mssp_pc::if_206;
       return true;
     case mssp_pc::wait_123:  // from radiosity_src/multipath_program.cpp:123
       if (!mssp_master.wait_for({mssp_field::settings})) return true;
@@ -226,100 +226,100 @@ static bool mssp_step(mssp::Master& mssp_master, radiosity::MultipathState& s, M
 #line 227 "multipath_program_master.cpp"
       mssp_frame.pc = mssp_pc::for_141;
       return true;
-    case mssp_pc::issue_hierarchy_divisors:  // from radiosity_src/multipath_program.cpp:145
-#line 145 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_hierarchy_divisors:  // from radiosity_src/multipath_program.cpp:147
+#line 147 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::hierarchy_divisors, mssp::pack());
 #line 233 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_151;
+      mssp_frame.pc = mssp_pc::while_153;
       return true;
-    case mssp_pc::while_151:  // from radiosity_src/multipath_program.cpp:151
+    case mssp_pc::while_153:  // from radiosity_src/multipath_program.cpp:153
       mssp_frame.pc = mssp_master.branch(1, {mssp_field::settings, mssp_field::emittedPower, mssp_field::unshotLeft, mssp_field::iterations}, &mssp_condition_1) ? mssp_pc::issue_hierarchy_shares : mssp_pc::done;
       return true;
-    case mssp_pc::issue_hierarchy_shares:  // from radiosity_src/multipath_program.cpp:152
-#line 152 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_hierarchy_shares:  // from radiosity_src/multipath_program.cpp:154
+#line 154 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::hierarchy_shares, mssp::pack());
 #line 242 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::if_159;
+      mssp_frame.pc = mssp_pc::if_161;
       return true;
-    case mssp_pc::if_159:  // from radiosity_src/multipath_program.cpp:159
-      mssp_frame.pc = mssp_master.branch(2, {mssp_field::settings}, &mssp_condition_2) ? mssp_pc::wait_161 : mssp_pc::issue_hierarchy_immediate_iteration;
+    case mssp_pc::if_161:  // from radiosity_src/multipath_program.cpp:161
+      mssp_frame.pc = mssp_master.branch(2, {mssp_field::settings}, &mssp_condition_2) ? mssp_pc::wait_163 : mssp_pc::issue_hierarchy_immediate_iteration;
       return true;
-    case mssp_pc::wait_161:  // from radiosity_src/multipath_program.cpp:161
+    case mssp_pc::wait_163:  // from radiosity_src/multipath_program.cpp:163
       if (!mssp_master.wait_for({mssp_field::settings})) return true;
       mssp_frame.pc = mssp_pc::issue_hierarchy_deferred_exchange;
       return true;
-    case mssp_pc::issue_hierarchy_deferred_exchange:  // from radiosity_src/multipath_program.cpp:160
-#line 160 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_hierarchy_deferred_exchange:  // from radiosity_src/multipath_program.cpp:162
+#line 162 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::hierarchy_deferred_exchange, static_cast<std::int64_t>(0), static_cast<std::int64_t>(s.settings.bundleCount), mssp::pack());
 #line 255 "multipath_program_master.cpp"
       mssp_frame.pc = mssp_pc::issue_hierarchy_deferred_absorb;
       return true;
-    case mssp_pc::issue_hierarchy_deferred_absorb:  // from radiosity_src/multipath_program.cpp:174
-#line 174 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_hierarchy_deferred_absorb:  // from radiosity_src/multipath_program.cpp:176
+#line 176 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::hierarchy_deferred_absorb, mssp::pack());
 #line 261 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_151;
+      mssp_frame.pc = mssp_pc::while_153;
       return true;
-    case mssp_pc::issue_hierarchy_immediate_iteration:  // from radiosity_src/multipath_program.cpp:183
-#line 183 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_hierarchy_immediate_iteration:  // from radiosity_src/multipath_program.cpp:189
+#line 189 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::hierarchy_immediate_iteration, mssp::pack());
 #line 267 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_151;
+      mssp_frame.pc = mssp_pc::while_153;
       return true;
     case mssp_pc::done:
       return false;
-    case mssp_pc::if_200:  // from radiosity_src/multipath_program.cpp:200
-      mssp_frame.pc = mssp_master.branch(3, {mssp_field::settings}, &mssp_condition_3) ? mssp_pc::wait_203 : mssp_pc::done;
+    case mssp_pc::if_206:  // from radiosity_src/multipath_program.cpp:206
+      mssp_frame.pc = mssp_master.branch(3, {mssp_field::settings}, &mssp_condition_3) ? mssp_pc::wait_209 : mssp_pc::done;
       return true;
-    case mssp_pc::wait_203:  // from radiosity_src/multipath_program.cpp:203
+    case mssp_pc::wait_209:  // from radiosity_src/multipath_program.cpp:209
       if (!mssp_master.wait_for({mssp_field::settings})) return true;
       mssp_frame.pc = mssp_pc::issue_cast_lines;
       return true;
-    case mssp_pc::issue_cast_lines:  // from radiosity_src/multipath_program.cpp:202
-#line 202 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_cast_lines:  // from radiosity_src/multipath_program.cpp:208
+#line 208 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::cast_lines, static_cast<std::int64_t>(0), static_cast<std::int64_t>(s.settings.bundleCount), mssp::pack());
 #line 282 "multipath_program_master.cpp"
       mssp_frame.pc = mssp_pc::issue_share_divisors;
       return true;
-    case mssp_pc::issue_share_divisors:  // from radiosity_src/multipath_program.cpp:216
-#line 216 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_share_divisors:  // from radiosity_src/multipath_program.cpp:222
+#line 222 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::share_divisors, mssp::pack());
 #line 288 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_221;
+      mssp_frame.pc = mssp_pc::while_227;
       return true;
-    case mssp_pc::while_221:  // from radiosity_src/multipath_program.cpp:221
-      mssp_frame.pc = mssp_master.branch(4, {mssp_field::settings, mssp_field::emittedPower, mssp_field::unshotLeft, mssp_field::iterations}, &mssp_condition_4) ? mssp_pc::if_222 : mssp_pc::done;
+    case mssp_pc::while_227:  // from radiosity_src/multipath_program.cpp:227
+      mssp_frame.pc = mssp_master.branch(4, {mssp_field::settings, mssp_field::emittedPower, mssp_field::unshotLeft, mssp_field::iterations}, &mssp_condition_4) ? mssp_pc::if_228 : mssp_pc::done;
       return true;
-    case mssp_pc::if_222:  // from radiosity_src/multipath_program.cpp:222
+    case mssp_pc::if_228:  // from radiosity_src/multipath_program.cpp:228
       mssp_frame.pc = mssp_master.branch(5, {mssp_field::settings}, &mssp_condition_5) ? mssp_pc::issue_deferred_shares : mssp_pc::issue_immediate_iteration;
       return true;
-    case mssp_pc::issue_deferred_shares:  // from radiosity_src/multipath_program.cpp:223
-#line 223 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_deferred_shares:  // from radiosity_src/multipath_program.cpp:229
+#line 229 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::deferred_shares, mssp::pack());
 #line 300 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::wait_227;
+      mssp_frame.pc = mssp_pc::wait_233;
       return true;
-    case mssp_pc::wait_227:  // from radiosity_src/multipath_program.cpp:227
+    case mssp_pc::wait_233:  // from radiosity_src/multipath_program.cpp:233
       if (!mssp_master.wait_for({mssp_field::settings})) return true;
       mssp_frame.pc = mssp_pc::issue_deferred_exchange;
       return true;
-    case mssp_pc::issue_deferred_exchange:  // from radiosity_src/multipath_program.cpp:226
-#line 226 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_deferred_exchange:  // from radiosity_src/multipath_program.cpp:232
+#line 232 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::deferred_exchange, static_cast<std::int64_t>(0), static_cast<std::int64_t>(s.settings.bundleCount), mssp::pack());
 #line 310 "multipath_program_master.cpp"
       mssp_frame.pc = mssp_pc::issue_deferred_absorb;
       return true;
-    case mssp_pc::issue_deferred_absorb:  // from radiosity_src/multipath_program.cpp:234
-#line 234 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_deferred_absorb:  // from radiosity_src/multipath_program.cpp:240
+#line 240 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::deferred_absorb, mssp::pack());
 #line 316 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_221;
+      mssp_frame.pc = mssp_pc::while_227;
       return true;
-    case mssp_pc::issue_immediate_iteration:  // from radiosity_src/multipath_program.cpp:240
-#line 240 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_immediate_iteration:  // from radiosity_src/multipath_program.cpp:246
+#line 246 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::immediate_iteration, mssp::pack());
 #line 322 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_221;
+      mssp_frame.pc = mssp_pc::while_227;
       return true;
     default:
       return false;
@@ -334,7 +334,7 @@ void solveMultipath(MultipathState& s) {
 #line 335 "multipath_program_master.cpp"
   // Translated by msspc: the runtime runs the state machine mssp_step.
   mssp::run_program<radiosity::MultipathState, MsspFrame>(s, &mssp_step);
-#line 253 "radiosity_src/multipath_program.cpp"
+#line 259 "radiosity_src/multipath_program.cpp"
 }
 
 namespace {
@@ -451,7 +451,7 @@ HierarchySummary summarizeHierarchy(const MultipathState& s, const HierarchyPlan
   }
   h.meanTransmittance = hierarchy.regionCount > 0 ? transmittanceSum / hierarchy.regionCount : 1;
   for (const SubsceneBox& box : hierarchy.boxes)
-    h.subscenes.push_back({box.level, box.parent, box.lineCount, box.patchCount, box.childCount, box.empty != 0,
+    h.subscenes.push_back({box.level, box.parent, box.lineCount, box.patchCount, box.childCount, box.empty,
                            box.lo, box.hi});
   return h;
 }

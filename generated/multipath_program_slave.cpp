@@ -122,36 +122,36 @@ void solveMultipath(MultipathState& s) {
   // msspc: the program function runs on the master; a slave runs its blocks.
   (void)s;
   throw std::logic_error("msspc: solveMultipath called on a slave");
-#line 253 "radiosity_src/multipath_program.cpp"
+#line 259 "radiosity_src/multipath_program.cpp"
 }
 
 namespace {
 
-#line 259 "radiosity_src/multipath_program.cpp"
+#line 265 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 264 "radiosity_src/multipath_program.cpp"
+#line 270 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
 // The hierarchy the run uses: boxes given by the caller, or what planHierarchy decides.
-#line 277 "radiosity_src/multipath_program.cpp"
+#line 283 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 294 "radiosity_src/multipath_program.cpp"
+#line 300 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 348 "radiosity_src/multipath_program.cpp"
+#line 354 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 372 "radiosity_src/multipath_program.cpp"
+#line 378 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 415 "radiosity_src/multipath_program.cpp"
+#line 421 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
 }  // namespace
 
-#line 441 "radiosity_src/multipath_program.cpp"
+#line 447 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
 }  // namespace radiosity

@@ -105,44 +105,47 @@ static void mssp_run_transmittance_levels(void* mssp_state, mssp::Buffer& mssp_l
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
   std::int32_t level;
   mssp::unpack(mssp_locals, level);
-  // from radiosity_src/multipath_program.cpp:142
-#line 142 "radiosity_src/multipath_program.cpp"
-  transmittanceOfLevel(level, s.hopRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
-                       s.incomingTarget, s.outgoingTarget);
-#line 113 "multipath_program_tables.h"
+  // from radiosity_src/multipath_program.cpp:141
+#line 141 "radiosity_src/multipath_program.cpp"
+  {
+    const RegionCrossings crossings{s.entering, s.leaving};
+    const RegionTables tables{s.directWeight, s.transmittance, s.incomingTarget, s.outgoingTarget};
+    transmittanceOfLevel(level, s.hopRows, s.hierarchy, crossings, tables);
+  }
+#line 116 "multipath_program_tables.h"
 }
 
-// block hierarchy_divisors, from radiosity_src/multipath_program.cpp:145
+// block hierarchy_divisors, from radiosity_src/multipath_program.cpp:147
 static void mssp_run_hierarchy_divisors(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:146
-#line 146 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:148
+#line 148 "radiosity_src/multipath_program.cpp"
   {
     s.shareDivisor = subsceneShareDivisors(s.settings.shareBy, s.crossingWeight, s.patches);
     s.incomingDivisor = incomingDivisors(s.entering, s.directWeight);
   }
-#line 125 "multipath_program_tables.h"
+#line 128 "multipath_program_tables.h"
 }
 
-// block hierarchy_shares, from radiosity_src/multipath_program.cpp:152
+// block hierarchy_shares, from radiosity_src/multipath_program.cpp:154
 static void mssp_run_hierarchy_shares(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:153
-#line 153 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:155
+#line 155 "radiosity_src/multipath_program.cpp"
   {
     const int channels = s.settings.channels;
     s.sharePerCrossing = sharesPerCrossing({s.unshot, channels}, s.shareDivisor, s.strandedPower);
     s.incomingShare = sharesPerCrossing({s.incomingUnshot, channels}, s.incomingDivisor, s.strandedPower);
     s.outgoingShare = sharesPerCrossing({s.outgoingUnshot, channels}, s.leaving, s.strandedPower);
   }
-#line 139 "multipath_program_tables.h"
+#line 142 "multipath_program_tables.h"
 }
 
-// parallel_for hierarchy_deferred_exchange, from radiosity_src/multipath_program.cpp:160
+// parallel_for hierarchy_deferred_exchange, from radiosity_src/multipath_program.cpp:162
 static void mssp_run_hierarchy_deferred_exchange(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:161
-#line 161 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:163
+#line 163 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch watch;
     const int channels = s.settings.channels;
@@ -155,29 +158,33 @@ static void mssp_run_hierarchy_deferred_exchange(void* mssp_state, mssp::Buffer&
                      s.strandedInTransit);
     s.iterationSeconds += watch.seconds();
   }
-#line 159 "multipath_program_tables.h"
+#line 162 "multipath_program_tables.h"
 }
 
-// block hierarchy_deferred_absorb, from radiosity_src/multipath_program.cpp:174
+// block hierarchy_deferred_absorb, from radiosity_src/multipath_program.cpp:176
 static void mssp_run_hierarchy_deferred_absorb(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:175
-#line 175 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:177
+#line 177 "radiosity_src/multipath_program.cpp"
   {
-    s.unshotLeft = absorbHierarchical(s.received, s.incomingReceived, s.outgoingReceived, s.power, s.unshot,
-                                      s.incomingUnshot, s.outgoingUnshot);
+    const int channels = s.settings.channels;
+    const HierarchyPower<Colours> received{
+        {s.received, channels}, {s.incomingReceived, channels}, {s.outgoingReceived, channels}};
+    const HierarchyPower<Colours> unshot{
+        {s.unshot, channels}, {s.incomingUnshot, channels}, {s.outgoingUnshot, channels}};
+    s.unshotLeft = absorbHierarchical(received, {s.power, channels}, unshot);
     s.strandedPower += s.strandedInTransit;
     s.strandedInTransit = 0;
     s.iterations += 1;
   }
-#line 174 "multipath_program_tables.h"
+#line 181 "multipath_program_tables.h"
 }
 
-// block hierarchy_immediate_iteration, from radiosity_src/multipath_program.cpp:183
+// block hierarchy_immediate_iteration, from radiosity_src/multipath_program.cpp:189
 static void mssp_run_hierarchy_immediate_iteration(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:184
-#line 184 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:190
+#line 190 "radiosity_src/multipath_program.cpp"
   {
     const Stopwatch watch;
     const int channels = s.settings.channels;
@@ -192,14 +199,14 @@ static void mssp_run_hierarchy_immediate_iteration(void* mssp_state, mssp::Buffe
     s.iterations += 1;
     s.iterationSeconds += watch.seconds();
   }
-#line 196 "multipath_program_tables.h"
+#line 203 "multipath_program_tables.h"
 }
 
-// parallel_for cast_lines, from radiosity_src/multipath_program.cpp:202
+// parallel_for cast_lines, from radiosity_src/multipath_program.cpp:208
 static void mssp_run_cast_lines(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:203
-#line 203 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:209
+#line 209 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch bvhWatch;
     const EmbreeScene& bvh = sceneBvh(s);
@@ -212,59 +219,59 @@ static void mssp_run_cast_lines(void* mssp_state, mssp::Buffer&, std::int64_t ms
     s.castSeconds += watch.seconds();
     mssp::report_progress("casting lines", b + 1, s.settings.bundleCount);
   }
-#line 216 "multipath_program_tables.h"
+#line 223 "multipath_program_tables.h"
 }
 
-// block share_divisors, from radiosity_src/multipath_program.cpp:216
+// block share_divisors, from radiosity_src/multipath_program.cpp:222
 static void mssp_run_share_divisors(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:217
-#line 217 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:223
+#line 223 "radiosity_src/multipath_program.cpp"
   s.shareDivisor = shareDivisors(s.settings.shareBy, s.crossings, s.patches,
                                  static_cast<double>(s.settings.lines), s.sphere);
-#line 226 "multipath_program_tables.h"
+#line 233 "multipath_program_tables.h"
 }
 
-// block deferred_shares, from radiosity_src/multipath_program.cpp:223
+// block deferred_shares, from radiosity_src/multipath_program.cpp:229
 static void mssp_run_deferred_shares(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:224
-#line 224 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:230
+#line 230 "radiosity_src/multipath_program.cpp"
   s.sharePerCrossing = sharesPerCrossing({s.unshot, s.settings.channels}, s.shareDivisor, s.strandedPower);
-#line 235 "multipath_program_tables.h"
+#line 242 "multipath_program_tables.h"
 }
 
-// parallel_for deferred_exchange, from radiosity_src/multipath_program.cpp:226
+// parallel_for deferred_exchange, from radiosity_src/multipath_program.cpp:232
 static void mssp_run_deferred_exchange(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:227
-#line 227 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:233
+#line 233 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch watch;
     const int channels = s.settings.channels;
     shootDeferred(s.bundles[b], {s.sharePerCrossing, channels}, {s.reflectance, channels}, {s.received, channels});
     s.iterationSeconds += watch.seconds();
   }
-#line 249 "multipath_program_tables.h"
+#line 256 "multipath_program_tables.h"
 }
 
-// block deferred_absorb, from radiosity_src/multipath_program.cpp:234
+// block deferred_absorb, from radiosity_src/multipath_program.cpp:240
 static void mssp_run_deferred_absorb(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:235
-#line 235 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:241
+#line 241 "radiosity_src/multipath_program.cpp"
   {
     s.unshotLeft = absorbReceived(s.received, s.power, s.unshot);
     s.iterations += 1;
   }
-#line 261 "multipath_program_tables.h"
+#line 268 "multipath_program_tables.h"
 }
 
-// block immediate_iteration, from radiosity_src/multipath_program.cpp:240
+// block immediate_iteration, from radiosity_src/multipath_program.cpp:246
 static void mssp_run_immediate_iteration(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:241
-#line 241 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:247
+#line 247 "radiosity_src/multipath_program.cpp"
   {
     const Stopwatch watch;
     const int channels = s.settings.channels;
@@ -274,7 +281,7 @@ static void mssp_run_immediate_iteration(void* mssp_state, mssp::Buffer&, std::i
     s.iterations += 1;
     s.iterationSeconds += watch.seconds();
   }
-#line 278 "multipath_program_tables.h"
+#line 285 "multipath_program_tables.h"
 }
 
 // The runtime's tables for this program.
@@ -385,7 +392,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::directWeight, mssp::Mode::Read},
          {mssp_field::incomingDivisor, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:145:1", &mssp_run_hierarchy_divisors},
+        "radiosity_src/multipath_program.cpp:147:1", &mssp_run_hierarchy_divisors},
        {"hierarchy_shares", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Read},
@@ -400,7 +407,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::incomingShare, mssp::Mode::Write},
          {mssp_field::outgoingShare, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:152:1", &mssp_run_hierarchy_shares},
+        "radiosity_src/multipath_program.cpp:154:1", &mssp_run_hierarchy_shares},
        {"hierarchy_deferred_exchange", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -418,9 +425,10 @@ static const mssp::Program& mssp_program() {
          {mssp_field::outgoingShare, mssp::Mode::Read},
          {mssp_field::strandedInTransit, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:160:1", &mssp_run_hierarchy_deferred_exchange},
+        "radiosity_src/multipath_program.cpp:162:1", &mssp_run_hierarchy_deferred_exchange},
        {"hierarchy_deferred_absorb", mssp::BlockKind::Block, 1,
-        {{mssp_field::power, mssp::Mode::Read},
+        {{mssp_field::settings, mssp::Mode::Read},
+         {mssp_field::power, mssp::Mode::Read},
          {mssp_field::power, mssp::Mode::Write},
          {mssp_field::unshot, mssp::Mode::Read},
          {mssp_field::unshot, mssp::Mode::Write},
@@ -442,7 +450,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::strandedInTransit, mssp::Mode::Read},
          {mssp_field::strandedInTransit, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:174:1", &mssp_run_hierarchy_deferred_absorb},
+        "radiosity_src/multipath_program.cpp:176:1", &mssp_run_hierarchy_deferred_absorb},
        {"hierarchy_immediate_iteration", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -473,7 +481,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::incomingShare, mssp::Mode::Read},
          {mssp_field::outgoingShare, mssp::Mode::Read}},
         {},
-        "radiosity_src/multipath_program.cpp:183:1", &mssp_run_hierarchy_immediate_iteration},
+        "radiosity_src/multipath_program.cpp:189:1", &mssp_run_hierarchy_immediate_iteration},
        {"cast_lines", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::geometryId, mssp::Mode::Read},
@@ -486,7 +494,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::bvhSeconds, mssp::Mode::Reduce},
          {mssp_field::transfersStored, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:202:1", &mssp_run_cast_lines},
+        "radiosity_src/multipath_program.cpp:208:1", &mssp_run_cast_lines},
        {"share_divisors", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::patches, mssp::Mode::Read},
@@ -494,7 +502,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::crossings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:216:1", &mssp_run_share_divisors},
+        "radiosity_src/multipath_program.cpp:222:1", &mssp_run_share_divisors},
        {"deferred_shares", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Read},
@@ -503,7 +511,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::strandedPower, mssp::Mode::Read},
          {mssp_field::strandedPower, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:223:1", &mssp_run_deferred_shares},
+        "radiosity_src/multipath_program.cpp:229:1", &mssp_run_deferred_shares},
        {"deferred_exchange", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -512,7 +520,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::sharePerCrossing, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:226:1", &mssp_run_deferred_exchange},
+        "radiosity_src/multipath_program.cpp:232:1", &mssp_run_deferred_exchange},
        {"deferred_absorb", mssp::BlockKind::Block, 1,
         {{mssp_field::power, mssp::Mode::Read},
          {mssp_field::power, mssp::Mode::Write},
@@ -524,7 +532,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterations, mssp::Mode::Read},
          {mssp_field::iterations, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:234:1", &mssp_run_deferred_absorb},
+        "radiosity_src/multipath_program.cpp:240:1", &mssp_run_deferred_absorb},
        {"immediate_iteration", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -544,8 +552,8 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterationSeconds, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:240:1", &mssp_run_immediate_iteration}},
-      {"radiosity_src/multipath_program.cpp:120:7 (if)", "radiosity_src/multipath_program.cpp:151:12 (while)", "radiosity_src/multipath_program.cpp:159:11 (if)", "radiosity_src/multipath_program.cpp:200:14 (if)", "radiosity_src/multipath_program.cpp:221:12 (while)", "radiosity_src/multipath_program.cpp:222:11 (if)"}};
+        "radiosity_src/multipath_program.cpp:246:1", &mssp_run_immediate_iteration}},
+      {"radiosity_src/multipath_program.cpp:120:7 (if)", "radiosity_src/multipath_program.cpp:153:12 (while)", "radiosity_src/multipath_program.cpp:161:11 (if)", "radiosity_src/multipath_program.cpp:206:14 (if)", "radiosity_src/multipath_program.cpp:227:12 (while)", "radiosity_src/multipath_program.cpp:228:11 (if)"}};
   return program;
 }
 

@@ -138,9 +138,11 @@ void solveMultipath(MultipathState& s) {
     // Transmittance per angular region, deepest boxes first (a line crossing a deeper box
     // counts that box's transmittance).
 #pragma mssp sequential_for transmittance_levels
-    for (std::int32_t level = s.hierarchy.levels - 1; level >= 1; --level)
-      transmittanceOfLevel(level, s.hopRows, s.hierarchy, s.entering, s.leaving, s.directWeight, s.transmittance,
-                           s.incomingTarget, s.outgoingTarget);
+    for (std::int32_t level = s.hierarchy.levels - 1; level >= 1; --level) {
+      const RegionCrossings crossings{s.entering, s.leaving};
+      const RegionTables tables{s.directWeight, s.transmittance, s.incomingTarget, s.outgoingTarget};
+      transmittanceOfLevel(level, s.hopRows, s.hierarchy, crossings, tables);
+    }
 
 #pragma mssp block hierarchy_divisors
     {
@@ -173,8 +175,12 @@ void solveMultipath(MultipathState& s) {
 
 #pragma mssp block hierarchy_deferred_absorb
         {
-          s.unshotLeft = absorbHierarchical(s.received, s.incomingReceived, s.outgoingReceived, s.power, s.unshot,
-                                            s.incomingUnshot, s.outgoingUnshot);
+          const int channels = s.settings.channels;
+          const HierarchyPower<Colours> received{
+              {s.received, channels}, {s.incomingReceived, channels}, {s.outgoingReceived, channels}};
+          const HierarchyPower<Colours> unshot{
+              {s.unshot, channels}, {s.incomingUnshot, channels}, {s.outgoingUnshot, channels}};
+          s.unshotLeft = absorbHierarchical(received, {s.power, channels}, unshot);
           s.strandedPower += s.strandedInTransit;
           s.strandedInTransit = 0;
           s.iterations += 1;
@@ -366,7 +372,7 @@ HierarchySummary summarizeHierarchy(const MultipathState& s, const HierarchyPlan
   }
   h.meanTransmittance = hierarchy.regionCount > 0 ? transmittanceSum / hierarchy.regionCount : 1;
   for (const SubsceneBox& box : hierarchy.boxes)
-    h.subscenes.push_back({box.level, box.parent, box.lineCount, box.patchCount, box.childCount, box.empty != 0,
+    h.subscenes.push_back({box.level, box.parent, box.lineCount, box.patchCount, box.childCount, box.empty,
                            box.lo, box.hi});
   return h;
 }

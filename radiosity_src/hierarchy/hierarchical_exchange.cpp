@@ -273,17 +273,18 @@ double exchangeImmediate(const std::vector<std::vector<Hop>>& rows, const Hierar
   return left;
 }
 
-double absorbHierarchical(std::vector<double>& received, std::vector<double>& incomingReceived,
-                          std::vector<double>& outgoingReceived, std::vector<double>& power,
-                          std::vector<double>& unshot, std::vector<double>& incomingUnshot,
-                          std::vector<double>& outgoingUnshot) {
-  double left = absorbReceived(received, power, unshot);
-  for (auto [from, to] : {std::pair{&incomingReceived, &incomingUnshot}, {&outgoingReceived, &outgoingUnshot}}) {
-    for (size_t i = 0; i < from->size(); ++i) {
-      (*to)[i] = (*from)[i];
-      left += (*from)[i];
-      (*from)[i] = 0;
-    }
+double absorbHierarchical(const HierarchyPower<Colours>& received, Colours power, const HierarchyPower<Colours>& unshot) {
+  double* const patchPower = power.values();
+  const double* const patchReceived = received.patch.values();
+  for (size_t i = 0; i < received.patch.valueCount(); ++i) patchPower[i] += patchReceived[i];
+  double left = 0;
+  for (auto [from, to] : {std::pair{received.patch, unshot.patch}, {received.incoming, unshot.incoming},
+                          {received.outgoing, unshot.outgoing}}) {
+    double* const first = from.values();
+    double* const last = first + from.valueCount();
+    std::copy(first, last, to.values());
+    left = std::accumulate(first, last, left);
+    std::fill(first, last, 0.0);
   }
   return left;
 }

@@ -71,9 +71,6 @@ double exchangeImmediate(const std::vector<std::vector<Hop>>& rows, const Hierar
 
 // Deferred form, end of an iteration: received power (patches and regions) becomes unshot,
 // patches' received power is added to their reflected power. Returns the unshot power left.
-double absorbHierarchical(std::vector<double>& received, std::vector<double>& incomingReceived,
-                          std::vector<double>& outgoingReceived, std::vector<double>& power,
-                          std::vector<double>& unshot, std::vector<double>& incomingUnshot,
-                          std::vector<double>& outgoingUnshot);
+double absorbHierarchical(const HierarchyPower<Colours>& received, Colours power, const HierarchyPower<Colours>& unshot);
 
 }  // namespace radiosity

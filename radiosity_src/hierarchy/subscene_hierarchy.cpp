@@ -276,7 +276,7 @@ Hierarchy layOut(const std::vector<Patch>& patches, const std::vector<BoxSpec>& 
     bool somethingInside = box.childCount > 0;
     for (size_t p = 0; p < patches.size() && !somethingInside; ++p)
       somethingInside = patchBounds(patches[p]).near(Bounds{box.lo, box.hi}, 0);
-    box.empty = somethingInside ? 0 : 1;
+    box.empty = !somethingInside;
   }
   for (const Patch& p : patches) {
     int at = 0;

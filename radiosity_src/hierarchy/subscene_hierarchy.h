@@ -27,7 +27,7 @@ struct SubsceneBox {
   double lineWeight = 0;      // area measure one of its lines stands for: lineMeasure(lo, hi) / lineCount
   std::int32_t patchCount = 0;  // patches whose centroid is in it and in none of its inner boxes
   double typicalPatchArea = 0;  // of those patches: their mean area (0: none)
-  std::int32_t empty = 0;       // nothing inside: transmittance 1, no line cast
+  bool empty = false;           // nothing inside: transmittance 1, no line cast
 };
 
 struct Hierarchy {

@@ -54,10 +54,9 @@ std::vector<std::int32_t> nearestUsable(const BoxFrames& frames, std::int32_t re
 }  // namespace
 
 void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<Hop>>& rows,
-                          const Hierarchy& hierarchy, const std::vector<double>& entering,
-                          const std::vector<double>& leaving, std::vector<double>& directWeight,
-                          std::vector<double>& transmittance, std::vector<std::int32_t>& incomingTarget,
-                          std::vector<std::int32_t>& outgoingTarget) {
+                          const Hierarchy& hierarchy, const RegionCrossings& crossings, const RegionTables& tables) {
+  const auto& [entering, leaving] = crossings;
+  const auto& [directWeight, transmittance, incomingTarget, outgoingTarget] = tables;
   for (const auto& row : rows)
     for (size_t i = 0; i < row.size(); ++i)
       if (row[i].source == HopSource::Entry && hierarchy.boxes[row[i].subscene].level == level)

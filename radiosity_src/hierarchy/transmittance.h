@@ -18,13 +18,26 @@
 
 namespace radiosity {
 
+// What the lines of the boxes counted per angular region: weight entering the box there and
+// weight of its parent's lines leaving there.
+struct RegionCrossings {
+  const std::vector<double>& entering;
+  const std::vector<double>& leaving;
+};
+
+// The tables set level by level: the weight crossing each region's box without meeting a patch,
+// the transmittance, and the regions power deposited there is shot from (-1: none).
+struct RegionTables {
+  std::vector<double>& directWeight;
+  std::vector<double>& transmittance;
+  std::vector<std::int32_t>& incomingTarget;
+  std::vector<std::int32_t>& outgoingTarget;
+};
+
 // The regions of the boxes at `level`: accumulates `directWeight` from their lines (rows of
 // hops, any order), then sets their transmittance and shooting targets. Needs the
 // transmittances of deeper levels.
 void transmittanceOfLevel(std::int32_t level, const std::vector<std::vector<Hop>>& rows,
-                          const Hierarchy& hierarchy, const std::vector<double>& entering,
-                          const std::vector<double>& leaving, std::vector<double>& directWeight,
-                          std::vector<double>& transmittance, std::vector<std::int32_t>& incomingTarget,
-                          std::vector<std::int32_t>& outgoingTarget);
+                          const Hierarchy& hierarchy, const RegionCrossings& crossings, const RegionTables& tables);
 
 }  // namespace radiosity

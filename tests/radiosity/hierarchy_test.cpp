@@ -198,8 +198,8 @@ BoxTransmittance transmittanceOfBox(const std::vector<Patch>& patches, const Box
     elements = castSubsceneLines(bvh, patches, h, 3, h.boxes[1].firstLine, h.boxes[1].lineCount, out.entering, direct);
   }
   countSubsceneCrossings(elements, h, crossing, out.entering, leaving);
-  transmittanceOfLevel(1, {compileHops(elements)}, h, out.entering, leaving, direct, out.transmittance, incoming,
-                       outgoing);
+  transmittanceOfLevel(1, {compileHops(elements)}, h, {out.entering, leaving},
+                       {direct, out.transmittance, incoming, outgoing});
   return out;
 }
 
