@@ -27,6 +27,7 @@ add_library(mssp
   src/predict/block_predictors.cpp
   src/predict/value_predictor.cpp
   src/process/config.cpp
+  src/process/doorbells.cpp
   src/process/idle_waiter.cpp
   src/process/launch.cpp
   src/process/process_world.cpp

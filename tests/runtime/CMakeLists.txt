@@ -15,6 +15,7 @@ add_executable(runtime_unit_tests
   unit/broadcast_tree_test.cpp
   unit/cached_test.cpp
   unit/codec_test.cpp
+  unit/doorbells_test.cpp
   unit/field_versions_test.cpp
   unit/gathered_body_test.cpp
   unit/instance_sizing_test.cpp

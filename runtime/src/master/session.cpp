@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "process/doorbells.h"
 #include "process/idle_waiter.h"
 #include "report/output_file.h"
 #include "report/stats_file.h"
@@ -155,6 +156,7 @@ void MasterSession::handshake() {
       fail("during the handshake, rank " + std::to_string(message->source) + ": " + e.what());
     }
   }
+  Doorbells::forget_name();  // every slave opened it before its hello
   for (const SlaveProcess& s : slaves) trace.note_slave(s.rank);
   for (const SlaveProcess& s : slaves) {
     Buffer welcome;

@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "process/doorbells.h"
 #include "wire/simulated_mpi.h"
 
 namespace mssp {
@@ -100,7 +101,7 @@ std::size_t shared_memory_eager_limit() { return 0; }
 
 }  // namespace
 
-const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
+const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait, bool doorbells) {
   if (initialized) return world;
   if constexpr (!kSimulatedMpi) prefer_eager_shared_memory_sends();
   // A program that started MPI itself keeps its MPI (it asked for MPI_THREAD_SERIALIZED, which
@@ -127,8 +128,12 @@ const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait) {
       world.idle_policy = IdlePolicy::Sleep;
       break;
   }
-  // Only when every rank is on this node is the master surely reached through shared memory.
-  if (ranks_on_node == world.size) world.eager_bytes_to_master = shared_memory_eager_limit();
+  // Only when every rank is on this node is the master surely reached through shared memory,
+  // and is every message one that rings a bell here.
+  if (ranks_on_node == world.size) {
+    world.eager_bytes_to_master = shared_memory_eager_limit();
+    if (doorbells && !kSimulatedMpi) Doorbells::open(world.rank, world.size);
+  }
   // MPI's name of the node (the host name on a real cluster; the simulated node's name under
   // SMPI, where every rank is an actor of one process, so a slave's pid is no process to ask).
   char host[MPI_MAX_PROCESSOR_NAME] = {};

@@ -20,9 +20,10 @@ struct ProcessWorld {
   std::size_t eager_bytes_to_master = 0;
 };
 
-// MPI_Init_thread (serialized; not again if the program started MPI itself) and the waiting
-// policy; later calls return the same world.
-const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait);
+// MPI_Init_thread (serialized; not again if the program started MPI itself), the waiting
+// policy and, if `doorbells` and they can be used, this node's doorbells (process/doorbells.h);
+// later calls return the same world.
+const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait, bool doorbells);
 void finalize_process_world();
 // A rank of the job was lost (master/recovery.h): MPI is not finalized. Open MPI 4.1's
 // MPI_Finalize waits in a fence of every rank, and after a slave was killed under mpirun's

@@ -1,11 +1,18 @@
 #include "wire/mpi_channel.h"
 
+#include <atomic>
 #include <climits>
 #include <thread>
 
+#include "process/doorbells.h"
 #include "wire/simulated_mpi.h"
 
 namespace mssp {
+namespace {
+// Sends started and not yet complete, over every channel of the process (a slave has several,
+// and its heartbeat thread sends too): while one is, the process must keep calling MPI.
+std::atomic<std::size_t> unfinished_sends{0};
+}  // namespace
 
 std::unique_lock<std::mutex> MpiChannel::lock_mpi() {
   static std::mutex mutex;
@@ -18,7 +25,7 @@ void MpiChannel::idle(IdleWaiter& waiter, int source) {
     MPI_Status status;
     MPI_Probe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
   } else {
-    waiter.pause();
+    waiter.pause(unfinished_sends.load() == 0);
   }
 }
 
@@ -32,6 +39,7 @@ std::optional<Message> MpiChannel::try_receive(int source) {
   MPI_Get_count(&status, MPI_BYTE, &count);
   std::vector<std::uint8_t> bytes(count);
   MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  Doorbells::note_received();
   return Message{status.MPI_SOURCE, status.MPI_TAG, Buffer(std::move(bytes))};
 }
 
@@ -39,7 +47,13 @@ void MpiChannel::send(int destination, Tag tag, GatheredBody body) {
   if (body.size() > static_cast<std::size_t>(INT_MAX))
     throw ProtocolError("message of " + std::to_string(body.size()) + " bytes exceeds MPI's int count");
   outbox_.push_back(Outgoing{MPI_REQUEST_NULL, std::move(body), destination});
-  Outgoing& out = outbox_.back();
+  ++unfinished_sends;
+  start_send(outbox_.back(), tag);
+  Doorbells::ring(destination);
+}
+
+void MpiChannel::start_send(Outgoing& out, Tag tag) {
+  const int destination = out.destination;
   const auto pieces = out.body.pieces();
   const auto lock = lock_mpi();
   if (pieces.size() <= 1) {
@@ -71,6 +85,7 @@ void MpiChannel::progress() {
   for (auto it = outbox_.begin(); it != outbox_.end();) {
     int done = 0;
     MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+    if (done) --unfinished_sends;
     it = done ? outbox_.erase(it) : std::next(it);
   }
 }
@@ -78,7 +93,10 @@ void MpiChannel::progress() {
 void MpiChannel::abandon_sends_to(int destination) {
   for (auto it = outbox_.begin(); it != outbox_.end();) {
     const auto next = std::next(it);
-    if (it->destination == destination) abandoned_.splice(abandoned_.end(), outbox_, it);
+    if (it->destination == destination) {
+      abandoned_.splice(abandoned_.end(), outbox_, it);
+      --unfinished_sends;  // never tested again: no reason to stay awake for it
+    }
     it = next;
   }
 }
@@ -91,6 +109,7 @@ void MpiChannel::adopt_sends_of(MpiChannel& other) {
 void MpiChannel::flush() {
   if constexpr (kSimulatedMpi) {
     for (Outgoing& out : outbox_) MPI_Wait(&out.request, MPI_STATUS_IGNORE);
+    unfinished_sends -= outbox_.size();
     outbox_.clear();
   }
   while (!outbox_.empty()) {

@@ -38,8 +38,9 @@ class MpiChannel {
   void abandon_sends_to(int destination);
   // Takes over `other`'s sends in flight: they complete here (after a reset, nobody waits for them).
   void adopt_sends_of(MpiChannel& other);
-  // Nothing to do until a message from `source` comes: pause (real MPI) or block in
-  // MPI_Probe (simulated MPI).
+  // Nothing to do until a message from `source` comes: pause (real MPI; sleeping until the
+  // doorbell rings when no send of the process is unfinished) or block in MPI_Probe (simulated
+  // MPI). Every send rings its receiver's doorbell.
   void idle(IdleWaiter& waiter, int source = MPI_ANY_SOURCE);
 
   // Every MPI call holds it (not taken on simulated MPI, which runs no second thread).
@@ -51,6 +52,8 @@ class MpiChannel {
     GatheredBody body;
     int destination;
   };
+  void start_send(Outgoing& out, Tag tag);
+
   std::list<Outgoing> outbox_;
   std::list<Outgoing> abandoned_;
 };
