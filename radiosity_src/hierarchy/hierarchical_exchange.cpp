@@ -66,79 +66,87 @@ class DeferredLedger {
 };
 
 // The immediate form: arrivals go into fresh power (and patches' reflected power), which
-// later crossings shoot at a fixed fraction each, besides the shares of the iteration.
+// later crossings shoot at a fixed fraction each, besides the shares of the iteration. What a
+// hop reads and writes of a patch or a region lies together in one slot, where the state keeps
+// one table per quantity: an iteration is bound by fetching them, at random places, per hop
+// (on the gallery at 1e6 lines the slots took a quarter off the iterations, same bits).
+template <int kChannels>
+struct PatchSlot {
+  double share[kChannels], fresh[kChannels], reflectance[kChannels], power[kChannels];
+  double divisor;
+};
+
+template <int kChannels>
+struct RegionSlot {
+  double incomingShare[kChannels], incomingFresh[kChannels], outgoingShare[kChannels], outgoingFresh[kChannels];
+  double incomingFraction, outgoingFraction;  // of the fresh power, per line that shoots it
+  std::int32_t incomingTarget, outgoingTarget;
+};
+
+// The fraction of a region's fresh power each of its `divisor` lines shoots.
+double freshFraction(double divisor) { return divisor > 0 ? std::min(1.0, 1 / divisor) : 0; }
+
 template <int kChannels>
 class ImmediateLedger {
  public:
-  ImmediateLedger(const RegionRouting& routing, const FreshDivisors& divisors,
-                  const HierarchyPower<ConstColours>& shares, ConstColours reflectance,
-                  const HierarchyPower<Colours>& fresh, Colours power, double& stranded)
-      : routing_(routing), divisors_(divisors), shares_(shares), reflectance_(reflectance), fresh_(fresh),
-        power_(power), stranded_(stranded) {}
+  ImmediateLedger(std::vector<PatchSlot<kChannels>>& patches, std::vector<RegionSlot<kChannels>>& regions,
+                  double& stranded)
+      : patches_(patches), regions_(regions), stranded_(stranded) {}
 
   void emitPatch(std::int32_t p, double weight, Power& carried) {
-    const double fraction = std::min(1.0, weight / divisors_.patch[p]);
-    const auto fresh = fresh_.patch[p];
-    const auto share = shares_.patch[p];
-    for (int c = 0; c < channels_; ++c) {
-      const double take = fresh[c] * fraction;
-      fresh[c] -= take;
-      carried[c] = share[c] * weight + take;
+    PatchSlot<kChannels>& slot = patches_[p];
+    const double fraction = std::min(1.0, weight / slot.divisor);
+    for (int c = 0; c < kChannels; ++c) {
+      const double take = slot.fresh[c] * fraction;
+      slot.fresh[c] -= take;
+      carried[c] = slot.share[c] * weight + take;
     }
   }
   void emitEntry(std::int32_t r, Power& entryShare, Power& entryFresh) {
-    const double divisor = divisors_.incoming[r];
-    const double fraction = divisor > 0 ? std::min(1.0, 1 / divisor) : 0;
-    const auto fresh = fresh_.incoming[r];
-    const auto share = shares_.incoming[r];
-    for (int c = 0; c < channels_; ++c) {
-      entryShare[c] = share[c];
-      entryFresh[c] = fresh[c] * fraction;
-      fresh[c] -= entryFresh[c];
+    RegionSlot<kChannels>& slot = regions_[r];
+    for (int c = 0; c < kChannels; ++c) {
+      entryShare[c] = slot.incomingShare[c];
+      entryFresh[c] = slot.incomingFresh[c] * slot.incomingFraction;
+      slot.incomingFresh[c] -= entryFresh[c];
     }
   }
   // The fresh power a line took at its near wall and carried across untouched goes back: it
   // was passed on by the parent line already.
   void returnEntry(std::int32_t r, const Power& entryFresh) {
-    const auto fresh = fresh_.incoming[r];
-    for (int c = 0; c < channels_; ++c) fresh[c] += entryFresh[c];
+    for (int c = 0; c < kChannels; ++c) regions_[r].incomingFresh[c] += entryFresh[c];
   }
   void emitOutgoing(std::int32_t r, Power& carried) {
-    const double divisor = divisors_.outgoing[r];
-    const double fraction = divisor > 0 ? std::min(1.0, 1 / divisor) : 0;
-    const auto fresh = fresh_.outgoing[r];
-    const auto share = shares_.outgoing[r];
-    for (int c = 0; c < channels_; ++c) {
-      const double take = fresh[c] * fraction;
-      fresh[c] -= take;
-      carried[c] += share[c] + take;
+    RegionSlot<kChannels>& slot = regions_[r];
+    for (int c = 0; c < kChannels; ++c) {
+      const double take = slot.outgoingFresh[c] * slot.outgoingFraction;
+      slot.outgoingFresh[c] -= take;
+      carried[c] += slot.outgoingShare[c] + take;
     }
   }
   void depositPatch(std::int32_t p, const Power& amount) {
-    const auto fresh = fresh_.patch[p];
-    const auto power = power_[p];
-    const auto rho = reflectance_[p];
-    for (int c = 0; c < channels_; ++c) {
-      const double reflected = rho[c] * amount[c];
-      fresh[c] += reflected;
-      power[c] += reflected;
+    PatchSlot<kChannels>& slot = patches_[p];
+    for (int c = 0; c < kChannels; ++c) {
+      const double reflected = slot.reflectance[c] * amount[c];
+      slot.fresh[c] += reflected;
+      slot.power[c] += reflected;
     }
   }
-  void depositIncoming(std::int32_t r, const Power& amount) { deposit(routing_.incomingTarget[r], amount, fresh_.incoming); }
-  void depositOutgoing(std::int32_t r, const Power& amount) { deposit(routing_.outgoingTarget[r], amount, fresh_.outgoing); }
-
- private:
-  void deposit(std::int32_t target, const Power& amount, Colours into) {
-    depositInRegion<kChannels>(target, amount, into, stranded_);
+  void depositIncoming(std::int32_t r, const Power& amount) {
+    const std::int32_t target = regions_[r].incomingTarget;
+    for (int c = 0; c < kChannels; ++c)
+      if (target < 0) stranded_ += amount[c];
+      else regions_[target].incomingFresh[c] += amount[c];
+  }
+  void depositOutgoing(std::int32_t r, const Power& amount) {
+    const std::int32_t target = regions_[r].outgoingTarget;
+    for (int c = 0; c < kChannels; ++c)
+      if (target < 0) stranded_ += amount[c];
+      else regions_[target].outgoingFresh[c] += amount[c];
   }
 
-  const RegionRouting& routing_;
-  const FreshDivisors& divisors_;
-  const HierarchyPower<ConstColours> shares_;  // views, held by value as in DeferredLedger
-  const ConstColours reflectance_;
-  static constexpr int channels_ = kChannels;
-  const HierarchyPower<Colours> fresh_;
-  const Colours power_;
+ private:
+  std::vector<PatchSlot<kChannels>>& patches_;
+  std::vector<RegionSlot<kChannels>>& regions_;
   double& stranded_;
 };
 
@@ -164,11 +172,16 @@ void followHops(const std::vector<Hop>& hops, const Hierarchy& hierarchy, const 
       else if (hop.sink == HopSink::Wall) ledger.depositOutgoing(hop.to, carried);
       continue;
     }
-    if (hop.source == HopSource::Entry && hop.sink == HopSink::Patch) {
+    if (hop.source == HopSource::Entry && (hop.sink == HopSink::Patch || hop.sink == HopSink::PatchThenWall)) {
       Power share, fresh, total;
       ledger.emitEntry(hop.from, share, fresh);
       for (int c = 0; c < channels; ++c) total[c] = share[c] + fresh[c];
       ledger.depositPatch(hop.to, total);
+      if (hop.sink == HopSink::PatchThenWall) {
+        Power carried;
+        ledger.emitPatch(hop.to, weight, carried);
+        ledger.depositOutgoing(hop.from, carried);
+      }
       continue;
     }
     Power carried{}, entryShare{}, entryFresh{};
@@ -195,7 +208,9 @@ void followHops(const std::vector<Hop>& hops, const Hierarchy& hierarchy, const 
         ledger.depositPatch(hop.to, total);
         break;
       }
-      case HopSink::Nowhere: break;
+      case HopSink::Nowhere:
+      case HopSink::PatchThenWall:  // comes from an Entry only: done above
+        break;
       case HopSink::Wall:
         ledger.depositOutgoing(hop.to, carried);
         if (startRegion >= 0) ledger.returnEntry(startRegion, entryFresh);
@@ -253,23 +268,50 @@ double exchangeImmediate(const std::vector<std::vector<Hop>>& rows, const Hierar
                          const RegionRouting& routing, const FreshDivisors& divisors,
                          const HierarchyPower<ConstColours>& shares, ConstColours reflectance,
                          const HierarchyPower<Colours>& unshot, Colours power, double& stranded) {
-  std::vector<double> patchFresh(unshot.patch.valueCount(), 0.0), incomingFresh(unshot.incoming.valueCount(), 0.0),
-      outgoingFresh(unshot.outgoing.valueCount(), 0.0);
-  const int channels = reflectance.channels();
-  const HierarchyPower<Colours> fresh{{patchFresh, channels}, {incomingFresh, channels}, {outgoingFresh, channels}};
   auto run = [&](auto channelCount) {
-    constexpr int kChannels = decltype(channelCount)::value;
-    ImmediateLedger<kChannels> ledger(routing, divisors, shares, reflectance, fresh, power, stranded);
-    for (const auto& row : rows) followHops<kChannels>(row, hierarchy, routing.transmittance, ledger);
+    constexpr int k = decltype(channelCount)::value;
+    std::vector<PatchSlot<k>> patches(divisors.patch.size());
+    for (size_t p = 0; p < patches.size(); ++p) {
+      PatchSlot<k>& slot = patches[p];
+      for (int c = 0; c < k; ++c) {
+        slot.share[c] = shares.patch[p][c];
+        slot.fresh[c] = 0;
+        slot.reflectance[c] = reflectance[p][c];
+        slot.power[c] = power[p][c];
+      }
+      slot.divisor = divisors.patch[p];
+    }
+    std::vector<RegionSlot<k>> regions(divisors.incoming.size());
+    for (size_t r = 0; r < regions.size(); ++r) {
+      RegionSlot<k>& slot = regions[r];
+      for (int c = 0; c < k; ++c) {
+        slot.incomingShare[c] = shares.incoming[r][c];
+        slot.outgoingShare[c] = shares.outgoing[r][c];
+        slot.incomingFresh[c] = slot.outgoingFresh[c] = 0;
+      }
+      slot.incomingFraction = freshFraction(divisors.incoming[r]);
+      slot.outgoingFraction = freshFraction(divisors.outgoing[r]);
+      slot.incomingTarget = routing.incomingTarget[r];
+      slot.outgoingTarget = routing.outgoingTarget[r];
+    }
+    ImmediateLedger<k> ledger(patches, regions, stranded);
+    for (const auto& row : rows) followHops<k>(row, hierarchy, routing.transmittance, ledger);
+    for (size_t p = 0; p < patches.size(); ++p)
+      for (int c = 0; c < k; ++c) {
+        unshot.patch[p][c] = patches[p].fresh[c];
+        power[p][c] = patches[p].power[c];
+      }
+    for (size_t r = 0; r < regions.size(); ++r)
+      for (int c = 0; c < k; ++c) {
+        unshot.incoming[r][c] = regions[r].incomingFresh[c];
+        unshot.outgoing[r][c] = regions[r].outgoingFresh[c];
+      }
   };
-  if (channels == 1) run(std::integral_constant<int, 1>{});
+  if (reflectance.channels() == 1) run(std::integral_constant<int, 1>{});
   else run(std::integral_constant<int, 3>{});
   double left = 0;
-  for (auto [from, to] : {std::pair{&patchFresh, unshot.patch}, {&incomingFresh, unshot.incoming},
-                          {&outgoingFresh, unshot.outgoing}}) {
-    std::copy(from->begin(), from->end(), to.values());
-    left += std::accumulate(from->begin(), from->end(), 0.0);
-  }
+  for (const Colours& table : {unshot.patch, unshot.incoming, unshot.outgoing})
+    left += std::accumulate(table.values(), table.values() + table.valueCount(), 0.0);
   return left;
 }
 

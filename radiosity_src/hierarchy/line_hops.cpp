@@ -65,6 +65,32 @@ class DirectionCompiler {
   bool active_ = false;  // some source's power is on its way (else nothing is carried)
 };
 
+bool entryTo(const Hop& h, std::int32_t region, std::int32_t patch) {
+  return h.source == HopSource::Entry && h.sink == HopSink::Patch && h.from == region && h.to == patch;
+}
+bool wallFrom(const Hop& h, std::int32_t patch, std::int32_t region) {
+  return h.source == HopSource::Patch && h.sink == HopSink::Wall && h.from == patch && h.to == region;
+}
+
+// Merges the hops of one line's ends into PatchThenWall hops: the line's forward hops are
+// [begin, middle), its backward ones [middle, hops.size()). At the near end the forward entry
+// comes first and the backward hop back to the wall last; at the far end the forward hop to the
+// wall comes just before the backward entry.
+void mergeEnds(std::vector<Hop>& hops, size_t begin, size_t middle) {
+  if (begin == middle || middle == hops.size()) return;
+  const Hop nearEntry = hops[begin];
+  if (entryTo(nearEntry, nearEntry.from, nearEntry.to) && wallFrom(hops.back(), nearEntry.to, nearEntry.from)) {
+    hops[begin].sink = HopSink::PatchThenWall;
+    hops.pop_back();
+    if (middle == hops.size()) return;
+  }
+  const Hop farWall = hops[middle - 1];
+  if (wallFrom(farWall, farWall.from, farWall.to) && entryTo(hops[middle], farWall.to, farWall.from)) {
+    hops[middle - 1] = {farWall.to, farWall.from, farWall.subscene, HopSource::Entry, HopSink::PatchThenWall, 0};
+    hops.erase(hops.begin() + static_cast<long>(middle));
+  }
+}
+
 }  // namespace
 
 std::vector<Hop> compileHops(const std::vector<LineElement>& elements) {
@@ -73,11 +99,15 @@ std::vector<Hop> compileHops(const std::vector<LineElement>& elements) {
   for (size_t begin = 0; begin < elements.size();) {
     size_t end = begin + 1;
     while (end < elements.size() && elements[end].kind != ElementKind::LineStart) ++end;
+    const size_t lineBegin = hops.size();
+    size_t middle = lineBegin;
     for (const bool forward : {true, false}) {
       DirectionCompiler direction(elements[begin].a, hops);
       for (size_t i = 1; i < end - begin; ++i) direction.element(elements[forward ? begin + i : end - i], forward);
       direction.end();
+      if (forward) middle = hops.size();
     }
+    mergeEnds(hops, lineBegin, middle);
     begin = end;
   }
   return hops;

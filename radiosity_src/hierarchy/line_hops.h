@@ -32,6 +32,11 @@ enum class HopSink : std::uint8_t {
   Nowhere = 1,  // the power meets a patch's back or leaves the scene: it is lost, as in the flat solver
   Wall = 2,     // to: the region of the subscene's own wall where the line leaves it
   Box = 3,      // to: the region of an inner box where the line enters it; the next hop is Through
+  // Source Entry only. to: the first patch in from the wall, which faces it: the entry's power
+  // lands there, then the patch shoots back out through the same region (`from`). The two hops
+  // of a box line's end that its two directions make there, done as one: half the hops of a
+  // box line are such ends, and the patch and region are fetched once.
+  PatchThenWall = 4,
 };
 
 struct Hop {
@@ -44,7 +49,8 @@ struct Hop {
   std::uint8_t unused = 0;
 };
 
-// The hops of a row of stored lines (castSubsceneLines' order), each line forward then backward.
+// The hops of a row of stored lines (castSubsceneLines' order), each line forward then backward,
+// its ends facing a patch merged into PatchThenWall hops where the first of the two was.
 std::vector<Hop> compileHops(const std::vector<LineElement>& elements);
 
 // For the hop at `entry` (source Entry): the weight its line carries across the subscene to

@@ -17,7 +17,7 @@ LineElement innerBox(std::int32_t enter, std::int32_t leave, std::uint8_t inside
 // The hop as text, for readable comparisons: "source from -> sink to".
 std::string text(const Hop& h) {
   static const char* sources[] = {"patch", "entry", "outgoing", "through"};
-  static const char* sinks[] = {"patch", "nowhere", "wall", "box"};
+  static const char* sinks[] = {"patch", "nowhere", "wall", "box", "patch-then-wall"};
   return std::string(sources[int(h.source)]) + " " + std::to_string(h.from) + " -> " + sinks[int(h.sink)] +
          (h.sink == HopSink::Nowhere ? "" : " " + std::to_string(h.to)) + (h.leavesSolid ? " solid" : "");
 }
@@ -28,13 +28,24 @@ std::vector<std::string> texts(const std::vector<Hop>& hops) {
   return out;
 }
 
-// A box line through a closed mesh: in at patch 3's front, out through patch 4's front.
-TEST(LineHops, BoxLineThroughAMeshGivesTwoHopsEachWay) {
+// A box line through a closed mesh: in at patch 3's front, out through patch 4's front. Each
+// way, power enters to one patch and the other shoots out: at each end the entry's patch is
+// the one that shoots back out through the same region, one hop per end.
+TEST(LineHops, BoxLineThroughAMeshGivesOneHopAtEachEnd) {
   const std::vector<Hop> hops = compileHops({lineStart(1), wall(ElementKind::OwnWallNear, 5), patch(3, false),
                                              patch(4, true), wall(ElementKind::OwnWallFar, 9)});
-  EXPECT_EQ(texts(hops), (std::vector<std::string>{"entry 5 -> patch 3", "patch 4 -> wall 9", "entry 9 -> patch 4",
-                                                   "patch 3 -> wall 5"}));
+  EXPECT_EQ(texts(hops), (std::vector<std::string>{"entry 5 -> patch-then-wall 3", "entry 9 -> patch-then-wall 4"}));
   for (const Hop& h : hops) EXPECT_EQ(h.subscene, 1);
+}
+
+// Between the ends, hops stay as they are: here patch 6 takes what patch 4 shoots and the other
+// way round, and each end still merges.
+TEST(LineHops, HopsBetweenTheEndsAreKept) {
+  const std::vector<Hop> hops =
+      compileHops({lineStart(1), wall(ElementKind::OwnWallNear, 5), patch(3, false), patch(4, true), patch(6, false),
+                   patch(7, true), wall(ElementKind::OwnWallFar, 9)});
+  EXPECT_EQ(texts(hops), (std::vector<std::string>{"entry 5 -> patch-then-wall 3", "patch 4 -> patch 6",
+                                                   "entry 9 -> patch-then-wall 7", "patch 6 -> patch 4"}));
 }
 
 // A top line from the back of patch 1 (it shoots forward) through an inner box to patch 2's
@@ -56,7 +67,7 @@ TEST(LineHops, BoxesAndWallsInsideSolidsStopThePower) {
             (std::vector<std::string>{"patch 1 -> box 10 solid", "patch 2 -> nowhere", "outgoing 10 -> patch 1"}));
   EXPECT_EQ(texts(compileHops({lineStart(2), wall(ElementKind::OwnWallNear, 5, kNearInside), patch(3, false),
                                patch(4, true), wall(ElementKind::OwnWallFar, 9)})),
-            (std::vector<std::string>{"patch 4 -> wall 9", "entry 9 -> patch 4", "patch 3 -> wall 5"}));
+            (std::vector<std::string>{"entry 9 -> patch-then-wall 4", "patch 3 -> wall 5"}));
 }
 
 // The direct weight of an entry: the product of the transmittances of the boxes it passes on
