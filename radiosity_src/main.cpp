@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "command_line.h"
@@ -57,7 +58,8 @@ int main(int argc, char** argv) {
     ResourceEstimate need = estimateResources(scene, options, pixels);
     const AvailableMemory available = availableMemory();
     requireResources(need, available);
-    addHierarchyRegions(need, scene, options);
+    PreparedScene prepared = prepareScene(scene, options);
+    addHierarchyRegions(need, scene, prepared.plan, options);
     requireResources(need, available);
     if (scene.droppedDegenerateFaces > 0)
       std::fprintf(stderr, "multipath: warning: %s: %d zero-area faces dropped\n", scene.source.c_str(),
@@ -67,9 +69,9 @@ int main(int argc, char** argv) {
                    "multipath: warning: %s: faces without a material (no usemtl before them): %d, made grey "
                    "(reflectance 0.5, no emission)\n",
                    scene.source.c_str(), scene.facesWithDefaultMaterial);
-    stages.checks = checksWatch.seconds();
+    stages.checks = checksWatch.seconds() - prepared.meshSeconds - prepared.planSeconds;  // solve() reports those
 
-    const Solution solution = solve(scene, options);
+    const Solution solution = solve(scene, options, std::move(prepared));
     const RunSummary& s = solution.summary;
     std::fprintf(stderr, "multipath: %lld patches, %d channel(s), %lld lines, %lld iterations, unshot left %.3g of emitted\n",
                  static_cast<long long>(s.patches), s.channels, static_cast<long long>(s.linesCast),

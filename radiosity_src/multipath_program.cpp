@@ -299,12 +299,10 @@ void allocateHierarchy(MultipathState& s, HierarchyPlan& plan, std::int64_t line
     field->assign(regions * s.settings.channels, 0);
 }
 
-MultipathState initialState(const Scene& scene, const SolverOptions& options, HierarchyPlan& plan,
-                            double& meshSeconds) {
+MultipathState initialState(const Scene& scene, const SolverOptions& options, PreparedScene& prepared,
+                            HierarchyPlan& plan) {
   MultipathState s;
-  const Stopwatch meshWatch;
-  s.patches = meshScene(scene, options.patchArea);
-  meshSeconds = meshWatch.seconds();
+  s.patches = std::move(prepared.patches);
   s.geometryId = newGeometryId();
   s.sphere = boundingSphere(s.patches);
   const size_t patchCount = s.patches.size();
@@ -341,7 +339,7 @@ MultipathState initialState(const Scene& scene, const SolverOptions& options, Hi
   settings.tolerance = options.tolerance;
 
   s.emitters = tabulateEmitters(s.patches, emission, settings.firstShotRays);
-  plan = chooseHierarchy(scene, s.patches, options);
+  plan = std::move(prepared.plan);
   if (plan.hierarchical && !settings.iterate) {
     plan.hierarchical = false;
     plan.reason = "no indirect light, so no lines and no hierarchy";
@@ -422,12 +420,27 @@ RunSummary summarize(const MultipathState& s, const Scene& scene, const SolverOp
 
 }  // namespace
 
+PreparedScene prepareScene(const Scene& scene, const SolverOptions& options) {
+  PreparedScene prepared;
+  const Stopwatch meshWatch;
+  prepared.patches = meshScene(scene, options.patchArea);
+  prepared.meshSeconds = meshWatch.seconds();
+  const Stopwatch planWatch;
+  prepared.plan = chooseHierarchy(scene, prepared.patches, options);
+  prepared.planSeconds = planWatch.seconds();
+  return prepared;
+}
+
 Solution solve(const Scene& scene, const SolverOptions& options) {
+  return solve(scene, options, prepareScene(scene, options));
+}
+
+Solution solve(const Scene& scene, const SolverOptions& options, PreparedScene prepared) {
   HierarchyPlan plan;
-  double meshSeconds = 0;
+  const double meshSeconds = prepared.meshSeconds, planSeconds = prepared.planSeconds;
   const Stopwatch prepareWatch;
-  MultipathState s = initialState(scene, options, plan, meshSeconds);
-  const double prepareSeconds = prepareWatch.seconds() - meshSeconds;
+  MultipathState s = initialState(scene, options, prepared, plan);
+  const double prepareSeconds = planSeconds + prepareWatch.seconds();
   solveMultipath(s);
 
   Solution solution;

@@ -84,17 +84,17 @@ ResourceEstimate estimateResources(const Scene& scene, const SolverOptions& opti
   return need;
 }
 
-void addHierarchyRegions(ResourceEstimate& need, const Scene& scene, const SolverOptions& options) {
-  if (options.hierarchy.mode == HierarchyRequest::Mode::Off || !anyReflects(scene)) return;
-  HierarchyPlan plan = planHierarchy(scene, meshScene(scene, options.patchArea), options.hierarchy);
-  if (!plan.hierarchical) return;
+void addHierarchyRegions(ResourceEstimate& need, const Scene& scene, const HierarchyPlan& plan,
+                         const SolverOptions& options) {
+  if (!plan.hierarchical || !anyReflects(scene)) return;
+  Hierarchy hierarchy = plan.hierarchy;
   if (options.hierarchy.gridsByBudget()) {  // as the solver will size them
-    shareLines(plan.hierarchy, options.lines, options.hierarchy.sharing);
-    sizeRegionGrids(plan.hierarchy);
+    shareLines(hierarchy, options.lines, options.hierarchy.sharing);
+    sizeRegionGrids(hierarchy);
   }
-  const double grid = double(plan.hierarchy.vpGrid) * plan.hierarchy.arGrid;
+  const double grid = double(hierarchy.vpGrid) * hierarchy.arGrid;
   // In doubles: the hierarchy's own 32-bit count may have wrapped.
-  need.regions = double(plan.hierarchy.boxes.size() - 1) * 6 * grid * grid;
+  need.regions = double(hierarchy.boxes.size() - 1) * 6 * grid * grid;
   need.bytes += kBytesPerRegion * need.regions;
 }
 

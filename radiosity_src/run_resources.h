@@ -20,11 +20,12 @@ struct ResourceEstimate {
 
 ResourceEstimate estimateResources(const Scene& scene, const SolverOptions& options, std::int64_t imagePixels);
 
-// Adds the angular regions of the hierarchy the run would lay out (6 vp^2 ar^2 per box, each
+// Adds the angular regions of the hierarchy the run will lay out (6 vp^2 ar^2 per box, each
 // holding a dozen numbers: 64 x 64 grids take 20 GB a box). How many boxes depends on how the
-// objects cluster, so this meshes the scene and plans the hierarchy as the solve will: call it
-// only once the patches are known to fit.
-void addHierarchyRegions(ResourceEstimate& need, const Scene& scene, const SolverOptions& options);
+// objects cluster, so this takes the plan the solve will use (prepareScene's, which meshes the
+// scene: make it only once the patches are known to fit).
+void addHierarchyRegions(ResourceEstimate& need, const Scene& scene, const HierarchyPlan& plan,
+                         const SolverOptions& options);
 
 // Memory a new allocation can get without swapping: MemAvailable of /proc/meminfo (else free
 // physical pages), lowered to what the cgroup still allows when it sets a limit.

@@ -74,7 +74,20 @@ struct Solution {
   RunSummary summary;
 };
 
-// Throws InputError when the scene calls for nothing that can be solved (no emitter).
-Solution solve(const Scene& scene, const SolverOptions& options);
+// The patches of a run and the hierarchy it will use, made once: the checks before the solve
+// need the hierarchy's size (run_resources.h), and the solve goes on from them rather than
+// cutting the scene and planning again (on the gallery that was 0.02 s of a 0.2 s run).
+struct PreparedScene {
+  std::vector<Patch> patches;
+  HierarchyPlan plan;
+  double meshSeconds = 0;  // the scene's polygons cut into patches
+  double planSeconds = 0;  // the hierarchy decided
+};
+PreparedScene prepareScene(const Scene& scene, const SolverOptions& options);
+
+// Solves from prepareScene(scene, options). Throws InputError when the scene calls for
+// nothing that can be solved (no emitter).
+Solution solve(const Scene& scene, const SolverOptions& options, PreparedScene prepared);
+Solution solve(const Scene& scene, const SolverOptions& options);  // prepares the scene itself
 
 }  // namespace radiosity

@@ -2,6 +2,8 @@
 // meshing and casting, and a camera that cannot render.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "mesh.h"
 #include "patch.h"
 #include "run_resources.h"
@@ -47,8 +49,9 @@ TEST(ResourceEstimate, RegionsAreThoseTheHierarchyLaysOut) {
   options.hierarchy.levels = 2;
   ResourceEstimate need = estimateResources(office, options, 0);
   const double flatBytes = need.bytes;
-  addHierarchyRegions(need, office, options);
-  const HierarchySummary laidOut = solve(office, options).summary.hierarchy;
+  PreparedScene prepared = prepareScene(office, options);
+  addHierarchyRegions(need, office, prepared.plan, options);
+  const HierarchySummary laidOut = solve(office, options, std::move(prepared)).summary.hierarchy;
   ASSERT_TRUE(laidOut.hierarchical);
   EXPECT_EQ(need.regions, laidOut.regions);
   EXPECT_GT(need.bytes, flatBytes + 100 * need.regions);
