@@ -59,6 +59,22 @@ void prefer_eager_shared_memory_sends() {
   for (const char* name : kLimits) setenv(name, "131072", 0);
 }
 
+// Open MPI 4.1's TCP transport tells the progress engine how many of its sockets are in use
+// (opal_progress_event_users_increment/_decrement, one per connected peer), and the engine
+// polls the sockets on every call only while that count is above zero, otherwise once every
+// mpi_event_tick_rate microseconds (default 10 ms). A peer that dies is counted off twice, as its
+// connection closes and again as the reconnection fails ("failed to TCP connect to a peer"):
+// measured with a counting preload after a slave was killed, the rank that tried to reconnect
+// went from 2 to 0 with its other peers still connected. Every message then waited for the next
+// 10 ms tick, and a recovered CG run over TCP took 25 to 30 s instead of 3 (the "hang in about
+// 1 run of 10"). Where a lost rank may be survived (master/recovery.h), the sockets are polled
+// on every call whatever that count says: as they are anyway while it is right. Not set when
+// the user set it.
+void poll_sockets_after_a_lost_peer() {
+  constexpr const char* kTickRate = "OMPI_MCA_mpi_event_tick_rate";
+  if (launcher_keeps_survivors()) setenv(kTickRate, "1", 0);  // microseconds
+}
+
 #ifndef SMPI_H  // SMPI has no MPI_T
 template <class T>
 std::size_t read_cvar(MPI_T_cvar_handle handle) {
@@ -103,7 +119,10 @@ std::size_t shared_memory_eager_limit() { return 0; }
 
 const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait, bool doorbells) {
   if (initialized) return world;
-  if constexpr (!kSimulatedMpi) prefer_eager_shared_memory_sends();
+  if constexpr (!kSimulatedMpi) {
+    prefer_eager_shared_memory_sends();
+    poll_sockets_after_a_lost_peer();
+  }
   // A program that started MPI itself keeps its MPI (it asked for MPI_THREAD_SERIALIZED, which
   // the heartbeat thread needs, or more).
   int started = 0;
