@@ -3,7 +3,8 @@
 namespace mssp {
 
 std::optional<Forward> BroadcastTree::route(int field, ElementRange all, const std::shared_ptr<const Buffer>& encoding,
-                                            int to, const std::function<bool(int)>& holds) {
+                                            int to, const std::function<bool(int)>& holds,
+                                            const std::function<std::int64_t(int)>& newest_run) {
   Round& round = rounds_[field];
   if (round.encoding != encoding) {
     round = Round();
@@ -15,7 +16,7 @@ std::optional<Forward> BroadcastTree::route(int field, ElementRange all, const s
       Relay& relay = round.relays[round.next];
       if (relay.children >= kFanOut || !holds(relay.slave)) continue;
       ++relay.children;
-      relayed = Forward{field, all, relay.slave, last_run_[relay.slave]};
+      relayed = Forward{field, all, relay.slave, newest_run(relay.slave)};
       break;
     }
   }

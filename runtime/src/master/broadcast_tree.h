@@ -29,16 +29,15 @@ class BroadcastTree {
   // Smaller fields go from the master: sending them costs it less than the hop adds.
   static constexpr std::size_t kMinBytes = 16 * 1024;
 
-  BroadcastTree(std::size_t fields, int slaves) : rounds_(fields), last_run_(slaves, 0) {}
-
-  // A run went to `slave`; what it is sent from now on arrives by that run at the latest.
-  void sent_run(int slave, std::int64_t run) { last_run_[slave] = run; }
+  explicit BroadcastTree(std::size_t fields) : rounds_(fields) {}
 
   // Who sends slave `to` the whole of `field` (elements `all`), whose committed version is
-  // encoded as `encoding`: a relay holding it (`holds(slave)`: still at that version), or
-  // nothing: the master sends it.
+  // encoded as `encoding`: a relay holding it (`holds(slave)`: still at that version), once the
+  // newest run in flight there has started (`newest_run(slave)`, SlaveQueues::newest_run: what
+  // it was sent arrives by that run at the latest), or nothing: the master sends it.
   std::optional<Forward> route(int field, ElementRange all, const std::shared_ptr<const Buffer>& encoding, int to,
-                               const std::function<bool(int)>& holds);
+                               const std::function<bool(int)>& holds,
+                               const std::function<std::int64_t(int)>& newest_run);
 
  private:
   struct Relay {
@@ -52,8 +51,7 @@ class BroadcastTree {
     std::vector<Relay> relays;  // in the order they were sent it: breadth first
     std::size_t next = 0;       // relays before it have their children
   };
-  std::vector<Round> rounds_;          // [field]
-  std::vector<std::int64_t> last_run_;  // [slave]
+  std::vector<Round> rounds_;  // [field]
 };
 
 }  // namespace mssp

@@ -238,9 +238,9 @@ void MasterEngine::route_broadcasts(const Entry& entry, int slave, Readiness& re
     if (routed) continue;  // a second access to the same field
     const std::shared_ptr<const Buffer> encoding = encoded_.get(a.field);
     if (encoding->size() < BroadcastTree::kMinBytes) continue;
-    const auto relayed = broadcasts_.route(a.field, all, encoding, slave, [&](int relay) {
-      return versions_.stale_count(relay, a.field, all) == 0;
-    });
+    const auto relayed = broadcasts_.route(
+        a.field, all, encoding, slave, [&](int relay) { return versions_.stale_count(relay, a.field, all) == 0; },
+        [this](int relay) { return queues_.newest_run(relay); });
     if (relayed) readiness.forwards.push_back(*relayed);
   }
 }
@@ -249,7 +249,6 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   const std::int64_t run = session_.next_run++;
   route_broadcasts(entry, slave, readiness);
   GatheredBody body = encode_run(entry, slave, readiness, run);
-  broadcasts_.sent_run(slave, run);
   for (const Forward& f : readiness.forwards) {
     kept_rows_.forward(f, slave, run);
     if (kept_rows_.keeps_rows(f.field)) {

@@ -49,7 +49,7 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
       versions_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
       encoded_(session.program, state),
       kept_rows_(session, state, versions_, rob_),
-      broadcasts_(session.program.fields.size(), static_cast<int>(session.slaves.size())),
+      broadcasts_(session.program.fields.size()),
       reductions_(session, state),
       btb_(session.program.branch_sites.size()),
       predictors_(session.program, session.config.context_order),

@@ -32,6 +32,9 @@ class SlaveQueues {
   bool has_room(int slave) const;
   int with_room() const;
   std::size_t load(int slave) const { return queues_[slave].size(); }
+  // The newest run in flight on `slave`, or 0 (no run has that id): what a relay's forward
+  // waits for (ForwardOrder::after_run), since a slave runs what it is sent in order.
+  std::int64_t newest_run(int slave) const { return queues_[slave].empty() ? 0 : queues_[slave].back().run; }
   // Every run sent has answered, squashed ones too: a slave still sending a large result when
   // the master stops receiving would wait in that send forever, and MPI_Finalize with it.
   bool all_answered() const;
