@@ -102,6 +102,7 @@ void MasterSession::remove_slave(int slave) {
   rank_index_[rank] = kLostRank;
   for (std::size_t i = 0; i < slaves.size(); ++i) rank_index_[slaves[i].rank] = static_cast<int>(i);
   channel.abandon_sends_to(rank);
+  channel.abandon_receives_from(rank);
   note_lost_rank();
 }
 

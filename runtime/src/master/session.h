@@ -61,7 +61,7 @@ class MasterSession {
   int slave_index(int rank) const;  // throws ProtocolError for a rank that is not a slave
   bool slave_alive(const SlaveProcess& slave) const;  // false once its process is gone
   // Takes slave index `slave` out of the job for good (master/recovery.h): the others' indices
-  // close up, its rank is lost, and what is still on its way to it is no longer waited for.
+  // close up, its rank is lost, and what is still on its way to or from it is no longer waited for.
   void remove_slave(int slave);
   // A rank removed: whatever it sent before it was lost is dropped unread.
   bool lost(int rank) const { return rank_index_.at(rank) == kLostRank; }

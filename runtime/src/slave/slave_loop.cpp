@@ -517,6 +517,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
             sends->abandon_sends_to(reset.lost_rank);
             lost_run_sends.adopt_sends_of(*sends);
           }
+          channel.abandon_receives_from(reset.lost_rank);  // what it began to send will not end
           rows_unreported = 0;
           Buffer done;
           put_message(done, ResetDone{reset.epoch});

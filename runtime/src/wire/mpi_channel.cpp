@@ -1,6 +1,7 @@
 #include "wire/mpi_channel.h"
 
 #include <atomic>
+#include <chrono>
 #include <climits>
 #include <thread>
 
@@ -12,6 +13,7 @@ namespace {
 // Sends started and not yet complete, over every channel of the process (a slave has several,
 // and its heartbeat thread sends too): while one is, the process must keep calling MPI.
 std::atomic<std::size_t> unfinished_sends{0};
+constexpr auto kWholeMessageWait = std::chrono::milliseconds(20);
 }  // namespace
 
 std::unique_lock<std::mutex> MpiChannel::lock_mpi() {
@@ -29,11 +31,12 @@ void MpiChannel::idle(IdleWaiter& waiter, int source) {
   }
 }
 
-std::optional<Message> MpiChannel::try_receive(int source) {
+std::optional<Message> MpiChannel::try_receive() {
   const auto lock = lock_mpi();
+#ifdef SMPI_H  // simulated ranks never die mid-message
   int flag = 0;
   MPI_Status status;
-  MPI_Iprobe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+  MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
   if (!flag) return std::nullopt;
   int count = 0;
   MPI_Get_count(&status, MPI_BYTE, &count);
@@ -41,6 +44,43 @@ std::optional<Message> MpiChannel::try_receive(int source) {
   MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   Doorbells::note_received();
   return Message{status.MPI_SOURCE, status.MPI_TAG, Buffer(std::move(bytes))};
+#else
+  for (;;) {  // everything that has begun to arrive is matched, each into a buffer of its own
+    int flag = 0;
+    MPI_Message matched;
+    MPI_Status status;
+    MPI_Improbe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &matched, &status);
+    if (!flag) break;
+    int count = 0;
+    MPI_Get_count(&status, MPI_BYTE, &count);
+    std::list<Incoming>& from = incoming_[status.MPI_SOURCE];
+    from.push_back(Incoming{MPI_REQUEST_NULL, status.MPI_SOURCE, status.MPI_TAG, std::vector<std::uint8_t>(count)});
+    MPI_Imrecv(from.back().bytes.data(), count, MPI_BYTE, &matched, &from.back().request);
+    // As MPI_Recv did, but for a while only: a large message by rendezvous moves while this
+    // rank calls MPI, and its sender waits for it to be through.
+    const auto started = std::chrono::steady_clock::now();
+    for (int done = 0; !done && std::chrono::steady_clock::now() - started < kWholeMessageWait;)
+      MPI_Test(&from.back().request, &done, MPI_STATUS_IGNORE);
+  }
+  for (auto& [source, from] : incoming_) {
+    if (from.empty()) continue;
+    int done = 0;
+    MPI_Test(&from.front().request, &done, MPI_STATUS_IGNORE);
+    if (!done) continue;
+    Incoming whole = std::move(from.front());
+    from.pop_front();
+    Doorbells::note_received();
+    return Message{whole.source, whole.tag, Buffer(std::move(whole.bytes))};
+  }
+  return std::nullopt;
+#endif
+}
+
+void MpiChannel::abandon_receives_from(int source) {
+  const auto from = incoming_.find(source);
+  if (from == incoming_.end()) return;
+  for (std::size_t i = 0; i < from->second.size(); ++i) Doorbells::note_received();  // each rang its bell
+  abandoned_receives_.splice(abandoned_receives_.end(), from->second);
 }
 
 void MpiChannel::send(int destination, Tag tag, GatheredBody body) {

@@ -5,8 +5,11 @@
 
 #include <mpi.h>
 
+#include <cstdint>
 #include <list>
+#include <map>
 #include <mutex>
+#include <vector>
 #include <optional>
 
 #include "wire/gathered_body.h"
@@ -24,8 +27,8 @@ struct Message {
 
 class MpiChannel {
  public:
-  // The message waiting from `source` (MPI_ANY_SOURCE for any), if one is.
-  std::optional<Message> try_receive(int source = MPI_ANY_SOURCE);
+  // A message that has arrived whole, if one has: from each source in the order sent.
+  std::optional<Message> try_receive();
   // Starts the send and keeps the body (and what it shares) until it completes: a large field
   // for a busy slave must not stop the master.
   void send(int destination, Tag tag, GatheredBody body);
@@ -38,6 +41,9 @@ class MpiChannel {
   void abandon_sends_to(int destination);
   // Takes over `other`'s sends in flight: they complete here (after a reset, nobody waits for them).
   void adopt_sends_of(MpiChannel& other);
+  // What a lost rank began to send will never end: those receives are no longer tested, and
+  // their buffers stay alive as MPI may still write them.
+  void abandon_receives_from(int source);
   // Nothing to do until a message from `source` comes: pause (real MPI; sleeping until the
   // doorbell rings when no send of the process is unfinished) or block in MPI_Probe (simulated
   // MPI). Every send rings its receiver's doorbell.
@@ -56,6 +62,18 @@ class MpiChannel {
 
   std::list<Outgoing> outbox_;
   std::list<Outgoing> abandoned_;
+  // Messages matched and being received, per source in the order matched. A blocking MPI_Recv
+  // of a matched message waited for ever when its sender died in the middle of it (over TCP,
+  // the master in 1 of 12 office runs that lost a slave), so a message is received with
+  // MPI_Imrecv and handed over once it is whole.
+  struct Incoming {
+    MPI_Request request;
+    int source;
+    int tag;
+    std::vector<std::uint8_t> bytes;
+  };
+  std::map<int, std::list<Incoming>> incoming_;
+  std::list<Incoming> abandoned_receives_;
 };
 
 }  // namespace mssp
