@@ -31,6 +31,7 @@ add_library(mssp
   src/process/idle_waiter.cpp
   src/process/launch.cpp
   src/process/process_world.cpp
+  src/process/startup_watch.cpp
   src/report/output_file.cpp
   src/report/stats_file.cpp
   src/report/trace_recorder.cpp

@@ -14,11 +14,12 @@ foreach(case
     "stencil|tcp|kill-master,stop-slave-short,pause-job"
     "radiosity|shm|kill-slave,stop-slave-long,pause-job"
     "radiosity|tcp|kill-master,stop-slave-short,stop-master-long"
-    # A slave killed at a point drawn in the work: the output is the undisturbed run's. Not over
-    # TCP, where a job that lost a slave still hangs in about 1 run of 10 (runtime/README.md,
-    # "Known limits").
+    # A slave killed at a point drawn in the work: the output is the undisturbed run's, over
+    # either transport.
     "cg|shm|kill-slave"
-    "office|shm|kill-slave")
+    "cg|tcp|kill-slave"
+    "office|shm|kill-slave"
+    "office|tcp|kill-slave")
   string(REPLACE "|" ";" case "${case}")
   list(GET case 0 program)
   list(GET case 1 transport)

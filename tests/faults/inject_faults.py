@@ -5,6 +5,7 @@ into the run, which slave), and every run is judged against the undisturbed one.
 
 Faults:
   kill-slave         SIGKILL of one slave
+  kill-slave-starting  SIGKILL of one slave as soon as every rank has started, before its hello
   kill-master        SIGKILL of the master
   stop-slave-short   SIGSTOP of one slave, SIGCONT after a quarter of MSSP_SLAVE_TIMEOUT
   stop-slave-long    SIGSTOP of one slave, SIGCONT after twice MSSP_SLAVE_TIMEOUT
@@ -16,7 +17,9 @@ and every output file byte for byte; a JSON file's *_seconds aside), or it ends,
 within BOUND_SECONDS of the fault, with a line naming the rank that was lost, leaving every
 output file as it was before the run (and no temporary beside them), or every one as the
 undisturbed run wrote it (the master had its answer before it lost the rank). The points are drawn in
-the work, from when every slave said hello (the heartbeat thread the runtime names appears).
+the work, from when every slave said hello (the heartbeat thread the runtime names appears), but
+for kill-slave-starting: MPI cannot start without that slave, and the job ends
+(runtime/src/process/startup_watch.h).
 A slave stopped for long while it has no work is waited for by nobody: the job must then go on
 to the undisturbed output once the slave is continued.
 
@@ -47,6 +50,7 @@ LOST = "a non-zero exit naming the lost rank"
 LOST_SLAVE = UNDISTURBED
 OUTCOME = {
     "kill-slave": LOST_SLAVE,
+    "kill-slave-starting": LOST,
     "stop-slave-long": LOST_SLAVE,
     "kill-master": LOST,
     "stop-slave-short": UNDISTURBED,
@@ -276,6 +280,12 @@ def inject(options, work, fault, seed, reference):
                 f.write(OLD_CONTENT)
         run = Run(options, out)
         ranks = run.ranks()
+        if fault == "kill-slave-starting":
+            if ranks is not None and not has_thread(ranks[victim_rank], HEARTBEAT_THREAD):
+                break
+            print(f"missed: {label}: the slave had said hello; again", flush=True)
+            run.kill()
+            continue
         if ranks is not None and run.greeted(ranks) and run.wait(at) is None:
             break
         print(f"missed: {label}: the job ended before the fault; again at half the time", flush=True)
@@ -330,16 +340,17 @@ def inject(options, work, fault, seed, reference):
         return
     if status == 0:
         fail(f"{label}: exited 0 after losing rank {victim_rank}:\n{stderr}")
-    # The master's own line for a slave, or Open MPI's for a rank it saw die (which may say
-    # PID 0 for a rank killed while MPI starts).
+    # The master's own line for a slave (which says "not seen" for a slave killed while the job
+    # started, before the master could find its pid), or Open MPI's for a rank it saw die (which
+    # may say PID 0 for a rank killed while MPI starts).
     # A lost master is named by each slave as it ends (mpirun, which keeps the other ranks
     # running, says nothing): the same line from every slave counts as one.
     naming = [line for line in stderr.splitlines()
-              if re.search(rf"mssp: slave rank {victim_rank} \(pid {victim} ", line)
+              if re.search(rf"mssp: slave rank {victim_rank} \((pid {victim}|not seen) ", line)
               or re.search(rf"process rank {victim_rank} with PID ({victim}|0) ", line)
               or (victim_rank == 0 and re.search(rf"mssp: slave rank \d+: the master \(rank 0, pid {victim}\)", line))]
     if not naming:
-        fail(f"{label}: no line names rank {victim_rank} (pid {victim}):\n{stderr}")
+        fail(f"{label}: exit {status} {ended:.2f} s after the fault, no line names rank {victim_rank} (pid {victim}):\n{stderr}")
     mssp_lines = {re.sub(r"^mssp: slave rank \d+: the master", "mssp: the master", line)
                   for line in stderr.splitlines() if line.startswith("mssp: ")}
     if len(mssp_lines) > 1:

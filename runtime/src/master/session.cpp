@@ -11,6 +11,7 @@
 
 #include "process/doorbells.h"
 #include "process/idle_waiter.h"
+#include "process/startup_watch.h"
 #include "report/output_file.h"
 #include "report/stats_file.h"
 #include "wire/wire_messages.h"
@@ -158,6 +159,7 @@ void MasterSession::handshake() {
     }
   }
   Doorbells::forget_name();  // every slave opened it before its hello
+  startup_over();  // every slave is known by its pid from here on
   for (const SlaveProcess& s : slaves) trace.note_slave(s.rank);
   for (const SlaveProcess& s : slaves) {
     Buffer welcome;

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "process/doorbells.h"
+#include "process/startup_watch.h"
 #include "wire/simulated_mpi.h"
 
 namespace mssp {
@@ -122,6 +123,7 @@ const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait, boo
   if constexpr (!kSimulatedMpi) {
     prefer_eager_shared_memory_sends();
     poll_sockets_after_a_lost_peer();
+    if (launcher_keeps_survivors()) watch_startup();
   }
   // A program that started MPI itself keeps its MPI (it asked for MPI_THREAD_SERIALIZED, which
   // the heartbeat thread needs, or more).

@@ -20,6 +20,7 @@
 #include "process/config.h"
 #include "versions/field_generation.h"
 #include "process/idle_waiter.h"
+#include "process/startup_watch.h"
 #include "wire/instance_access.h"
 #include "partials/kept_partials.h"
 #include "wire/mpi_channel.h"
@@ -506,6 +507,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
           slave.receive_rows(message->body);
         } else if (message->tag == kWelcome) {
           const auto welcome = get_message<WelcomeMessage>(message->body);
+          startup_over();  // the heartbeat thread watches the master from here on
           if (welcome.host == world.host) heartbeat.watch_master(welcome.pid, world.rank);
         } else if (message->tag == kReset) {
           const auto reset = get_message<ResetOrder>(message->body);
