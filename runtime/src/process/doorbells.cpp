@@ -20,6 +20,12 @@ struct alignas(64) Bell {
   std::atomic<std::uint32_t> rings;     // the futex word
   std::atomic<std::uint32_t> sleepers;  // a ringer wakes only when someone sleeps
 };
+// The file starts with the count of ranks that have mapped it: the last one removes the name,
+// so a job that ends in any way (MPI_Abort, a signal) leaves nothing in /dev/shm once every
+// rank started.
+struct alignas(64) Header {
+  std::atomic<std::uint32_t> mapped;
+};
 static_assert(std::atomic<std::uint32_t>::is_always_lock_free, "bells live in memory shared between processes");
 
 Bell* bells = nullptr;  // the job's ranks' bells on this node
@@ -45,18 +51,23 @@ bool Doorbells::open(int rank, int size) {
   const std::string name = std::string("/mssp-doorbells-") + job;
   const int fd = shm_open(name.c_str(), O_RDWR | O_CREAT, 0600);
   if (fd < 0) return false;
-  const std::size_t bytes = sizeof(Bell) * static_cast<std::size_t>(size);
+  const std::size_t bytes = sizeof(Header) + sizeof(Bell) * static_cast<std::size_t>(size);
   // Every rank sizes the file alike; a new file reads as zeros, which are bells never rung.
   void* mapped = MAP_FAILED;
   if (ftruncate(fd, static_cast<off_t>(bytes)) == 0)
     mapped = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
   close(fd);
   if (mapped == MAP_FAILED) return false;
-  bells = static_cast<Bell*>(mapped);
+  auto* header = static_cast<Header*>(mapped);
+  bells = reinterpret_cast<Bell*>(header + 1);
   own_rank = rank;
   file_name = name;
-  // The master removes the name once every slave has it; this covers a job that ends sooner.
-  if (rank == 0) std::atexit(unlink_file);
+  if (header->mapped.fetch_add(1) + 1 == static_cast<std::uint32_t>(size)) {
+    forget_name();
+  } else if (rank == 0) {
+    // For a job whose last rank never maps it: the master at its handshake, else at its exit.
+    std::atexit(unlink_file);
+  }
   return true;
 }
 

@@ -5,7 +5,7 @@
 // turns from the busy slaves.
 //
 // The bells are one small shared-memory file per job and node (/dev/shm, named after Open
-// MPI's job id), a futex word per rank. A sender rings the receiver's bell after starting a
+// MPI's job id, its name removed once every rank has mapped it), a futex word per rank. A sender rings the receiver's bell after starting a
 // send; a sleeper waits on its own word (FUTEX_WAIT, bounded). Only when every rank of the job
 // is on this node (a message from another node would ring no bell) and never on simulated MPI.
 #pragma once
@@ -21,8 +21,8 @@ class Doorbells {
   // they cannot be used (see above), and then ring() and wait() do nothing.
   static bool open(int rank, int size);
   static bool available();
-  // The master, once every slave said hello (each opened the file): the name goes, the
-  // mappings stay, so nothing is left in /dev/shm.
+  // The file's name goes, the mappings stay: done by the last rank to open it, and by the
+  // master once every slave said hello (every rank then started the runtime).
   static void forget_name();
 
   // After a message to `rank` was started. Cheap when `rank` is awake: no system call.

@@ -1,6 +1,6 @@
 // The doorbells a sleeping rank waits on (process/doorbells.h): a ring from another process
 // ends the wait, a ring not yet matched by a message taken keeps the rank from sleeping, and
-// the file's name goes once the master says so. The two ranks are this process and a child.
+// the file's name goes once every rank has mapped it, or the master says so. The two ranks are this process and a child.
 #include "process/doorbells.h"
 
 #include <sys/wait.h>
@@ -17,7 +17,14 @@ namespace {
 
 using std::chrono::steady_clock;
 
-const std::string kJob = "unit-test-" + std::to_string(getpid());
+// A job id of its own for each test, as each test may run in this same process.
+std::string use_job(const char* test) {
+  const std::string job = std::string("unit-test-") + test + "-" + std::to_string(getpid());
+  setenv("OMPI_MCA_ess_base_jobid", job.c_str(), 1);
+  return job;
+}
+
+bool file_exists(const std::string& job) { return access(("/dev/shm/mssp-doorbells-" + job).c_str(), F_OK) == 0; }
 
 double seconds_since(steady_clock::time_point start) {
   return std::chrono::duration<double>(steady_clock::now() - start).count();
@@ -31,8 +38,9 @@ TEST(Doorbells, NeedOpenMpisJobId) {
 }
 
 TEST(Doorbells, ARingFromAnotherProcessEndsTheWait) {
-  setenv("OMPI_MCA_ess_base_jobid", kJob.c_str(), 1);
+  const std::string job = use_job("ring");
   ASSERT_TRUE(Doorbells::open(0, 2));
+  EXPECT_TRUE(file_exists(job));  // until the other rank has it
   int report[2];
   ASSERT_EQ(pipe(report), 0);
   const pid_t child = fork();
@@ -53,10 +61,11 @@ TEST(Doorbells, ARingFromAnotherProcessEndsTheWait) {
   EXPECT_EQ(status, 0);
   EXPECT_GE(waited, 0);   // it slept ...
   EXPECT_LT(waited, 10);  // ... and the ring, not the 20 s, woke it
+  EXPECT_FALSE(file_exists(job));  // the last of the two ranks to map it removed the name
 }
 
 TEST(Doorbells, ARingNotYetTakenKeepsTheRankAwake) {
-  setenv("OMPI_MCA_ess_base_jobid", kJob.c_str(), 1);
+  use_job("awake");
   ASSERT_TRUE(Doorbells::open(0, 2));
   Doorbells::ring(0);  // a message to this rank, not yet taken
   const auto start = steady_clock::now();
@@ -64,15 +73,15 @@ TEST(Doorbells, ARingNotYetTakenKeepsTheRankAwake) {
   EXPECT_LT(seconds_since(start), 10);
   Doorbells::note_received();
   EXPECT_TRUE(Doorbells::wait(std::chrono::milliseconds(1)));  // nothing on its way: it sleeps
+  Doorbells::forget_name();  // the other rank never comes
 }
 
-TEST(Doorbells, TheMasterRemovesTheName) {
-  setenv("OMPI_MCA_ess_base_jobid", kJob.c_str(), 1);
+TEST(Doorbells, TheMasterRemovesTheName) {  // when a rank never mapped the file
+  const std::string job = use_job("master");
   ASSERT_TRUE(Doorbells::open(0, 2));
-  const std::string file = "/dev/shm/mssp-doorbells-" + kJob;
-  EXPECT_EQ(access(file.c_str(), F_OK), 0);
+  EXPECT_TRUE(file_exists(job));
   Doorbells::forget_name();
-  EXPECT_NE(access(file.c_str(), F_OK), 0);
+  EXPECT_FALSE(file_exists(job));
   Doorbells::ring(0);  // the mapping stays
   Doorbells::note_received();
 }
