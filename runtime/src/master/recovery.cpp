@@ -42,7 +42,8 @@ void Recovery::recover(const SlaveLost& lost) {
     session_.program.fields[f].load(state_, saved);
   }
   const EmittedBytes printed = emitted_bytes();
-  skip_emitted({printed.out - printed_at_run_start_.out, printed.err - printed_at_run_start_.err});
+  skip_emitted({printed.out - printed_at_run_start_.out, printed.err - printed_at_run_start_.err,
+                printed.progress - printed_at_run_start_.progress});
   ++recoveries_;
 }
 

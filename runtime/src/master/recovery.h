@@ -13,7 +13,7 @@
 //     of the lost run from another one after its reset never takes them for a new run's;
 //   - the state is restored, and the program function runs again from its first state, with an
 //     empty version cache, as on a second call. What committed blocks printed before the loss
-//     is not printed again (slave/block_output.h, skip_emitted).
+//     is not printed again, nor what they reported (slave/block_output.h, skip_emitted).
 // The launcher must keep the other ranks running when one ends: Open MPI's mpirun does so with
 // `--mca orte_enable_recovery 1 --mca orte_abort_on_non_zero_status 0` (the same as the
 // environment variables OMPI_MCA_orte_enable_recovery=1 and OMPI_MCA_orte_abort_on_non_zero_status=0,

@@ -114,14 +114,18 @@ void emit(const CapturedOutput& output) {
     emitted.out += output.out.size();
     emitted.err += output.err.size();
   }
-  // A run repeated after a lost slave reports its progress again: the work is done again.
-  for (const Progress& report : output.progress) report_progress(report.stage, report.done, report.total);
+  for (const Progress& report : output.progress) {
+    if (to_skip.progress > 0) --to_skip.progress;
+    else report_progress(report.stage, report.done, report.total);
+  }
+  emitted.progress += output.progress.size();
 }
 
 EmittedBytes emitted_bytes() { return emitted; }
 void skip_emitted(EmittedBytes more) {
   to_skip.out += more.out;
   to_skip.err += more.err;
+  to_skip.progress += more.progress;
 }
 
 }  // namespace mssp

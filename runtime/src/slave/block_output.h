@@ -54,12 +54,13 @@ class BlockOutput {
 // reports to this process's observer (the master, at commit).
 void emit(const CapturedOutput& output);
 
-// The bytes emit() was given for each stream since the process started, and more bytes for it
-// to leave out before it writes again: the program function run again after a lost slave
-// (master/recovery.h) prints from its start, and what it printed before the loss is out already
-// (the bytes given in the lost run, plus what was still to be left out when it was lost).
+// The bytes (and progress reports) emit() was given for each stream since the process started,
+// and more for it to leave out before it writes again: the program function run again after a
+// lost slave (master/recovery.h) prints and reports from its start, and what it printed before
+// the loss is out already (what the lost run gave, plus what was still to be left out when it
+// was lost).
 struct EmittedBytes {
-  std::size_t out = 0, err = 0;
+  std::size_t out = 0, err = 0, progress = 0;
 };
 EmittedBytes emitted_bytes();
 void skip_emitted(EmittedBytes bytes);

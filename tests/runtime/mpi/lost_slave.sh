@@ -44,9 +44,11 @@ status=$?
 elapsed=$(echo "$(date +%s.%N) - $killed_at" | bc)
 cat "$work/out"
 echo "exit status $status after $elapsed s"
-lost="mssp: slave rank [0-9]+ \(pid $victim .*(died|stopped answering for [0-9.]+ s) while running block '(advance|relax)'"
+# Killed between two of its runs, the slave is named without a block ("while idle").
+lost="mssp: slave rank [0-9]+ \(pid $victim .*(died|stopped answering for [0-9.]+ s) while (running block '(advance|relax)'|idle)"
 if [ "$mode" = recover ]; then
   [ "$status" -eq 0 ] || { echo "FAIL: the run exited $status"; exit 1; }
+  ! grep -q "^walk: FAILED" "$work/out" || { echo "FAIL: the recovered run failed the walk's own checks"; exit 1; }
   grep -Eq "$lost.*runs again from its start on the 1 other slave$" "$work/out" \
     || { echo "FAIL: no line naming the lost slave and the recovery"; exit 1; }
   [ "$(grep '^digest' "$work/out")" = "$(grep '^digest' "$work/undisturbed")" ] \
