@@ -2,9 +2,9 @@
 
 #include <sched.h>
 #include <sys/prctl.h>
-#include <time.h>
 
 #include <algorithm>
+#include <thread>
 
 #include "process/doorbells.h"
 
@@ -18,12 +18,6 @@ constexpr long kLongestSleepUs = 100;
 // Every wake-up costs the busy ranks on the cores: in this 2-core VM a process waking every
 // 100 us made two solvers beside it 15 to 20 % slower; one waking every 2 ms, hardly at all.
 constexpr double kLongestQuietSleep = 2e-3;
-
-void sleep_for(std::chrono::nanoseconds duration) {
-  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(duration);
-  const timespec span{static_cast<time_t>(seconds.count()), static_cast<long>((duration - seconds).count())};
-  nanosleep(&span, nullptr);
-}
 }  // namespace
 
 void IdleWaiter::tighten_timer_slack() { prctl(PR_SET_TIMERSLACK, 1UL, 0, 0, 0); }
@@ -33,7 +27,7 @@ void IdleWaiter::pause(bool may_wait_for_bell) {
   quiet_seconds_ = 0;
   if (policy_ != IdlePolicy::Spin && quiet > 2 * kLongestSleepUs * 1e-6) {
     const auto duration = std::chrono::nanoseconds(static_cast<long>(std::min(quiet / 2, kLongestQuietSleep) * 1e9));
-    if (!may_wait_for_bell || !Doorbells::available()) return sleep_for(duration);
+    if (!may_wait_for_bell || !Doorbells::available()) return std::this_thread::sleep_for(duration);
     if (Doorbells::wait(duration)) return;
     // else a message is on its way: look again soon, as below
   }
@@ -51,7 +45,7 @@ void IdleWaiter::pause(bool may_wait_for_bell) {
   // (silence, time-outs) are looked at.
   if (may_wait_for_bell && Doorbells::wait(std::chrono::nanoseconds(static_cast<long>(kLongestQuietSleep * 1e9))))
     return;
-  sleep_for(std::chrono::microseconds(sleep_us_));
+  std::this_thread::sleep_for(std::chrono::microseconds(sleep_us_));
   if (sleep_us_ < kLongestSleepUs) sleep_us_ *= 2;
 }
 
