@@ -89,6 +89,10 @@ add_mpi_test(runtime_mpi_paused_job 120
 add_mpi_test(runtime_mpi_long_blocks_short_timeout 60
   env MSSP_SLAVE_TIMEOUT=0.5 WALK_SLEEP_US=1200000 ${MPIRUN_LIST} -np 1 ${BIN}/walk_master --limit 1
   : -np 2 ${BIN}/walk_slave)
+# Ranks outnumbering cores: each slave on a core of its own (modulo the cores), unless told
+# otherwise or already bound.
+add_mpi_test(runtime_mpi_pinned_slaves 120 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/pinned_slaves.sh "${MPIRUN}" ${BIN})
+set_tests_properties(runtime_mpi_pinned_slaves PROPERTIES SKIP_RETURN_CODE 77)
 # Bad launches: one clear line, non-zero exit.
 add_mpi_test(runtime_mpi_no_slaves 30 ${MPIRUN_LIST} -np 1 ${BIN}/walk_master)
 set_tests_properties(runtime_mpi_no_slaves PROPERTIES PASS_REGULAR_EXPRESSION "mssp: .walk. has no slaves")

@@ -45,6 +45,7 @@ Config Config::from_environment() {
   c.head_on_master = choice("MSSP_HEAD_ON_MASTER", "on", "off", true);
   c.owner_residence = choice("MSSP_RESIDENCE", "owner", "master", true);
   c.doorbells = choice("MSSP_DOORBELL", "on", "off", true);
+  c.pin_slaves = choice("MSSP_PIN", "on", "off", true);
   c.rob_size = static_cast<std::size_t>(integer("MSSP_ROB", 0, 1, 1 << 20));
   c.slave_queue = static_cast<int>(integer("MSSP_SLAVE_QUEUE", 2, 1, 1024));
   c.context_order = static_cast<int>(integer("MSSP_FCM_ORDER", 2, 1, 16));

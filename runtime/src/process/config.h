@@ -17,6 +17,7 @@ struct Config {
   int context_order = 2;         // MSSP_FCM_ORDER: history length of fcm and dfcm
   WaitMode wait = WaitMode::Auto;  // MSSP_WAIT=spin|yield|sleep
   bool doorbells = true;         // MSSP_DOORBELL=off: sleepers look for messages on a timer
+  bool pin_slaves = true;        // MSSP_PIN=off: slaves on a node whose cores they outnumber float
   bool version_cache = true;     // MSSP_CACHE=off: send every field an instance reads, every time
   bool head_on_master = true;    // MSSP_HEAD_ON_MASTER=off: tiny blocks at the head go to slaves too
   enum class Merges { Auto, Slaves, Master } merges = Merges::Auto;  // MSSP_MERGES=slaves|master

@@ -49,7 +49,7 @@ const ProcessWorld& start_world(int argc, char** argv) {
     // One line: Open MPI's banner about MPI_Abort would only repeat it.
     setenv("OMPI_MCA_orte_execute_quiet", "1", 0);
   }
-  const ProcessWorld& world = init_process_world(argc, argv, config.wait, config.doorbells);
+  const ProcessWorld& world = init_process_world(argc, argv, config);
   if (!error.empty()) {
     if (world.rank == 0) abort_job(error);
     report_to_master(error);

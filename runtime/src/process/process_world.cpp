@@ -1,6 +1,7 @@
 #include "process/process_world.h"
 
 #include <mpi.h>
+#include <sched.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <initializer_list>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "process/doorbells.h"
 #include "process/startup_watch.h"
@@ -116,9 +118,31 @@ std::size_t shared_memory_eager_limit() {
 std::size_t shared_memory_eager_limit() { return 0; }
 #endif
 
+// When the ranks of a job on one node outnumber its cores (3 ranks on 2), the scheduler wakes
+// a slave where its waker ran, so both slaves of a short dependent step often share one core
+// for milliseconds while the other idles: CG 450 at 1 master + 2 slaves took 1.01 to 1.26 s
+// for 600 iterations unpinned against 0.87 to 0.90 s with each slave on a core of its own
+// (8 interleaved pairs); Jacobi, k-means and the office gained 2 to 5 %. So slave r takes core
+// r - 1 (modulo the cores this process may use) and the master floats: it needs a core only
+// between the slaves' steps. Only when this process may run on every core of the node (a
+// launcher or user that bound it chose already) and every rank is on this node (the master is
+// rank 0 here, and the slaves' local order is their rank's).
+void pin_to_core(int rank) {
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof allowed, &allowed) != 0 || CPU_COUNT(&allowed) != node_cores()) return;
+  std::vector<int> cores;
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+    if (CPU_ISSET(cpu, &allowed)) cores.push_back(cpu);
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(cores[static_cast<std::size_t>(rank - 1) % cores.size()], &one);
+  sched_setaffinity(0, sizeof one, &one);  // a refusal leaves the slave floating, as before
+}
+
 }  // namespace
 
-const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait, bool doorbells) {
+const ProcessWorld& init_process_world(int argc, char** argv, const Config& config) {
   if (initialized) return world;
   if constexpr (!kSimulatedMpi) {
     prefer_eager_shared_memory_sends();
@@ -135,7 +159,7 @@ const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait, boo
   MPI_Comm_rank(MPI_COMM_WORLD, &world.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &world.size);
   const int ranks_on_node = count_ranks_on_node(world.rank);
-  switch (wait) {
+  switch (config.wait) {
     case WaitMode::Auto:
       world.idle_policy = ranks_on_node <= node_cores() ? IdlePolicy::Spin : kOversubscribedPolicy;
       break;
@@ -153,7 +177,8 @@ const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait, boo
   // and is every message one that rings a bell here.
   if (ranks_on_node == world.size) {
     world.eager_bytes_to_master = shared_memory_eager_limit();
-    if (doorbells && !kSimulatedMpi) Doorbells::open(world.rank, world.size);
+    if (config.doorbells && !kSimulatedMpi) Doorbells::open(world.rank, world.size);
+    if (config.pin_slaves && !kSimulatedMpi && world.rank != 0 && ranks_on_node > node_cores()) pin_to_core(world.rank);
   }
   // MPI's name of the node (the host name on a real cluster; the simulated node's name under
   // SMPI, where every rank is an actor of one process, so a slave's pid is no process to ask).

@@ -21,9 +21,10 @@ struct ProcessWorld {
 };
 
 // MPI_Init_thread (serialized; not again if the program started MPI itself), the waiting
-// policy and, if `doorbells` and they can be used, this node's doorbells (process/doorbells.h);
+// policy (config.wait), this node's doorbells if config.doorbells and they can be used
+// (process/doorbells.h), and a slave's core if config.pin_slaves (pin_to_core in the .cpp);
 // later calls return the same world.
-const ProcessWorld& init_process_world(int argc, char** argv, WaitMode wait, bool doorbells);
+const ProcessWorld& init_process_world(int argc, char** argv, const Config& config);
 void finalize_process_world();
 // A rank of the job was lost (master/recovery.h): MPI is not finalized. Open MPI 4.1's
 // MPI_Finalize waits in a fence of every rank, and after a slave was killed under mpirun's
