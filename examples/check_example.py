@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Runs a translated example under mpirun with several slave counts and checks its output
-against the sequential build's: the promise of the pragma language (docs/DESIGN.md, "The
+"""Runs a translated example under mpirun (or SimGrid SMPI, sim/run-simulated on the modern
+platform) with several slave counts and checks its output against the sequential build's: the promise of the pragma language (docs/DESIGN.md, "The
 promise"):
 
 - every line is identical, except
@@ -14,8 +14,8 @@ With --expect-squashes, the runtime's statistics (MSSP_STATS) must show squashed
 (in one run at least: timing decides how many): mispredictions went through the generated
 code and were recovered.
 
-usage: check_example.py --mpiexec MPIEXEC --launch mpmd|combined --slaves 1,2,4
-                        --sequential BIN --master BIN --slave BIN --combined BIN
+usage: check_example.py --mpiexec MPIEXEC --launch mpmd|combined|simulated --slaves 1,2,4
+                        --sequential BIN [--master BIN --slave BIN] --combined BIN
                         [--expect-squashes] [--ignore-prefix PREFIX]... [--reduced-tolerance R]
                         [-- ARGS...]
 """
@@ -25,6 +25,8 @@ import os
 import subprocess
 import sys
 import tempfile
+
+RUN_SIMULATED = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "sim", "run-simulated")
 
 
 def run(command, environment=None):
@@ -52,27 +54,36 @@ def split(lines, ignored=()):
 
 def main():
     parser = argparse.ArgumentParser()
-    for option in ("--mpiexec", "--launch", "--slaves", "--sequential", "--master", "--slave", "--combined"):
+    for option in ("--mpiexec", "--launch", "--slaves", "--sequential", "--combined"):
         parser.add_argument(option, required=True)
+    parser.add_argument("--master")
+    parser.add_argument("--slave")
     parser.add_argument("--expect-squashes", action="store_true")
     parser.add_argument("--ignore-prefix", action="append", default=[])
     parser.add_argument("--reduced-tolerance", type=float, default=1e-12)
     parser.add_argument("arguments", nargs="*")
     options = parser.parse_args()
+    if options.launch == "mpmd" and not (options.master and options.slave):
+        parser.error("--launch mpmd needs --master and --slave")
     expected_exact, expected_reduced = split(run([options.sequential] + options.arguments),
                                              options.ignore_prefix)
     mpirun = [options.mpiexec, "--allow-run-as-root", "--oversubscribe"]
     first_bits = None
     total_squashed = 0
     for slaves in [int(k) for k in options.slaves.split(",")]:
+        environment = dict(os.environ)
         if options.launch == "mpmd":
             command = mpirun + ["-np", "1", options.master] + options.arguments + [":", "-np", str(slaves), options.slave]
+        elif options.launch == "simulated":  # the combined program built by smpicxx, in SMPI_BUILD/bin
+            environment["SMPI_BUILD"] = os.path.dirname(os.path.dirname(os.path.abspath(options.combined)))
+            command = [RUN_SIMULATED, "-n", str(slaves), "-p", "modern", "--program",
+                       os.path.basename(options.combined)] + options.arguments
         else:
             command = mpirun + ["-np", str(slaves + 1), options.combined] + options.arguments
         label = f"{options.launch} with {slaves} slaves"
         with tempfile.TemporaryDirectory() as folder:
             stats_file = os.path.join(folder, "stats.json")
-            exact, reduced = split(run(command, dict(os.environ, MSSP_STATS=stats_file)), options.ignore_prefix)
+            exact, reduced = split(run(command, dict(environment, MSSP_STATS=stats_file)), options.ignore_prefix)
             squashed = json.load(open(stats_file))["instances_squashed"] if options.expect_squashes else 0
         total_squashed += squashed
         if exact != expected_exact:

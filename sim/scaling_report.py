@@ -160,8 +160,41 @@ def _merges_section(rows, chunk):
     return out
 
 
+def _cg_section(cg, link):
+    """Conjugate gradients on the modern cluster: an ordinary iterative program, as msspc
+    translated it, whose vectors stay on the slaves."""
+    if not cg or not cg["rows"]:
+        return []
+    n, iterations = cg["size"]
+    rows = sorted(cg["rows"], key=lambda r: r["slaves"])
+    one = rows[0]
+    out = ["## Conjugate gradients on the modern cluster", "",
+           f"bench/programs/cg.cpp as msspc translates it (`cg_smpi`: the combined program built with smpicxx),",
+           f"the 2-D Poisson problem on {n} x {n} points, {iterations} iterations, 1 master + N slaves. Sequential",
+           f"program on this machine (`cg_sequential`, the whole run, best of 3): {cg['sequential']:.3f} s; the",
+           "simulated time is the cluster program's whole run too.", "",
+           "| nodes | time (s) | speed-up | rel. efficiency | master busy | master busy per block issued | master sent / received per iteration | blocks issued |",
+           "|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        efficiency = one["seconds"] / (r["slaves"] / one["slaves"] * r["seconds"])
+        out.append(f"| {r['slaves']} | {r['seconds']:.3f} | {cg['sequential'] / r['seconds']:.2f} | {efficiency:.2f} |"
+                   f" {_master_busy(r):.0%} | {_master_busy(r) * r['wall_seconds'] / r['instances_issued'] * 1e6:.0f} us |"
+                   f" {r['bytes_sent'] / iterations / 1e3:.1f} kB /"
+                   f" {r['bytes_received'] / iterations / 1e3:.1f} kB | {r['instances_issued']} |")
+    by_nodes = {r["slaves"]: r for r in rows}
+    best = min(rows, key=lambda r: r["seconds"])
+    out += ["", f"Fastest at {best['slaves']} nodes: {best['seconds']:.3f} s, speed-up {cg['sequential'] / best['seconds']:.2f}."]
+    if 32 in by_nodes and 64 in by_nodes:
+        grows = by_nodes[64]["seconds"] < by_nodes[32]["seconds"]
+        out.append(f"From 32 to 64 nodes the speed-up {'still grows' if grows else 'falls'}"
+                   f" ({cg['sequential'] / by_nodes[32]['seconds']:.2f} to {cg['sequential'] / by_nodes[64]['seconds']:.2f});"
+                   f" master busy {_master_busy(by_nodes[64]):.0%} at 64 nodes, its link"
+                   f" {_link_out(by_nodes[64], link):.0%} busy out.")
+    return out + [""]
+
+
 def write_report(path, lines, chunk, sweep_lines, sequential, rows, validation, models, slowdown, link, chunks, predict, passes_of,
-                 elapsed):
+                 elapsed, cg=None):
     out = ["# Scaling study: the cluster solver on simulated clusters (SimGrid SMPI)", "",
            "Written by `scripts/scaling-study` (sim/scaling_study.py); do not edit by hand. How the",
            "simulation works, the platforms and the calibration: sim/README.md.", "",
@@ -188,6 +221,7 @@ def write_report(path, lines, chunk, sweep_lines, sequential, rows, validation, 
         out.append("")
     out += _findings(rows, chunk, sequential, slowdown, link, models)
     out += _merges_section(rows, chunk)
+    out += _cg_section(cg, link["modern"])
     out += ["![running time](scaling-time.png)", "", "![speed-up](scaling-speedup.png)", "",
             "![relative efficiency](scaling-efficiency.png)", "", "## The chunk size", "",
             f"Simulated seconds (speculation on, {sweep_lines} lines) for each chunk size:", ""]

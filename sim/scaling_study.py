@@ -2,7 +2,8 @@
 """The scaling study of the cluster solver on simulated clusters (SimGrid SMPI).
 
 Runs the office scene on 1, 2, 4, ..., 128 simulated slave nodes of the modern and the
-paper's cluster, with and without speculation, varies the chunk size (--lines-per-bundle),
+paper's cluster, with and without speculation, conjugate gradients (bench/programs/cg.cpp) on
+the modern one, varies the chunk size (--lines-per-bundle),
 validates the simulation against real runs on this machine at 1 and 2 slaves, fits the
 analytic model of sim/README.md and writes docs/SCALING.md with its plots
 (docs/scaling-*.png, drawn by gnuplot).
@@ -35,6 +36,8 @@ SLOWDOWN = {"modern": 1.0, "paper": 4.0, "workstation": 1.0}
 LINK_BYTES_PER_SECOND = {"modern": 12.5e9, "paper": 125e6}
 SIMULATED_TIME = re.compile(r"Simulated time: ([0-9.eE+-]+) seconds")
 SOLVER_OPTIONS = ["--scene", "office", "--unshot", "deferred"]
+# Conjugate gradients sized for a cluster: N x N points, a fixed number of iterations.
+CG_SIZE = [1024, 100]
 RUN_TIMEOUT_SECONDS = 600
 
 
@@ -43,18 +46,13 @@ def fail(message):
     sys.exit(1)
 
 
-def simulate(platform, slaves, lines, chunk, speculation=True, merges=None):
-    """One simulated run: its simulated seconds, the runtime's statistics, the real seconds.
-    merges: None for the runtime's choice, or "master"/"slaves" (MSSP_MERGES)."""
+def _simulated_run(platform, slaves, program_arguments, env_settings):
+    """One run of sim/run-simulated: its simulated seconds, the runtime's statistics, the real
+    seconds it took here."""
     with tempfile.TemporaryDirectory() as work:
         stats_path = os.path.join(work, "stats.json")
-        env = dict(os.environ, MSSP_STATS=stats_path, SMPI_BUILD=SMPI_BUILD)
-        if not speculation:
-            env["MSSP_SPECULATION"] = "off"
-        if merges:
-            env["MSSP_MERGES"] = merges
-        command = [RUN_SIMULATED, "-n", str(slaves), "-p", platform] + SOLVER_OPTIONS + [
-            "--lines", str(lines), "--lines-per-bundle", str(chunk)]
+        env = dict(os.environ, MSSP_STATS=stats_path, SMPI_BUILD=SMPI_BUILD, **env_settings)
+        command = [RUN_SIMULATED, "-n", str(slaves), "-p", platform] + program_arguments
         started = time.monotonic()
         try:
             done = subprocess.run(command, env=env, capture_output=True, text=True, timeout=RUN_TIMEOUT_SECONDS)
@@ -67,17 +65,52 @@ def simulate(platform, slaves, lines, chunk, speculation=True, merges=None):
             fail(f"{' '.join(command)} failed (exit {done.returncode}): {' | '.join(tail)}")
         with open(stats_path) as f:
             stats = json.load(f)
-    row = {"platform": platform, "slaves": slaves, "lines": lines, "chunk": chunk,
-           "speculation": speculation, "seconds": float(found.group(1)), "real_seconds": real}
-    if merges:
-        row["merges"] = merges
+    row = {"platform": platform, "slaves": slaves, "seconds": float(found.group(1)), "real_seconds": real}
     row.update({k: stats[k] for k in ("instances_issued", "instances_committed", "instances_squashed",
                                       "value_predictions", "value_mispredictions", "branch_predictions",
                                       "branch_mispredictions", "bytes_sent", "bytes_received",
                                       "master_idle_seconds", "wall_seconds")})
-    print(f"  {platform:9s} {slaves:4d} slaves chunk {chunk:7d} speculation {'on ' if speculation else 'off'}"
-          f" {row['seconds']:8.3f} s simulated ({real:5.1f} s real)", flush=True)
     return row
+
+
+def simulate(platform, slaves, lines, chunk, speculation=True, merges=None):
+    """The office scene on a simulated cluster. merges: None for the runtime's choice, or
+    "master"/"slaves" (MSSP_MERGES)."""
+    settings = {}
+    if not speculation:
+        settings["MSSP_SPECULATION"] = "off"
+    if merges:
+        settings["MSSP_MERGES"] = merges
+    row = _simulated_run(platform, slaves, SOLVER_OPTIONS + ["--lines", str(lines), "--lines-per-bundle", str(chunk)],
+                         settings)
+    row.update({"lines": lines, "chunk": chunk, "speculation": speculation})
+    if merges:
+        row["merges"] = merges
+    print(f"  {platform:9s} {slaves:4d} slaves chunk {chunk:7d} speculation {'on ' if speculation else 'off'}"
+          f" {row['seconds']:8.3f} s simulated ({row['real_seconds']:5.1f} s real)", flush=True)
+    return row
+
+
+def simulate_cg(platform, slaves, size):
+    """Conjugate gradients (bench/programs/cg.cpp, as msspc translated it) on a simulated cluster."""
+    row = _simulated_run(platform, slaves, ["--program", "cg_smpi"] + [str(v) for v in size], {})
+    print(f"  cg {platform:9s} {slaves:4d} slaves {row['seconds']:8.3f} s simulated"
+          f" ({row['real_seconds']:5.1f} s real)", flush=True)
+    return row
+
+
+def cg_sequential_seconds(size):
+    """The sequential CG's whole run on this machine (best of three), as the simulated time is
+    the whole run of the cluster program."""
+    program = os.path.join(BUILD, "bin", "cg_sequential")
+    if not os.access(program, os.X_OK):
+        fail(f"{program} is missing: build the project first (BUILD names the build folder)")
+    best = math.inf
+    for _ in range(3):
+        started = time.monotonic()
+        subprocess.run([program] + [str(v) for v in size], check=True, capture_output=True)
+        best = min(best, time.monotonic() - started)
+    return best
 
 
 def sequential_seconds(lines, chunk):
@@ -260,6 +293,9 @@ def main():
         for speculation in (True, False):
             for n in nodes:
                 rows.append(simulate(platform, n, lines, options.chunk, speculation))
+    print(f"conjugate gradients {CG_SIZE[0]} x {CG_SIZE[0]}, {CG_SIZE[1]} iterations", flush=True)
+    cg = {"size": CG_SIZE, "sequential": cg_sequential_seconds(CG_SIZE),
+          "rows": [simulate_cg("modern", n, CG_SIZE) for n in nodes]}
     print("partial sums merged on the master instead of the slaves", flush=True)
     for platform in ("modern", "paper"):
         for n in [n for n in nodes if n >= 16]:
@@ -280,7 +316,7 @@ def main():
         validation.append((n, simulated["seconds"], real_cluster_seconds(n, sweep_lines, 65536)))
     elapsed = time.monotonic() - started
     results = {"lines": lines, "chunk": options.chunk, "sweep_lines": sweep_lines, "sequential": sequential, "rows": rows,
-               "validation": validation, "chunks": chunks, "elapsed": elapsed}
+               "validation": validation, "chunks": chunks, "elapsed": elapsed, "cg": cg}
     with open(options.out_json, "w") as f:
         json.dump(results, f, indent=1)
     report(options, **results)
@@ -294,7 +330,7 @@ def load_results(path):
         fail(f"{path}: {e}")
 
 
-def report(options, lines, chunk, sequential, rows, validation, chunks, elapsed, sweep_lines=None, models=None):
+def report(options, lines, chunk, sequential, rows, validation, chunks, elapsed, sweep_lines=None, models=None, cg=None):
     models = {p: fit_model(rows, p) for p in ("modern", "paper")}  # refitted: the model may change
     docs = os.path.dirname(os.path.abspath(options.out_md))
     os.makedirs(docs, exist_ok=True)
@@ -302,7 +338,7 @@ def report(options, lines, chunk, sequential, rows, validation, chunks, elapsed,
         plots(rows, sequential, chunk, docs, work)
         chunk_plot(rows, chunks, docs, work)
     write_report(options.out_md, lines, chunk, sweep_lines or lines, sequential, rows, validation, models, SLOWDOWN,
-                 LINK_BYTES_PER_SECOND, chunks, predict, passes_of, elapsed)
+                 LINK_BYTES_PER_SECOND, chunks, predict, passes_of, elapsed, cg)
     print(f"wrote {options.out_md} and its plots (study: {elapsed:.0f} s)")
 
 

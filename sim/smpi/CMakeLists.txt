@@ -1,9 +1,10 @@
 # The combined cluster solver built for SimGrid's SMPI: a project of its own, configured with
 # smpicxx as the C++ compiler (SMPI_PRETEND_CC=1 while configuring, so smpicxx acts as a plain
 # compiler for CMake's checks). It reuses the runtime's and the solver's own CMakeLists.txt and
-# builds one program, multipath_cluster_smpi: the generated master compiled with -DMSSP_COMBINED
-# (rank 0 is the master, the others are slaves), as generated/CMakeLists.txt builds
-# multipath_cluster. The runtime sees smpicxx's mpi.h (SMPI_H) and waits with blocking MPI
+# builds multipath_cluster_smpi: the generated master compiled with -DMSSP_COMBINED (rank 0 is
+# the master, the others are slaves), as generated/CMakeLists.txt builds multipath_cluster.
+# Given MSSP_BENCH_PROGRAMS_DIR (the main build's bench/programs folder, where msspc wrote the
+# ordinary programs' translations), it also builds cg_smpi, conjugate gradients, the same way. The runtime sees smpicxx's mpi.h (SMPI_H) and waits with blocking MPI
 # calls, without a heartbeat thread (runtime/src/wire/simulated_mpi.h).
 cmake_minimum_required(VERSION 3.25)
 project(mssp_smpi LANGUAGES C CXX)
@@ -33,3 +34,10 @@ target_compile_definitions(multipath_cluster_smpi PRIVATE MSSP_COMBINED)
 target_include_directories(multipath_cluster_smpi PRIVATE ${top}/radiosity_src)
 target_link_libraries(multipath_cluster_smpi PRIVATE multipath_smpi_cli radiosity mssp::mssp)
 target_compile_options(multipath_cluster_smpi PRIVATE -Wno-unknown-pragmas)
+
+if(MSSP_BENCH_PROGRAMS_DIR)
+  add_executable(cg_smpi ${MSSP_BENCH_PROGRAMS_DIR}/cg_msspc/cg_master.cpp)
+  target_compile_definitions(cg_smpi PRIVATE MSSP_COMBINED)
+  target_link_libraries(cg_smpi PRIVATE mssp::mssp)
+  target_compile_options(cg_smpi PRIVATE -Wno-unknown-pragmas)
+endif()
