@@ -9,16 +9,19 @@ small, so the error on them is the error on what the hierarchy was made for.
 
 Usage: bench/radiosity/sphere_room.py DIRECTORY   (writes DIRECTORY/sphere_room.obj and .mtl)
 Then: bench/radiosity/hierarchy_payoff.py --scene DIRECTORY/sphere_room.obj --objects red,white,blue
+scripts/accuracy-study imports write_sphere_room for its room of finely tessellated objects.
 """
 import math
 import os
 import sys
 
 
-def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    directory = sys.argv[1]
+# The materials of the three spheres: the objects whose error the hierarchy is judged on.
+OBJECTS = ("red", "blue", "white")
+
+
+def write_sphere_room(directory):
+    """Writes DIRECTORY/sphere_room.obj and .mtl; returns the path of the OBJ."""
     vertices, lines = [], ["mtllib sphere_room.mtl"]
 
     def face(corners):
@@ -55,7 +58,8 @@ def main():
     lines += ["o lamp", "usemtl lamp"]
     face([(2.6, sy - 0.001, 2.2), (3.4, sy - 0.001, 2.2), (3.4, sy - 0.001, 3.0), (2.6, sy - 0.001, 3.0)])
 
-    with open(os.path.join(directory, "sphere_room.obj"), "w") as f:
+    obj_path = os.path.join(directory, "sphere_room.obj")
+    with open(obj_path, "w") as f:
         f.write(lines[0] + "\n")
         f.writelines(f"v {x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in vertices)
         f.write("\n".join(lines[1:]) + "\n")
@@ -64,6 +68,13 @@ def main():
                              ("blue", "0.3 0.4 0.7", "0 0 0"), ("white", "0.8 0.8 0.8", "0 0 0"),
                              ("lamp", "0.8 0.8 0.8", "30 30 30")):
             f.write(f"newmtl {name}\nKd {kd}\nKe {ke}\n")
+    return obj_path
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    write_sphere_room(sys.argv[1])
 
 
 if __name__ == "__main__":
