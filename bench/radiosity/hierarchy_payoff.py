@@ -26,66 +26,16 @@ Usage: bench/radiosity/hierarchy_payoff.py [--scene gallery] [--objects spot,tea
 The office: --scene office --objects wood,desk,chair,metal.
 """
 import argparse
-import csv
-import json
 import math
 import os
 import pickle
-import resource
 import statistics
-import subprocess
 import sys
 import tempfile
 from importlib.machinery import SourceFileLoader
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 accuracy = SourceFileLoader("accuracy_study", os.path.join(TOP, "scripts", "accuracy-study")).load_module()
-
-
-def run_solver(binary, scene, lines, seed, options, workdir):
-    """Per patch (material, centroid, area, luminance), the summary, and the child's CPU seconds."""
-    csv_path, json_path = os.path.join(workdir, "run.csv"), os.path.join(workdir, "run.json")
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run([binary, "--scene", scene, "--lines", str(int(lines)), "--seed", str(seed), "--out-csv", csv_path,
-                    "--out-json", json_path, *options], check=True, capture_output=True)
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    with open(csv_path) as f:
-        patches = [(r["material"], (float(r["cx"]), float(r["cy"]), float(r["cz"])), float(r["area"]),
-                    accuracy.luminance(float(r["B_r"]), float(r["B_g"]), float(r["B_b"]))) for r in csv.DictReader(f)]
-    with open(json_path) as f:
-        return patches, json.load(f), cpu
-
-
-def cell_means(patches, objects, cell):
-    """{(material, i, j, k): (area, area-weighted mean luminance)} over the objects' patches."""
-    sums = {}
-    for material, (x, y, z), area, value in patches:
-        if material not in objects:
-            continue
-        key = (material, math.floor(x / cell), math.floor(y / cell), math.floor(z / cell))
-        a, s = sums.get(key, (0.0, 0.0))
-        sums[key] = (a + area, s + area * value)
-    return {k: (a, s / a) for k, (a, s) in sums.items()}
-
-
-def cell_error(cells, reference):
-    """Area-weighted RMS relative error over the reference's cells (black ones left out)."""
-    num = den = 0.0
-    for key, (area, ref) in reference.items():
-        if ref <= 0:
-            continue
-        num += area * ((cells[key][1] - ref) / ref) ** 2
-        den += area
-    return math.sqrt(num / den)
-
-
-def error_floor_squared(curve):
-    """f^2 of the least-squares fit e^2 = a / lines + f^2 over (lines, time, error) points."""
-    xs, ys = [1 / n for n, _, _ in curve], [e * e for _, _, e in curve]
-    mx, my = statistics.fmean(xs), statistics.fmean(ys)
-    a = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
-    return max(my - a * mx, 0.0)
 
 
 def reference_cells(args, binary, workdir, log):
@@ -97,9 +47,9 @@ def reference_cells(args, binary, workdir, log):
         return ref["cells"]
     runs = []
     for k in range(args.reference_runs):
-        patches, _, cpu = run_solver(binary, args.scene, args.reference_lines, 1000 + k,
+        patches, _, cpu = accuracy.run_solver(binary, args.scene, args.reference_lines, 1000 + k,
                                      ["--tolerance", "1e-6", *args.common], workdir)
-        runs.append(cell_means(patches, args.objects, args.cell))
+        runs.append(accuracy.cell_means(patches, args.objects, args.cell))
         log(f"reference run {k + 1}/{args.reference_runs}: {cpu:.1f} s CPU")
     cells = {key: (runs[0][key][0], statistics.fmean(r[key][1] for r in runs)) for key in runs[0]}
     # The mean's own relative error per cell, area-weighted RMS.
@@ -150,13 +100,13 @@ def main():
         baseline = []
         timing = ["--first-shot-lines", args.timing_first_shot]
         for seed in range(1, args.seeds + 1):
-            _, _, cpu = run_solver(binary, args.scene, 1, seed, methods["flat"][0] + timing, workdir)
+            _, _, cpu = accuracy.run_solver(binary, args.scene, 1, seed, methods["flat"][0] + timing, workdir)
             baseline.append(cpu)
             for method, (options, counts) in methods.items():
                 for n in counts:
-                    patches, summary, _ = run_solver(binary, args.scene, n, seed, options + args.common, workdir)
-                    error = cell_error(cell_means(patches, args.objects, args.cell), reference)
-                    _, _, cpu = run_solver(binary, args.scene, n, seed, options + timing, workdir)
+                    patches, summary, _ = accuracy.run_solver(binary, args.scene, n, seed, options + args.common, workdir)
+                    error = accuracy.cell_error(accuracy.cell_means(patches, args.objects, args.cell), reference)
+                    _, _, cpu = accuracy.run_solver(binary, args.scene, n, seed, options + timing, workdir)
                     results[(method, n)].append((error, cpu))
                     if seed == 1 and n == counts[0]:
                         log(f"{method}: {summary['hierarchy']['reason']}")
@@ -170,7 +120,7 @@ def main():
             curves[method].append((n, cpu, error))
             log(f"{method} {n:.0e} lines: RMS error {error:.3e}, multipath CPU {cpu:.2f} s (median of {len(rows)}, "
                 f"minus {base:.2f} s of a flat 1-line run)")
-        floor2 = error_floor_squared(curves["flat"])
+        floor2 = accuracy.error_floor_squared(curves["flat"])
         log(f"error floor (flat's errors fitted to a / lines + f^2): f = {math.sqrt(floor2):.3e}")
         for label, take in (("as measured", 0.0), ("floor taken out", floor2)):
             excess = {m: [(n, t, math.sqrt(max(e * e - take, 1e-12))) for n, t, e in c] for m, c in curves.items()}
