@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The cluster solver on simulated clusters (SimGrid SMPI) gives the sequential solver's answer:
 # within 1e-12 relative per patch with 1 slave on the modern platform, the same bits with 4 and
-# 16 slaves, on the paper's cluster, and with speculation off; and the simulated time shrinks
-# from 1 to 4 slaves.
+# 16 slaves (and 128, where the shares go down a tree of relays that must say when their rows
+# are out: blocked in MPI_Probe they never did, and the run never ended), on the paper's cluster,
+# and with speculation off; and the simulated time shrinks from 1 to 4 slaves.
 # Usage: simulated_matches_sequential.sh SEQUENTIAL_PROGRAM SMPI_BUILD_DIR
 set -euo pipefail
 sequential=$1
@@ -20,7 +21,9 @@ for k in 1 4 16; do
   "$run_simulated" -n "$k" -p modern "${options[@]}" --out-csv "$work/k$k.csv" 2>"$work/k$k.log" >/dev/null
 done
 echo -n "simulated, 1 slave, against sequential: "; compare "$work/sequential.csv" "$work/k1.csv" --relative 1e-12
-for k in 4 16; do
+timeout 120 "$run_simulated" -n 128 -p modern "${options[@]}" --out-csv "$work/k128.csv" 2>"$work/k128.log" >/dev/null ||
+  { echo "128 simulated slaves did not finish within 120 s" >&2; exit 1; }
+for k in 4 16 128; do
   echo -n "simulated, $k slaves, against 1: "; compare "$work/k1.csv" "$work/k$k.csv" --identical
 done
 "$run_simulated" -n 4 -p paper "${options[@]}" --out-csv "$work/paper.csv" 2>/dev/null >/dev/null

@@ -467,9 +467,14 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
   // Sends of a lost run of the program function (master/recovery.h) to slaves that are left:
   // they complete here, and nobody waits for them.
   MpiChannel lost_run_sends;
+  // On simulated MPI a send always ends, and a slave with nothing to do blocks in MPI_Probe,
+  // where it would never see its rows go: each is reported as it leaves (else the master,
+  // waiting for the word, and the relay, waiting for a message, wait for ever: the office's
+  // last pass on 128 simulated slaves).
   auto report_rows_sent = [&] {
     rows_out.progress();
-    for (; rows_unreported > rows_out.sends_in_flight(); --rows_unreported) channel.send(kMaster, kForwarded, Buffer());
+    const std::size_t in_flight = kSimulatedMpi ? 0 : rows_out.sends_in_flight();
+    for (; rows_unreported > in_flight; --rows_unreported) channel.send(kMaster, kForwarded, Buffer());
   };
   // Forwards of a field this slave relays down a broadcast tree wait for the queued run that
   // brings it here (ForwardOrder::after_run): run -> orders.
