@@ -57,11 +57,17 @@ void appendTransfers(const EmbreeScene& bvh, const std::vector<Patch>& patches, 
 std::vector<Transfer> castLines(const EmbreeScene& bvh, const std::vector<Patch>& patches,
                                 const BoundingSphere& sphere, std::uint64_t seed,
                                 std::int64_t firstLine, std::int64_t count) {
-  std::vector<Transfer> transfers;
+  // The row grows in a scratch vector kept from one bundle to the next and is returned at its
+  // final size. Grown anew by doubling in every bundle, its smaller steps came from the top of
+  // glibc's heap, which was given back to the system after each bundle or kept, depending on
+  // what the run had freed before: on the office (1e6 lines) --hierarchy off took 6929 minor
+  // page faults and cast in 0.31 s, auto running flat (the same bits) 4011 and 0.28 s.
+  thread_local std::vector<Transfer> row;
+  row.clear();
   const double tolerance = 1e-6 * sphere.radius;
   for (std::int64_t k = firstLine; k < firstLine + count; ++k)
-    appendTransfers(bvh, patches, globalLine(sphere, seed, static_cast<std::uint64_t>(k)), tolerance, transfers);
-  return transfers;
+    appendTransfers(bvh, patches, globalLine(sphere, seed, static_cast<std::uint64_t>(k)), tolerance, row);
+  return std::vector<Transfer>(row.begin(), row.end());
 }
 
 void countCrossings(const std::vector<Transfer>& transfers, std::vector<double>& crossings) {
