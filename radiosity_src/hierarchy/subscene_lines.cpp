@@ -102,7 +102,11 @@ std::vector<LineElement> castSubsceneLines(const EmbreeScene& bvh, const std::ve
                                            const Hierarchy& hierarchy, std::uint64_t seed, std::int64_t firstLine,
                                            std::int64_t count, std::vector<double>& entering,
                                            std::vector<double>& directWeight) {
-  std::vector<LineElement> elements;
+  // Built in a scratch vector kept between bundles and returned at its size, as castLines
+  // builds a flat row (line_casting.cpp): grown anew by doubling, a bundle's steps fault in
+  // fresh heap pages or not depending on what the run freed before.
+  thread_local std::vector<LineElement> elements;
+  elements.clear();
   const SubsceneBox& top = hierarchy.boxes[0];
   const double tolerance = 0.5e-6 * length(top.hi - top.lo);
   for (std::int64_t k = firstLine; k < firstLine + count; ++k) {
@@ -111,7 +115,7 @@ std::vector<LineElement> castSubsceneLines(const EmbreeScene& bvh, const std::ve
     const Line line = subsceneLine(box.lo, box.hi, seed, s, static_cast<std::uint64_t>(k - box.firstLine));
     appendSubsceneLine(bvh, patches, hierarchy, s, line, tolerance, elements, entering, directWeight);
   }
-  return elements;
+  return std::vector<LineElement>(elements.begin(), elements.end());
 }
 
 void countSubsceneCrossings(const std::vector<LineElement>& elements, const Hierarchy& hierarchy,
