@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs a translated example under mpirun (or SimGrid SMPI, sim/run-simulated on the modern
-platform) with several slave counts and checks its output against the sequential build's: the promise of the pragma language (docs/DESIGN.md, "The
-promise"):
+platform) with several slave counts and checks its output against the sequential build's:
+the promise of the pragma language (docs/DESIGN.md, "The promise"):
 
 - every line is identical, except
 - lines 'reduced NAME HEX' (values computed from floating-point reductions, printed with %a):

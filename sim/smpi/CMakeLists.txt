@@ -4,8 +4,9 @@
 # builds multipath_cluster_smpi: the generated master compiled with -DMSSP_COMBINED (rank 0 is
 # the master, the others are slaves), as generated/CMakeLists.txt builds multipath_cluster.
 # Given MSSP_BENCH_PROGRAMS_DIR (the main build's bench/programs folder, where msspc wrote the
-# ordinary programs' translations), it also builds cg_smpi, conjugate gradients, the same way. The runtime sees smpicxx's mpi.h (SMPI_H) and waits with blocking MPI
-# calls, without a heartbeat thread (runtime/src/wire/simulated_mpi.h).
+# ordinary programs' translations), it also builds cg_smpi, conjugate gradients, the same way.
+# The runtime sees smpicxx's mpi.h (SMPI_H) and waits with blocking MPI calls, without a
+# heartbeat thread (runtime/src/wire/simulated_mpi.h).
 cmake_minimum_required(VERSION 3.25)
 project(mssp_smpi LANGUAGES C CXX)
 
