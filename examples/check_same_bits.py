@@ -5,8 +5,9 @@ byte, from every run: how a loop is cut into instances (MSSP_INSTANCE_ITERATIONS
 rows live (MSSP_RESIDENCE) must not change a single bit, reductions included.
 
 usage: check_same_bits.py --mpiexec MPIEXEC --combined BIN --slaves 1,2,3
-                          [--vary NAME=V1,V2,...]... [-- ARGS...]
-A value 'unset' leaves the variable out of the environment (the runtime's default).
+                          [--vary NAME=V1,V2,...]... [--ignore-prefix PREFIX]... [-- ARGS...]
+A value 'unset' leaves the variable out of the environment (the runtime's default). Lines that
+start with an --ignore-prefix (a program's own timing) are left out of the comparison.
 """
 import argparse
 import itertools
@@ -20,6 +21,7 @@ def main():
     for option in ("--mpiexec", "--combined", "--slaves"):
         parser.add_argument(option, required=True)
     parser.add_argument("--vary", action="append", default=[], metavar="NAME=V1,V2")
+    parser.add_argument("--ignore-prefix", action="append", default=[], metavar="PREFIX")
     parser.add_argument("arguments", nargs="*")
     options = parser.parse_args()
     names, choices = [], []
@@ -42,10 +44,12 @@ def main():
             run = ", ".join([f"{slaves} slaves"] + [f"{n}={v}" for n, v in zip(names, values)])
             if done.returncode != 0:
                 sys.exit(f"FAIL: {run}: exited with {done.returncode}\n{done.stderr}")
+            output = "".join(line for line in done.stdout.splitlines(keepends=True)
+                             if not line.startswith(tuple(options.ignore_prefix)))
             if reference is None:
-                reference, reference_run = done.stdout, run
-            elif done.stdout != reference:
-                sys.exit(f"FAIL: {run} printed\n{done.stdout}\nbut {reference_run} printed\n{reference}")
+                reference, reference_run = output, run
+            elif output != reference:
+                sys.exit(f"FAIL: {run} printed\n{output}\nbut {reference_run} printed\n{reference}")
             print(f"ok: {run}")
 
 

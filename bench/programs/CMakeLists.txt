@@ -32,3 +32,13 @@ add_test(NAME bench_programs_cg_halo_bytes
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/halo_bytes.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:cg>)
 set_tests_properties(bench_programs_cg_halo_bytes PROPERTIES TIMEOUT 120
                      ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+
+# k-means reduces into vectors (per-cluster sums and counts) in a loop with chunk(): its
+# instances are runs of chunks, each chunk's partials added in chunk order. One chunk an
+# instance (MSSP_INSTANCE_ITERATIONS=1) and any number of slaves give the same bits.
+add_test(NAME bench_programs_kmeans_same_bits_any_sizing
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/examples/check_same_bits.py --mpiexec ${MPIEXEC_EXECUTABLE}
+                 --combined $<TARGET_FILE:kmeans> --slaves 1,2,3 --vary MSSP_INSTANCE_ITERATIONS=unset,1
+                 --ignore-prefix time_seconds: -- 60000 8)
+set_tests_properties(bench_programs_kmeans_same_bits_any_sizing PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -64,12 +64,14 @@ MasterEngine::MasterEngine(MasterSession& session, void* state, const void* init
   for (std::size_t b = 0; b < program_.blocks.size(); ++b) {
     const BlockInfo& block = program_.blocks[b];
     declared_accesses_.push_back(std::make_shared<const std::vector<Access>>(block.accesses));
-    // Runs of chunks return a partial per chunk: only for sums of a fixed, small size.
+    // Runs of chunks return a partial per chunk, added here in chunk order: only for sums that
+    // are small as the run starts (k-means' per-cluster vectors are). Decided once per run of
+    // the program function, so a vector that grows past the size later still comes back chunk
+    // by chunk and adds in the same order for any number of slaves.
     runs_chunks_[b] = block.kind == BlockKind::ParallelFor && block.chunk > 0 &&
                       std::all_of(block.accesses.begin(), block.accesses.end(), [this](const Access& a) {
                         const FieldInfo& f = program_.fields[a.field];
                         if (a.mode != Mode::Reduce) return true;
-                        if (f.shape != FieldShape::Whole) return false;  // a vector's length may change
                         Buffer encoded;
                         f.save(state_, encoded);
                         return encoded.size() < kTreePartialBytes;
