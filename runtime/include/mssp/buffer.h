@@ -1,6 +1,7 @@
 // mssp::Buffer: the bounds-checked byte buffer every message, local and field travels in.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -8,6 +9,8 @@
 #include <string>
 #include <type_traits>
 #include <vector>
+
+#include "mssp/huge_pages.h"
 
 namespace mssp {
 
@@ -27,6 +30,9 @@ class Buffer {
   void write(const void* data, std::size_t size) {
     if (size == 0) return;
     const auto* first = static_cast<const std::uint8_t*>(data);
+    // Grown as insert would (doubling), but a big buffer on huge pages (mssp/huge_pages.h).
+    if (bytes_.size() + size > bytes_.capacity())
+      reserve_on_huge_pages(bytes_, std::max(bytes_.size() + size, 2 * bytes_.capacity()));
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push  // g++ 12 wrongly sees an overflow in vector::insert of bytes
 #pragma GCC diagnostic ignored "-Wstringop-overflow"

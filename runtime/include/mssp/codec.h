@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "mssp/buffer.h"
+#include "mssp/huge_pages.h"
 #include "mssp/vocabulary.h"
 
 namespace mssp {
@@ -46,7 +47,7 @@ struct Codec<std::vector<U>> {
     const std::size_t least_bytes = std::is_trivially_copyable_v<U> ? sizeof(U) : 1;
     if (count > b.remaining() / least_bytes)
       throw ProtocolError("vector length " + std::to_string(count) + " exceeds the message");
-    v.resize(count);
+    resize_on_huge_pages(v, count);
     load_elements(b, v, 0, count);
   }
   // Elements [lo, hi) only: what a partitioned access sends.

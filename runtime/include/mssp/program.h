@@ -21,6 +21,7 @@
 
 #include "mssp/buffer.h"
 #include "mssp/codec.h"
+#include "mssp/huge_pages.h"
 #include "mssp/vocabulary.h"
 
 namespace mssp {
@@ -168,7 +169,7 @@ FieldInfo field(const char* name, Residence residence = Residence::Master) {
     info.size = [](const void* s) {
       return static_cast<std::int64_t>((static_cast<const State*>(s)->*Member).size());
     };
-    info.resize = [](void* s, std::int64_t n) { (static_cast<State*>(s)->*Member).resize(n); };
+    info.resize = [](void* s, std::int64_t n) { resize_on_huge_pages(static_cast<State*>(s)->*Member, n); };
     info.save_range = [](const void* s, std::int64_t lo, std::int64_t hi, Buffer& b) {
       Codec<T>::save_elements(b, static_cast<const State*>(s)->*Member, lo, hi);
     };

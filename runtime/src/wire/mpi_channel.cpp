@@ -5,6 +5,7 @@
 #include <climits>
 #include <thread>
 
+#include "mssp/huge_pages.h"
 #include "process/doorbells.h"
 #include "wire/simulated_mpi.h"
 
@@ -40,7 +41,8 @@ std::optional<Message> MpiChannel::try_receive() {
   if (!flag) return std::nullopt;
   int count = 0;
   MPI_Get_count(&status, MPI_BYTE, &count);
-  std::vector<std::uint8_t> bytes(count);
+  std::vector<std::uint8_t> bytes;
+  resize_on_huge_pages(bytes, count);
   MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   Doorbells::note_received();
   return Message{status.MPI_SOURCE, status.MPI_TAG, Buffer(std::move(bytes))};
@@ -54,7 +56,8 @@ std::optional<Message> MpiChannel::try_receive() {
     int count = 0;
     MPI_Get_count(&status, MPI_BYTE, &count);
     std::list<Incoming>& from = incoming_[status.MPI_SOURCE];
-    from.push_back(Incoming{MPI_REQUEST_NULL, status.MPI_SOURCE, status.MPI_TAG, std::vector<std::uint8_t>(count)});
+    from.push_back(Incoming{MPI_REQUEST_NULL, status.MPI_SOURCE, status.MPI_TAG, {}});
+    resize_on_huge_pages(from.back().bytes, count);
     MPI_Imrecv(from.back().bytes.data(), count, MPI_BYTE, &matched, &from.back().request);
     // As MPI_Recv did, but for a while only: a large message by rendezvous moves while this
     // rank calls MPI, and its sender waits for it to be through.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "mssp/huge_pages.h"
+
 namespace mssp {
 
 void load_checked_range(const FieldInfo& field, void* state, std::int64_t lo, std::int64_t hi, Buffer& data) {
@@ -30,7 +32,8 @@ Buffer get_bytes(Buffer& b) {
   const auto size = b.get<std::uint64_t>();
   if (size > b.remaining())
     throw ProtocolError("byte string of " + std::to_string(size) + " bytes exceeds the message");
-  std::vector<std::uint8_t> bytes(size);
+  std::vector<std::uint8_t> bytes;
+  resize_on_huge_pages(bytes, size);
   b.read(bytes.data(), size);
   return Buffer(std::move(bytes));
 }

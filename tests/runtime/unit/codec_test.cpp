@@ -22,6 +22,37 @@ struct Sample {
   std::vector<std::vector<int>> rows;
 };
 
+// Growth onto huge pages (mssp/huge_pages.h) moves what was there and nothing else.
+TEST(HugePages, ResizeKeepsTheElementsAndValueInitializesTheRest) {
+  std::vector<std::int64_t> v(1000);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<std::int64_t>(i * i);
+  resize_on_huge_pages(v, 3'000'000);  // 24 MB: new storage, advised
+  ASSERT_EQ(v.size(), 3'000'000u);
+  EXPECT_EQ(v[999], 999 * 999);
+  EXPECT_EQ(v[1000], 0);
+  EXPECT_EQ(v.back(), 0);
+  resize_on_huge_pages(v, 10);  // shrinking is a plain resize
+  EXPECT_EQ(v.size(), 10u);
+  EXPECT_EQ(v[9], 81);
+  std::vector<bool> bits(3, true);
+  resize_on_huge_pages(bits, 40'000'000);
+  EXPECT_TRUE(bits[2]);
+  EXPECT_FALSE(bits.back());
+}
+
+TEST(HugePages, ABufferGrownPastTheThresholdKeepsEveryByte) {
+  Buffer b;
+  std::vector<std::uint8_t> block(1 << 20);
+  for (int k = 0; k < 9; ++k) {  // 9 MB in 1 MB writes: crosses kHugePagesFrom while growing
+    for (std::size_t i = 0; i < block.size(); ++i) block[i] = static_cast<std::uint8_t>(i * 7 + k);
+    b.write(block.data(), block.size());
+  }
+  ASSERT_EQ(b.size(), 9u << 20);
+  for (int k = 0; k < 9; ++k)
+    for (std::size_t i = 0; i < block.size(); i += 4099)
+      ASSERT_EQ(b.data()[(static_cast<std::size_t>(k) << 20) + i], static_cast<std::uint8_t>(i * 7 + k));
+}
+
 TEST(Buffer, ReadingPastTheEndIsAProtocolError) {
   Buffer b;
   b.put<std::int32_t>(5);
