@@ -91,11 +91,13 @@ set_tests_properties(translator_example_stencil_same_bits_any_sizing PROPERTIES 
 
 # The whole job (mpirun and every rank) stopped for 3 s, longer than MSSP_SLAVE_TIMEOUT=1, then
 # continued, as Ctrl-Z or a batch system's suspend does: no slave is blamed and the output is
-# that of an undisturbed run (runtime/README.md, "Faults").
+# that of an undisturbed run (runtime/README.md, "Faults"). 2000 bodies: a run of about 1.5 s,
+# so that the stop falls inside it (96 bodies took 0.7 s, mostly start-up, and a run faster
+# than the first had once ended before it could be stopped).
 add_test(NAME translator_example_nbody_paused
          COMMAND ${PROJECT_SOURCE_DIR}/tests/runtime/mpi/paused_job.sh
                  "${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe"
-                 $<TARGET_FILE:nbody_master> $<TARGET_FILE:nbody_slave> 96 40)
+                 $<TARGET_FILE:nbody_master> $<TARGET_FILE:nbody_slave> 2000 40)
 set_tests_properties(translator_example_nbody_paused PROPERTIES TIMEOUT 120
                      ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 

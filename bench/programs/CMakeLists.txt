@@ -42,3 +42,15 @@ add_test(NAME bench_programs_kmeans_same_bits_any_sizing
                  --ignore-prefix time_seconds: -- 60000 8)
 set_tests_properties(bench_programs_kmeans_same_bits_any_sizing PROPERTIES TIMEOUT 300
                      ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+
+# Loops issued ahead: Jacobi's second sweep reads the first's rows (a halo from the neighbour)
+# and goes to the slaves before the first has committed; CG's stencil loop likewise after the
+# direction update, its loop test checked before the update reaches the head.
+add_test(NAME bench_programs_jacobi_loop_ahead
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/loop_ahead.py --mpiexec ${MPIEXEC_EXECUTABLE}
+                 --program $<TARGET_FILE:jacobi> --writer forward --reader backward -- 64 200)
+add_test(NAME bench_programs_cg_loop_ahead
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/loop_ahead.py --mpiexec ${MPIEXEC_EXECUTABLE}
+                 --program $<TARGET_FILE:cg> --writer direction --reader apply -- 64)
+set_tests_properties(bench_programs_jacobi_loop_ahead bench_programs_cg_loop_ahead PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -106,7 +106,10 @@ endif()
 
 # Value speculation end to end: the speculate_predictors program (a predictor of each kind)
 # translated and run with every speculate() input predicted (MSSP_PREDICT=always); the
-# mispredictions must be squashed and recovered, the output must be the sequential one.
+# mispredictions must be squashed and recovered, the output must be the sequential one. Its
+# blocks are tiny: with MSSP_HEAD_ON_MASTER=off they all go to slaves, where they consume the
+# guesses (at the head the master runs them on committed inputs, and on a loaded machine that
+# could leave a run with nothing squashed: 1 run in 20 beside another).
 if(COMMAND mssp_add_program AND TARGET mssp)
   find_package(MPI REQUIRED COMPONENTS CXX)
   set(walker_source ${CMAKE_CURRENT_SOURCE_DIR}/golden/speculate_predictors/speculate_predictors.cpp)
@@ -120,5 +123,5 @@ if(COMMAND mssp_add_program AND TARGET mssp)
                    --master $<TARGET_FILE:translator_walker_master> --slave $<TARGET_FILE:translator_walker_slave>
                    --combined $<TARGET_FILE:translator_walker>)
   set_tests_properties(translator_speculation_recovered PROPERTIES TIMEOUT 300 ENVIRONMENT
-                       "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none;MSSP_PREDICT=always")
+                       "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none;MSSP_PREDICT=always;MSSP_HEAD_ON_MASTER=off")
 endif()

@@ -241,6 +241,40 @@ void MasterEngine::trace_run(const Entry& entry, const char* outcome, double end
                       static_cast<std::int64_t>(entry.result.size()), entry.slave_seconds});
 }
 
+// A predicted branch holds back every younger instance that would rewrite kept rows (their one
+// committed copy: master/kept_rows.h) until it resolves, and at the head it resolves only after
+// every older instance commits: CG's loop test waited for the last loop of the iteration
+// before it, though what it reads (the residual, the count) was committed a loop earlier. Its
+// condition may be checked as soon as no older instance writes those fields: the committed
+// state is then what it would read at the head. A right guess leaves the buffer; a wrong one
+// stays for the head, where the recovery restarts the step function. Fields whose sum is still
+// on its way, or whose rows a slave keeps (they would be fetched), wait for the head too.
+bool MasterEngine::confirm_branches_early() {
+  std::vector<std::int64_t> confirmed;
+  std::vector<bool> written_before(program_.fields.size(), false);  // by an older instance in the buffer
+  for (auto it = rob_.begin(); it != rob_.end(); ++it) {
+    if (it->kind == EntryKind::Instance) {
+      for (const Access& a : program_.blocks[it->block].accesses)
+        if (writes(a)) written_before[a.field] = true;
+      continue;
+    }
+    if (it == rob_.begin()) continue;  // commit_head's
+    const Entry& branch = *it;
+    const bool inputs_final = std::all_of(branch.fields_read.begin(), branch.fields_read.end(), [&](int field) {
+      return !written_before[field] && !reductions_.awaiting_sum(field) &&
+             !kept_rows_.any_kept(field, {0, versions_.size(field)});
+    });
+    if (!inputs_final) continue;
+    const bool outcome = branch.condition(state_, branch.condition_frame.data());
+    if (outcome != branch.predicted_outcome) continue;
+    btb_.update(branch.site, outcome);
+    confirmed.push_back(branch.sequence);
+  }
+  for (std::int64_t sequence : confirmed) rob_.erase_confirmed_branch(sequence);
+  if (!confirmed.empty()) ++readiness_epoch_;
+  return !confirmed.empty();
+}
+
 void MasterEngine::abandon(Entry& entry) {
   ++readiness_epoch_;
   if (entry.kind != EntryKind::Instance || entry.status == InstanceStatus::Waiting) return;

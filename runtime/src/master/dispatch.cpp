@@ -67,6 +67,12 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
     const std::int64_t writer = older_writer(entry, a.field, range);
     if (writer == 0) continue;
+    if (kept_rows_.keeps_rows(a.field)) {
+      // Rows that stay where they are written: read there, or forwarded, once the writers'
+      // runs end (placement), when nothing can squash those writers.
+      if (const auto wait = kept_rows_.wait_for_writers(entry, a.field, range)) return not_ready_until(*wait);
+      continue;
+    }
     const auto speculation = std::find_if(block.speculate.begin(), block.speculate.end(),
                                           [&a](const Speculation& s) { return s.field == a.field; });
     if (!config_.speculation || speculation == block.speculate.end() ||
@@ -80,6 +86,7 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
   Readiness r;
   r.keeper = placement.slave;
   r.forwards = std::move(placement.forwards);
+  r.written_there = std::move(placement.written_there);
   const std::int64_t distance = to_predict.empty() ? 0 : prediction_distance(entry);
   for (const Speculation* speculation : to_predict) {
     const auto guess = predictors_.of(entry.block, *speculation).predict_ahead(distance);
@@ -199,8 +206,10 @@ GatheredBody MasterEngine::encode_run(const Entry& entry, int slave, const Readi
     // Kept rows of a scratch field are on this slave and nowhere else: never resend them, even
     // with the version cache off.
     const bool only_stale = config_.version_cache || kept_rows_.keeps_rows(a.field);
-    const std::vector<ElementRange> to_send =
+    std::vector<ElementRange> to_send =
         only_stale ? versions_.stale(slave, a.field, range) : std::vector<ElementRange>{range};
+    for (const RowsWrittenThere& w : readiness.written_there)
+      if (w.field == a.field) to_send = without(std::move(to_send), w.rows);
     for (const ElementRange& stale : to_send) {
       if (stale.first >= stale.second) continue;
       const bool whole = f.shape == FieldShape::Whole;
@@ -260,6 +269,7 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   entry.status = InstanceStatus::Running;
   entry.slave = slave;
   entry.run = run;
+  ++readiness_epoch_;  // younger readers of the rows it writes may go now (KeptRows::placement)
   entry.predictions = std::move(readiness.predictions);
   entry.sent_at = session_.now();
   entry.bytes_sent = static_cast<std::int64_t>(body.size());

@@ -107,6 +107,7 @@ Stats MasterEngine::run() {
     }
     changed |= receive_messages();
     changed |= commit_head();
+    if (changed) changed |= confirm_branches_early();
     changed |= feed_pending();
     if (changed) dispatch();
     if (can_step()) {

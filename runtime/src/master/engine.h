@@ -61,6 +61,7 @@ class MasterEngine {
     std::vector<ConsumedPrediction> predictions;
     int keeper = -1;  // the slave that keeps the scratch rows it reads, or -1: any slave
     std::vector<Forward> forwards;  // rows other keepers send to it
+    std::vector<RowsWrittenThere> written_there;  // rows its slave's older runs write: not sent
     // Not ready until this older entry commits (no guess can stand in for what it writes), or 0.
     std::int64_t waits_for = 0;
   };
@@ -113,6 +114,9 @@ class MasterEngine {
   void inputs_arrived();
 
   bool commit_head();
+  // Checks a branch before it reaches the head once no older instance writes what its
+  // condition reads; a right guess leaves the buffer (see commit.cpp).
+  bool confirm_branches_early();
   bool predictions_hold(const Entry& entry);
   void train_predictors(const Entry& entry);
   void apply_writes(Entry& entry, std::int64_t version);

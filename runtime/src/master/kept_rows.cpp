@@ -13,10 +13,20 @@
 // and the caller, when the program function returns, get the rows fetched back.
 //
 // A kept row has one committed copy: the keeper's. An instance that writes kept rows, or rows
-// an older instance in flight writes, goes only once no older instance reads or writes them;
-// over kept rows, also only when nothing can squash it: it consumed no guess and no predicted
-// branch is older than it. Then it runs wherever it is placed, and its rows are the committed
-// ones once it commits.
+// an older instance in flight writes, goes only once every older instance that reads or
+// writes them is settled (ReorderBuffer::settled: sent, no guess, no older predicted branch);
+// over kept rows, also only when nothing can squash it itself. A settled reader's rows are
+// already ordered to it, by messages the master sent before the rewriting run, which every
+// slave handles first (forwards at once or right after the run they wait for, runs in order).
+// Then it runs wherever it is placed, and its rows are the committed ones once it commits.
+//
+// Loops issued ahead: an instance reading rows that settled older instances are writing goes
+// without waiting for them to commit. The rows count as kept by the writers' slaves: the ones
+// on its own slave it reads there (an older run of that slave leaves them), the others that
+// slave sends once the writing run has ended (ForwardOrder::after_run_ends). Every wait is for a
+// run sent earlier, and each slave runs what it is sent in order, so the waits cannot close
+// a cycle. This took the master out of the path from one halo loop to the next (Jacobi's two
+// sweeps, CG's direction update and stencil).
 #include <algorithm>
 #include <map>
 
@@ -27,6 +37,10 @@
 #include "wire/wire_messages.h"
 
 namespace mssp {
+namespace {
+// Placement's row holders: slave + 1 in the low bits, the run writing the rows above them.
+constexpr int kRunShift = 24;
+}  // namespace
 
 KeptRows::KeptRows(MasterSession& session, void* state, const FieldVersions& versions, const ReorderBuffer& rob)
     : session_(session),
@@ -77,7 +91,7 @@ std::int64_t KeptRows::older_toucher(const Entry& entry, int field, ElementRange
   const std::int64_t size = versions_.size(field);
   const std::int64_t toucher = rob_.oldest_older_access(entry, field, [&](const Access& a, const Entry& older) {
     const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
-    return whole || overlaps(access_range(a, older.lo, older.hi, size), range);
+    return (whole || overlaps(access_range(a, older.lo, older.hi, size), range)) && !rob_.settled(older);
   });
   if (!branches) return toucher;
   // A predicted branch older than `entry`: a wrong guess there would squash the rewrite.
@@ -86,11 +100,27 @@ std::int64_t KeptRows::older_toucher(const Entry& entry, int field, ElementRange
   return toucher;
 }
 
+std::optional<std::int64_t> KeptRows::wait_for_writers(const Entry& entry, int field, ElementRange range) const {
+  const std::int64_t size = versions_.size(field);
+  for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
+    if (it->kind != EntryKind::Instance) continue;
+    for (const Access& a : *it->accesses) {
+      if (a.field != field || !writes(a)) continue;
+      const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
+      if (!whole && !overlaps(access_range(a, it->lo, it->hi, size), range)) continue;
+      if (whole || !keeps_rows(field)) return it->sequence;  // its rows come to the master
+      if (!rob_.settled(*it)) return it->status == InstanceStatus::Waiting ? 0 : it->sequence;
+    }
+  }
+  return std::nullopt;
+}
+
 Placement KeptRows::placement(const Entry& entry, bool guesses) {
   struct Kept {
     int field;
     ElementRange range;
     int slave;
+    std::int64_t writing_run;  // the older run in flight that writes them there, or 0: committed
   };
   std::vector<Kept> reads;
   std::map<int, std::int64_t> kept_by;  // slave -> rows of the instance's reads it keeps
@@ -108,25 +138,50 @@ Placement KeptRows::placement(const Entry& entry, bool guesses) {
       if (const std::int64_t older = older_toucher(entry, a.field, range, kept)) return Placement::not_ready(older);
       continue;
     }
+    // Who holds each row: its keeper, unless an older run in flight rewrites it (the youngest
+    // such run, as its rows are the ones this instance reads).
+    PiecewiseVersions holder;  // per row: 0 for the master, else slave + 1, plus run << kRunShift
+    holder.assign_all(versions_.size(a.field), 0);
     keepers_[a.field].for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t slave) {
-      if (slave < 0) return;
-      reads.push_back({a.field, {first, last}, static_cast<int>(slave)});
-      kept_by[static_cast<int>(slave)] += last - first;
+      if (slave >= 0) holder.assign({first, last}, slave + 1);
+    });
+    for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
+      if (it->kind != EntryKind::Instance || it->status == InstanceStatus::Waiting) continue;
+      for (const Access& w : *it->accesses) {
+        if (w.field != a.field || w.mode != Mode::Write || w.extent != Extent::Partitioned) continue;
+        const ElementRange written = access_range(w, it->lo, it->hi, versions_.size(a.field));
+        if (overlaps(written, range))
+          holder.assign({std::max(written.first, range.first), std::min(written.second, range.second)},
+                        (it->run << kRunShift) + it->slave + 1);
+      }
+    }
+    holder.for_each(range, [&](std::int64_t first, std::int64_t last, std::int64_t held) {
+      if (held == 0) return;
+      const int slave = static_cast<int>((held & ((std::int64_t{1} << kRunShift) - 1)) - 1);
+      reads.push_back({a.field, {first, last}, slave, held >> kRunShift});
+      kept_by[slave] += last - first;
     });
   }
   if (kept_by.empty()) return Placement::anywhere();
   const int keeper = std::max_element(kept_by.begin(), kept_by.end(),
                                       [](const auto& x, const auto& y) { return x.second < y.second; })->first;
-  std::vector<Forward> forwards;
-  for (const Kept& k : reads)
-    if (k.slave != keeper) forwards.push_back({k.field, k.range, k.slave});
-  return Placement::on(keeper, std::move(forwards));
+  Placement placement;
+  placement.slave = keeper;
+  for (const Kept& k : reads) {
+    if (k.slave != keeper) {
+      placement.forwards.push_back({k.field, k.range, k.slave, k.writing_run, k.writing_run != 0});
+    } else if (k.writing_run != 0) {
+      placement.written_there.push_back({k.field, k.range});
+    }
+  }
+  return placement;
 }
 
 void KeptRows::forward(const Forward& forward, int to, std::int64_t run) {
   Buffer order;
   const RowsHeader rows{forward.field, forward.rows.first, forward.rows.second, run};
-  put_message(order, ForwardOrder{rows, session_.slaves[to].rank, forward.after_run});
+  put_message(order, ForwardOrder{rows, session_.slaves[to].rank, forward.after_run,
+                                  static_cast<std::uint8_t>(forward.after_run_ends ? 1 : 0)});
   session_.channel.send(session_.slaves[forward.from].rank, kForward, std::move(order));
   // The keeper says Forwarded once the rows are out: until then it is judged by its silence,
   // as the slave waiting for them, busy, cannot be.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "master/reorder_buffer.h"
@@ -20,7 +21,17 @@ struct Forward {
   int field;
   ElementRange rows;
   int from;  // the keeper, or the relay of a broadcast tree (master/broadcast_tree.h)
-  std::int64_t after_run = 0;  // `from` sends them once this run of its own has its updates; 0: now
+  // `from` sends them once this run of its own has its updates (a relay), or with
+  // `after_run_ends` once it has ended (the rows are what it writes); 0: now.
+  std::int64_t after_run = 0;
+  bool after_run_ends = false;
+};
+
+// Rows of `field` that an older run queued on the instance's own slave is writing: it reads
+// them there, so they are neither sent nor forwarded.
+struct RowsWrittenThere {
+  int field;
+  ElementRange rows;
 };
 
 // Where an instance may run as far as kept rows go.
@@ -29,9 +40,9 @@ struct Placement {
   int slave = -1;              // the slave that keeps most of what it reads, or -1: any
   std::int64_t waits_for = 0;  // not ready until this older entry leaves, or 0
   std::vector<Forward> forwards;  // what the other keepers send to `slave`
+  std::vector<RowsWrittenThere> written_there;
   static Placement anywhere() { return {}; }
-  static Placement on(int slave, std::vector<Forward> forwards) { return {true, slave, 0, std::move(forwards)}; }
-  static Placement not_ready(std::int64_t sequence) { return {false, -1, sequence, {}}; }
+  static Placement not_ready(std::int64_t sequence) { return {false, -1, sequence, {}, {}}; }
 };
 
 class KeptRows {
@@ -44,9 +55,15 @@ class KeptRows {
   bool keeps_rows(int field) const;  // partitioned writes of the field stay on their slave
   bool any_kept(int field, ElementRange range) const;
   // Where `entry` may run: on the slave keeping most of the rows it reads; the rows kept by
-  // others go to it slave to slave (forward()). `guesses`: it would consume predictions (and
-  // so could be squashed).
+  // others go to it slave to slave (forward()). Rows an older instance in flight is writing
+  // count as kept by its slave, and go once its run has ended (the caller lets an instance go
+  // before its writers commit only when they are settled: ReorderBuffer::settled). `guesses`:
+  // it would consume predictions (and so could be squashed).
   Placement placement(const Entry& entry, bool guesses);
+  // Whether the older writers in flight of `range` of `field`, which `entry` reads, let it go
+  // before they commit: each writes the rows partitioned (they stay on its slave) and is
+  // settled. Else the sequence to wait for (0: until anything changes).
+  std::optional<std::int64_t> wait_for_writers(const Entry& entry, int field, ElementRange range) const;
 
   // Fetches the kept rows of `range` (of every row of `fields`): whether any had to be asked for.
   bool bring_home(int field, ElementRange range);
@@ -64,8 +81,9 @@ class KeptRows {
   void kept(int field, ElementRange range, int slave);
 
  private:
-  // The oldest entry older than `entry` that reads or writes `range` of `field` or, with
-  // `branches`, that could squash it (a predicted branch); 0 if none.
+  // The oldest entry older than `entry` that reads or writes `range` of `field` and is not
+  // settled (a settled one has its rows, or will leave them, before a younger run on any slave
+  // rewrites them) or, with `branches`, that could squash it (a predicted branch); 0 if none.
   std::int64_t older_toucher(const Entry& entry, int field, ElementRange range, bool branches) const;
   void fetch(int field, ElementRange range);
 

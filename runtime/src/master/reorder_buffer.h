@@ -3,7 +3,9 @@
 // (in-order commit); a control misprediction drops everything younger than the branch.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <string>
 #include <deque>
 #include <memory>
 #include <stdexcept>
@@ -84,10 +86,21 @@ class ReorderBuffer {
     return entries_.back();
   }
   Entry& head() { return entries_.front(); }
-  // Whether the entry of this sequence is still here: commit is in order from the head, and
-  // whatever a branch drops is younger than anything that waits for it.
-  bool holds(std::int64_t sequence) const { return !entries_.empty() && entries_.front().sequence <= sequence; }
+  // Whether the entry of this sequence is still here (entries are in sequence order).
+  bool holds(std::int64_t sequence) const {
+    const auto it = std::lower_bound(entries_.begin(), entries_.end(), sequence,
+                                     [](const Entry& e, std::int64_t s) { return e.sequence < s; });
+    return it != entries_.end() && it->sequence == sequence;
+  }
   void pop_head() { entries_.pop_front(); }
+  // Takes out a branch whose guess was checked before it reached the head, and was right.
+  void erase_confirmed_branch(std::int64_t sequence) {
+    const auto it = std::lower_bound(entries_.begin(), entries_.end(), sequence,
+                                     [](const Entry& e, std::int64_t s) { return e.sequence < s; });
+    if (it == entries_.end() || it->sequence != sequence || it->kind != EntryKind::Branch)
+      throw std::logic_error("reorder buffer: no branch " + std::to_string(sequence) + " to take out");
+    entries_.erase(it);
+  }
 
   // The oldest instance older than `entry` with an access to `field` for which
   // matches(access, instance) holds, or 0: what every "older ..." query scans.
@@ -99,6 +112,20 @@ class ReorderBuffer {
         if (a.field == field && matches(a, *it)) return it->sequence;
     }
     return 0;
+  }
+
+  // Whether nothing can squash the instance any more, so that its run ends with the rows it
+  // writes: it was sent, it consumed no guess, and no predicted branch is older than it (a
+  // branch stays here until it resolves, and what enters later is younger). Younger instances
+  // may then read its rows as its slave leaves them, and rewrite rows it reads once it has them
+  // (master/kept_rows.h).
+  bool settled(const Entry& instance) const {
+    if (instance.kind != EntryKind::Instance || instance.status == InstanceStatus::Waiting ||
+        !instance.predictions.empty())
+      return false;
+    for (auto it = entries_.begin(); it != entries_.end() && it->sequence < instance.sequence; ++it)
+      if (it->kind == EntryKind::Branch) return false;
+    return true;
   }
 
   // Removes every entry younger than `sequence`, returning them oldest first.

@@ -477,19 +477,22 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
     for (; rows_unreported > in_flight; --rows_unreported) channel.send(kMaster, kForwarded, Buffer());
   };
   // Forwards of a field this slave relays down a broadcast tree wait for the queued run that
-  // brings it here (ForwardOrder::after_run): run -> orders.
+  // brings it here (ForwardOrder::after_run), and rows a queued run writes for the run that
+  // writes them (after_run_ends): run -> orders.
   std::map<std::int64_t, std::vector<ForwardOrder>> forwards_after;
+  std::map<std::int64_t, std::vector<ForwardOrder>> forwards_after_end;
   auto forward = [&](const ForwardOrder& order) {
     rows_out.send(order.to_rank, kRows, slave.forwarded(order));
     ++rows_unreported;
     report_rows_sent();
   };
-  auto run_updated = [&](std::int64_t run) {
-    const auto waiting = forwards_after.find(run);
-    if (waiting == forwards_after.end()) return;
+  auto forward_waiting = [&](std::map<std::int64_t, std::vector<ForwardOrder>>& waiting_for, std::int64_t run) {
+    const auto waiting = waiting_for.find(run);
+    if (waiting == waiting_for.end()) return;
     for (const ForwardOrder& order : waiting->second) forward(order);
-    forwards_after.erase(waiting);
+    waiting_for.erase(waiting);
   };
+  auto run_updated = [&](std::int64_t run) { forward_waiting(forwards_after, run); };
   auto partial_traffic = [](const Message& m) {
     return m.tag == kMerge || m.tag == kSend || m.tag == kGiveBack || m.tag == kPartial;
   };
@@ -519,6 +522,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
           note_lost_rank();
           in_order.clear();
           forwards_after.clear();  // relays after runs that will never come
+          forwards_after_end.clear();
           slave.reset();
           for (MpiChannel* sends : {&peers, &rows_out}) {
             sends->abandon_sends_to(reset.lost_rank);
@@ -537,8 +541,8 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
             return m.tag == kRun && Slave::run_header(m).run == order.after_run;
           });
           if (queued) {
-            forwards_after[order.after_run].push_back(order);
-          } else {
+            (order.after_run_ends ? forwards_after_end : forwards_after)[order.after_run].push_back(order);
+          } else {  // ran already (or 0): the rows are here as it left them
             forward(order);
           }
         } else {
@@ -575,6 +579,7 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
       }
       if (message.tag != kRun) throw ProtocolError("unexpected message tag " + std::to_string(message.tag));
       Buffer result = slave.run(message.body, heartbeat, run_updated);
+      forward_waiting(forwards_after_end, slave.current_run());  // before anything rewrites them
       // A result sent eagerly is out whole at once: waiting until the master has taken it
       // would only wait for the master to get a core (3 ranks on 2 cores: about 0.15 ms a
       // result). A larger one goes by rendezvous: it moves only while this slave calls MPI,

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "mssp/program.h"
 #include "wire/protocol.h"
@@ -13,6 +14,20 @@ inline bool writes(const Access& a) { return a.mode != Mode::Read; }
 
 inline bool overlaps(ElementRange a, ElementRange b) {
   return a.first < a.second && b.first < b.second && a.first < b.second && b.first < a.second;
+}
+
+// `ranges` (in order, disjoint) with `cut` taken out of them.
+inline std::vector<ElementRange> without(std::vector<ElementRange> ranges, ElementRange cut) {
+  std::vector<ElementRange> left;
+  for (const ElementRange& r : ranges) {
+    if (!overlaps(r, cut)) {
+      left.push_back(r);
+      continue;
+    }
+    if (r.first < cut.first) left.push_back({r.first, cut.first});
+    if (cut.second < r.second) left.push_back({cut.second, r.second});
+  }
+  return left;
 }
 
 // "block 'relax' [8, 16) at walk.cpp:40:1"

@@ -114,15 +114,20 @@ struct RowsHeader {
   static void fields(Io& io, Self& m) { io(m.field, m.lo, m.hi, m.run); }
 };
 // master -> slave: send the Rows message `rows` from your copy (you keep them, or you were sent
-// them) to the slave of rank to_rank, once the run `after_run` of yours has taken its updates
-// (0: now). A field going down a tree (master/broadcast_tree.h) reaches a relay in a run
-// that may still wait in its queue; kept rows are committed where they are at once.
+// them) to the slave of rank to_rank, once the run `after_run` of yours has taken its updates,
+// or with after_run_ends once it has ended (0: now). A field going down a tree
+// (master/broadcast_tree.h) reaches a relay in a run that may still wait in its queue; kept
+// rows are committed where they are at once, or are what a run in flight here writes
+// (master/kept_rows.h).
 struct ForwardOrder {
   RowsHeader rows;
   std::int32_t to_rank = 0;
   std::int64_t after_run = 0;
+  std::uint8_t after_run_ends = 0;
   template <class Io, class Self>
-  static void fields(Io& io, Self& m) { io(m.rows.field, m.rows.lo, m.rows.hi, m.rows.run, m.to_rank, m.after_run); }
+  static void fields(Io& io, Self& m) {
+    io(m.rows.field, m.rows.lo, m.rows.hi, m.rows.run, m.to_rank, m.after_run, m.after_run_ends);
+  }
 };
 
 // Kept partial sums (partials/kept_partials.h, partials/reduction_tree.h); a run's partial is named by (field, run).

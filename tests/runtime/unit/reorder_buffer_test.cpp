@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iterator>
+
 namespace mssp {
 namespace {
 
@@ -35,6 +37,36 @@ TEST(ReorderBuffer, DropYoungerKeepsOlderAndReturnsOldestFirst) {
   EXPECT_EQ(dropped[2].block, 4);
   EXPECT_EQ(rob.size(), 2u);
   EXPECT_GT(rob.push(instance(9)).sequence, sequence[4]);  // sequence numbers never repeat
+}
+
+Entry branch() {
+  Entry e;
+  e.kind = EntryKind::Branch;
+  return e;
+}
+
+TEST(ReorderBuffer, AnInstanceIsSettledOnceSentWithoutGuessesAndNoOlderBranch) {
+  ReorderBuffer rob(8);
+  Entry& sent = rob.push(instance(0));
+  EXPECT_FALSE(rob.settled(sent));  // waiting: not sent yet
+  sent.status = InstanceStatus::Running;
+  EXPECT_TRUE(rob.settled(sent));
+  sent.predictions.push_back({0, {1}});
+  EXPECT_FALSE(rob.settled(sent));  // a wrong guess would squash it
+  sent.predictions.clear();
+  const std::int64_t guess = rob.push(branch()).sequence;
+  Entry& behind = rob.push(instance(1));
+  behind.status = InstanceStatus::Done;
+  const std::int64_t behind_sequence = behind.sequence;
+  EXPECT_TRUE(rob.settled(rob.head()));  // the branch is younger
+  EXPECT_FALSE(rob.settled(behind));     // a wrong branch would drop it
+  rob.erase_confirmed_branch(guess);     // (references into the buffer go with it)
+  EXPECT_FALSE(rob.holds(guess));
+  EXPECT_TRUE(rob.holds(behind_sequence));
+  ASSERT_EQ(rob.size(), 2u);
+  EXPECT_TRUE(rob.settled(*std::next(rob.begin())));
+  EXPECT_THROW(rob.erase_confirmed_branch(guess), std::logic_error);
+  EXPECT_THROW(rob.erase_confirmed_branch(rob.head().sequence), std::logic_error);  // not a branch
 }
 
 }  // namespace
