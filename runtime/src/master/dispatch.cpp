@@ -70,7 +70,12 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
     if (kept_rows_.keeps_rows(a.field)) {
       // Rows that stay where they are written: read there, or forwarded, once the writers'
       // runs end (placement), when nothing can squash those writers.
-      if (const auto wait = kept_rows_.wait_for_writers(entry, a.field, range)) return not_ready_until(*wait);
+      if (const auto wait = kept_rows_.wait_for_writers(entry, a.field, range)) {
+        if (!wait->until_sent) return not_ready_until(wait->sequence);
+        Readiness r = not_ready_until(0);
+        r.waits_for_sending = wait->sequence;
+        return r;
+      }
       continue;
     }
     const auto speculation = std::find_if(block.speculate.begin(), block.speculate.end(),
@@ -142,11 +147,17 @@ bool MasterEngine::dispatch() {
     if (entry.kind != EntryKind::Instance || entry.status != InstanceStatus::Waiting) continue;
     if (&entry == &rob_.head() && runs_here(entry)) continue;  // commit_head runs it
     if (entry.waits_for != 0 && rob_.holds(entry.waits_for)) continue;
+    if (entry.waits_for_sending != 0) {
+      if (rob_.waiting(entry.waits_for_sending)) continue;
+      entry.waits_for_sending = 0;
+      entry.unready_at_epoch = -1;  // that writer went: look again
+    }
     if (entry.unready_at_epoch == readiness_epoch_) continue;
     Readiness r = readiness(entry);
     if (!r.ready) {
       entry.unready_at_epoch = readiness_epoch_;
       entry.waits_for = r.waits_for;
+      entry.waits_for_sending = r.waits_for_sending;
       continue;
     }
     const int slave = choose_slave(entry, r);
@@ -269,7 +280,6 @@ void MasterEngine::send_run(Entry& entry, int slave, Readiness readiness) {
   entry.status = InstanceStatus::Running;
   entry.slave = slave;
   entry.run = run;
-  ++readiness_epoch_;  // younger readers of the rows it writes may go now (KeptRows::placement)
   entry.predictions = std::move(readiness.predictions);
   entry.sent_at = session_.now();
   entry.bytes_sent = static_cast<std::int64_t>(body.size());

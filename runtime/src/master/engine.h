@@ -64,6 +64,8 @@ class MasterEngine {
     std::vector<RowsWrittenThere> written_there;  // rows its slave's older runs write: not sent
     // Not ready until this older entry commits (no guess can stand in for what it writes), or 0.
     std::int64_t waits_for = 0;
+    // Not ready until this older entry is sent (it writes rows this one reads where it runs), or 0.
+    std::int64_t waits_for_sending = 0;
   };
   // Not ready until the older entry `sequence` leaves, or, with 0, until anything changes.
   static Readiness not_ready_until(std::int64_t sequence) {

@@ -100,7 +100,7 @@ std::int64_t KeptRows::older_toucher(const Entry& entry, int field, ElementRange
   return toucher;
 }
 
-std::optional<std::int64_t> KeptRows::wait_for_writers(const Entry& entry, int field, ElementRange range) const {
+std::optional<KeptRows::WriterWait> KeptRows::wait_for_writers(const Entry& entry, int field, ElementRange range) const {
   const std::int64_t size = versions_.size(field);
   for (auto it = rob_.begin(); it != rob_.end() && it->sequence < entry.sequence; ++it) {
     if (it->kind != EntryKind::Instance) continue;
@@ -108,8 +108,9 @@ std::optional<std::int64_t> KeptRows::wait_for_writers(const Entry& entry, int f
       if (a.field != field || !writes(a)) continue;
       const bool whole = a.extent == Extent::Whole || a.mode == Mode::Reduce;
       if (!whole && !overlaps(access_range(a, it->lo, it->hi, size), range)) continue;
-      if (whole || !keeps_rows(field)) return it->sequence;  // its rows come to the master
-      if (!rob_.settled(*it)) return it->status == InstanceStatus::Waiting ? 0 : it->sequence;
+      if (whole || !keeps_rows(field)) return WriterWait{it->sequence, false};  // its rows come to the master
+      if (it->status == InstanceStatus::Waiting) return WriterWait{it->sequence, true};
+      if (!rob_.settled(*it)) return WriterWait{it->sequence, false};
     }
   }
   return std::nullopt;

@@ -62,8 +62,12 @@ class KeptRows {
   Placement placement(const Entry& entry, bool guesses);
   // Whether the older writers in flight of `range` of `field`, which `entry` reads, let it go
   // before they commit: each writes the rows partitioned (they stay on its slave) and is
-  // settled. Else the sequence to wait for (0: until anything changes).
-  std::optional<std::int64_t> wait_for_writers(const Entry& entry, int field, ElementRange range) const;
+  // settled. Else the writer to wait for: until it is sent, or until it leaves the buffer.
+  struct WriterWait {
+    std::int64_t sequence;
+    bool until_sent;
+  };
+  std::optional<WriterWait> wait_for_writers(const Entry& entry, int field, ElementRange range) const;
 
   // Fetches the kept rows of `range` (of every row of `fields`): whether any had to be asked for.
   bool bring_home(int field, ElementRange range);

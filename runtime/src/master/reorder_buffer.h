@@ -54,6 +54,7 @@ struct Entry {
   // replace): not examined again while that one is in the buffer, or 0. With hundreds of
   // entries for a big cluster, re-examining every waiting one at every commit was quadratic.
   std::int64_t waits_for = 0;
+  std::int64_t waits_for_sending = 0;  // likewise until that one is sent (KeptRows::wait_for_writers), or 0
   int slave = -1;       // index of the slave it runs on
   std::int64_t run = 0; // id of the current run; results of older runs are discarded
   std::vector<ConsumedPrediction> predictions;
@@ -87,17 +88,17 @@ class ReorderBuffer {
   }
   Entry& head() { return entries_.front(); }
   // Whether the entry of this sequence is still here (entries are in sequence order).
-  bool holds(std::int64_t sequence) const {
-    const auto it = std::lower_bound(entries_.begin(), entries_.end(), sequence,
-                                     [](const Entry& e, std::int64_t s) { return e.sequence < s; });
-    return it != entries_.end() && it->sequence == sequence;
-  }
+  bool holds(std::int64_t sequence) const { return find(sequence) != entries_.end(); }
   void pop_head() { entries_.pop_front(); }
+  // Whether the instance of this sequence is here and not sent yet.
+  bool waiting(std::int64_t sequence) const {
+    const auto it = find(sequence);
+    return it != entries_.end() && it->kind == EntryKind::Instance && it->status == InstanceStatus::Waiting;
+  }
   // Takes out a branch whose guess was checked before it reached the head, and was right.
   void erase_confirmed_branch(std::int64_t sequence) {
-    const auto it = std::lower_bound(entries_.begin(), entries_.end(), sequence,
-                                     [](const Entry& e, std::int64_t s) { return e.sequence < s; });
-    if (it == entries_.end() || it->sequence != sequence || it->kind != EntryKind::Branch)
+    const auto it = find(sequence);
+    if (it == entries_.end() || it->kind != EntryKind::Branch)
       throw std::logic_error("reorder buffer: no branch " + std::to_string(sequence) + " to take out");
     entries_.erase(it);
   }
@@ -144,6 +145,13 @@ class ReorderBuffer {
   std::deque<Entry>::const_iterator end() const { return entries_.end(); }
 
  private:
+  // The entry of this sequence, or end() (entries are in sequence order).
+  std::deque<Entry>::const_iterator find(std::int64_t sequence) const {
+    const auto it = std::lower_bound(entries_.begin(), entries_.end(), sequence,
+                                     [](const Entry& e, std::int64_t s) { return e.sequence < s; });
+    return it != entries_.end() && it->sequence == sequence ? it : entries_.end();
+  }
+
   std::size_t capacity_;
   std::int64_t next_sequence_ = 1;
   std::deque<Entry> entries_;
