@@ -74,6 +74,10 @@ class Buffer {
   std::size_t remaining() const { return bytes_.size() - cursor_; }
   std::size_t cursor() const { return cursor_; }
   void rewind() { cursor_ = 0; }
+  void clear() {  // empty, its storage kept for what is written next
+    bytes_.clear();
+    cursor_ = 0;
+  }
   const std::uint8_t* data() const { return bytes_.data(); }
   std::vector<std::uint8_t>& bytes() { return bytes_; }
   const std::vector<std::uint8_t>& bytes() const { return bytes_; }

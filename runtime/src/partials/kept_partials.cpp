@@ -4,13 +4,25 @@
 
 namespace mssp {
 
-Buffer add_partials(const FieldInfo& field, void* scratch, Buffer& into, Buffer& from) {
+namespace {
+void sum_in_scratch(const FieldInfo& field, void* scratch, Buffer& into, Buffer& from) {
   if (!field.add) throw ProtocolError(std::string("merge of field '") + field.name + "', which is not reducible");
   field.load(scratch, into);
   field.add(scratch, from);
+}
+}  // namespace
+
+Buffer add_partials(const FieldInfo& field, void* scratch, Buffer& into, Buffer& from) {
+  sum_in_scratch(field, scratch, into, from);
   Buffer sum;
   field.save(scratch, sum);
   return sum;
+}
+
+void add_partials_into(const FieldInfo& field, void* scratch, Buffer& into, Buffer& from) {
+  sum_in_scratch(field, scratch, into, from);
+  into.clear();
+  field.save(scratch, into);
 }
 
 KeptPartials::Partial& KeptPartials::at(int field, std::int64_t run) {

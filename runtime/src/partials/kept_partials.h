@@ -20,6 +20,9 @@ namespace mssp {
 // into + from as one encoded partial of `field`, added in `scratch` (a state object of the
 // program's kind that nothing else uses: the caller's own copy of the field stays as it was).
 Buffer add_partials(const FieldInfo& field, void* scratch, Buffer& into, Buffer& from);
+// The same, the sum written over `into` (its storage reused: a slave merges a partial per
+// leaf of a sized loop, up to 1024 a loop).
+void add_partials_into(const FieldInfo& field, void* scratch, Buffer& into, Buffer& from);
 
 class KeptPartials {
  public:

@@ -276,20 +276,27 @@ class Slave {
       std::vector<Buffer> partials;  // one per reduced field
       std::int64_t leaves = 1;
     };
-    std::vector<Subtree> subtrees;
+    // A subtree's buffers are used again once it is merged: a leaf of a big loop runs for
+    // microseconds, and allocating its partials had tripled a copy loop's time.
+    std::vector<Subtree> subtrees, spare;
     auto merge_top_two = [&] {
-      Subtree right = std::move(subtrees.back());
-      subtrees.pop_back();
-      Subtree& left = subtrees.back();
+      Subtree& right = subtrees.back();
+      Subtree& left = subtrees[subtrees.size() - 2];
       for (std::size_t k = 0; k < reduced.size(); ++k) {
         left.partials[k].rewind();
         right.partials[k].rewind();
-        left.partials[k] = add_partials(*reduced[k], scratch_.get(), left.partials[k], right.partials[k]);
+        add_partials_into(*reduced[k], scratch_.get(), left.partials[k], right.partials[k]);
       }
       left.leaves += right.leaves;
+      spare.push_back(std::move(right));
+      subtrees.pop_back();
     };
     for (std::int64_t first = lo; first < hi; first += leaf_) {
-      subtrees.push_back({run_into_partials(block, locals, first, std::min(hi, first + leaf_)), 1});
+      if (spare.empty()) spare.emplace_back();
+      subtrees.push_back(std::move(spare.back()));
+      spare.pop_back();
+      subtrees.back().leaves = 1;
+      run_into_partials(block, locals, first, std::min(hi, first + leaf_), subtrees.back().partials);
       while (subtrees.size() >= 2 && subtrees[subtrees.size() - 2].leaves == subtrees.back().leaves) merge_top_two();
     }
     // The loop's last instance may leave a forest: folded from the right, as the master's
@@ -305,22 +312,27 @@ class Slave {
   // one by one, so the master adds them in chunk order exactly as if each chunk had been an
   // instance of its own.
   void run_chunks(const BlockInfo& block, Buffer& locals, std::int64_t lo, std::int64_t hi) {
-    for (std::int64_t first = lo; first < hi; first += chunk_)
-      chunk_partials_.push_back(run_into_partials(block, locals, first, std::min(hi, first + chunk_)));
+    for (std::int64_t first = lo; first < hi; first += chunk_) {
+      chunk_partials_.emplace_back();
+      run_into_partials(block, locals, first, std::min(hi, first + chunk_), chunk_partials_.back());
+    }
   }
 
-  // Iterations [first, last) added into zeroed reduced fields: their partials, in the block's order.
-  std::vector<Buffer> run_into_partials(const BlockInfo& block, Buffer& locals, std::int64_t first, std::int64_t last) {
+  // Runs [first, last) into zeroed reduced fields and saves them into `partials`, one per
+  // reduced field in the block's order (their storage reused).
+  void run_into_partials(const BlockInfo& block, Buffer& locals, std::int64_t first, std::int64_t last,
+                         std::vector<Buffer>& partials) {
     zero_reduced(block);
     locals.rewind();
     block.run(state_.get(), locals, first, last);
-    std::vector<Buffer> partials;
+    std::size_t k = 0;
     for (const Access& a : block.accesses) {
       if (a.mode != Mode::Reduce) continue;
-      partials.emplace_back();
-      field_at(program_, a.field).save(state_.get(), partials.back());
+      if (k == partials.size()) partials.emplace_back();
+      partials[k].clear();
+      field_at(program_, a.field).save(state_.get(), partials[k]);
+      ++k;
     }
-    return partials;
   }
 
   void apply_updates(Buffer& message) {
