@@ -117,12 +117,12 @@ std::int64_t bundleLength(std::int64_t total, std::int64_t size, std::int64_t bu
 // The program function's locals and the pc state it is in: what the master checkpoints.
 struct MsspFrame {
   int pc;
-  std::int32_t level;  // from radiosity_src/multipath_program.cpp:141
+  std::int32_t level;  // from radiosity_src/multipath_program.cpp:140
 };
 
 // The pc states of the step function below, in the order the program runs them.
 namespace mssp_pc {
-enum : int { wait_104, issue_first_shot, issue_accept_first_shot, if_120, wait_123, issue_cast_subscene_lines, wait_141, for_141, issue_transmittance_levels, issue_hierarchy_divisors, while_153, issue_hierarchy_shares, if_161, wait_163, issue_hierarchy_deferred_exchange, issue_hierarchy_deferred_absorb, issue_hierarchy_immediate_iteration, done, if_206, wait_209, issue_cast_lines, issue_share_divisors, while_227, if_228, issue_deferred_shares, wait_233, issue_deferred_exchange, issue_deferred_absorb, issue_immediate_iteration };
+enum : int { wait_104, issue_first_shot, issue_accept_first_shot, if_120, wait_123, issue_cast_subscene_lines, wait_140, for_140, issue_transmittance_levels, issue_hierarchy_divisors, while_152, issue_hierarchy_shares, if_160, wait_162, issue_hierarchy_deferred_exchange, issue_hierarchy_deferred_absorb, issue_hierarchy_immediate_iteration, done, if_205, wait_208, issue_cast_lines, issue_share_divisors, while_226, if_227, issue_deferred_shares, wait_232, issue_deferred_exchange, issue_deferred_absorb, issue_immediate_iteration };
 }  // namespace mssp_pc
 
 // branch site 0, from radiosity_src/multipath_program.cpp:120
@@ -133,42 +133,42 @@ static bool mssp_condition_0(const void* mssp_state, const void*) {
 #line 134 "multipath_program_master.cpp"
 }
 
-// branch site 1, from radiosity_src/multipath_program.cpp:153
+// branch site 1, from radiosity_src/multipath_program.cpp:152
 static bool mssp_condition_1(const void* mssp_state, const void*) {
   const radiosity::MultipathState& s = *static_cast<const radiosity::MultipathState*>(mssp_state);
-#line 153 "radiosity_src/multipath_program.cpp"
+#line 152 "radiosity_src/multipath_program.cpp"
   return s.unshotLeft > s.settings.tolerance * s.emittedPower && s.iterations < s.settings.maxIterations;
 #line 142 "multipath_program_master.cpp"
 }
 
-// branch site 2, from radiosity_src/multipath_program.cpp:161
+// branch site 2, from radiosity_src/multipath_program.cpp:160
 static bool mssp_condition_2(const void* mssp_state, const void*) {
   const radiosity::MultipathState& s = *static_cast<const radiosity::MultipathState*>(mssp_state);
-#line 161 "radiosity_src/multipath_program.cpp"
+#line 160 "radiosity_src/multipath_program.cpp"
   return s.settings.unshotMode == UnshotMode::Deferred;
 #line 150 "multipath_program_master.cpp"
 }
 
-// branch site 3, from radiosity_src/multipath_program.cpp:206
+// branch site 3, from radiosity_src/multipath_program.cpp:205
 static bool mssp_condition_3(const void* mssp_state, const void*) {
   const radiosity::MultipathState& s = *static_cast<const radiosity::MultipathState*>(mssp_state);
-#line 206 "radiosity_src/multipath_program.cpp"
+#line 205 "radiosity_src/multipath_program.cpp"
   return s.settings.iterate;
 #line 158 "multipath_program_master.cpp"
 }
 
-// branch site 4, from radiosity_src/multipath_program.cpp:227
+// branch site 4, from radiosity_src/multipath_program.cpp:226
 static bool mssp_condition_4(const void* mssp_state, const void*) {
   const radiosity::MultipathState& s = *static_cast<const radiosity::MultipathState*>(mssp_state);
-#line 227 "radiosity_src/multipath_program.cpp"
+#line 226 "radiosity_src/multipath_program.cpp"
   return s.unshotLeft > s.settings.tolerance * s.emittedPower && s.iterations < s.settings.maxIterations;
 #line 166 "multipath_program_master.cpp"
 }
 
-// branch site 5, from radiosity_src/multipath_program.cpp:228
+// branch site 5, from radiosity_src/multipath_program.cpp:227
 static bool mssp_condition_5(const void* mssp_state, const void*) {
   const radiosity::MultipathState& s = *static_cast<const radiosity::MultipathState*>(mssp_state);
-#line 228 "radiosity_src/multipath_program.cpp"
+#line 227 "radiosity_src/multipath_program.cpp"
   return s.settings.unshotMode == UnshotMode::Deferred;
 #line 174 "multipath_program_master.cpp"
 }
@@ -194,7 +194,7 @@ static bool mssp_step(mssp::Master& mssp_master, radiosity::MultipathState& s, M
       mssp_frame.pc = mssp_pc::if_120;
       return true;
     case mssp_pc::if_120:  // from radiosity_src/multipath_program.cpp:120
-      mssp_frame.pc = mssp_master.branch(0, {mssp_field::settings}, &mssp_condition_0) ? mssp_pc::wait_123 : mssp_pc::if_206;
+      mssp_frame.pc = mssp_master.branch(0, {mssp_field::settings}, &mssp_condition_0) ? mssp_pc::wait_123 : mssp_pc::if_205;
       return true;
     case mssp_pc::wait_123:  // from radiosity_src/multipath_program.cpp:123
       if (!mssp_master.wait_for({mssp_field::settings})) return true;
@@ -204,122 +204,122 @@ static bool mssp_step(mssp::Master& mssp_master, radiosity::MultipathState& s, M
 #line 122 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::cast_subscene_lines, static_cast<std::int64_t>(0), static_cast<std::int64_t>(s.settings.bundleCount), mssp::pack());
 #line 207 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::wait_141;
+      mssp_frame.pc = mssp_pc::wait_140;
       return true;
-    case mssp_pc::wait_141:  // from radiosity_src/multipath_program.cpp:141
+    case mssp_pc::wait_140:  // from radiosity_src/multipath_program.cpp:140
       if (!mssp_master.wait_for({mssp_field::hierarchy})) return true;
-#line 141 "radiosity_src/multipath_program.cpp"
+#line 140 "radiosity_src/multipath_program.cpp"
       mssp_frame.level = s.hierarchy.levels - 1;
 #line 214 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::for_141;
+      mssp_frame.pc = mssp_pc::for_140;
       return true;
-    case mssp_pc::for_141:  // from radiosity_src/multipath_program.cpp:140
+    case mssp_pc::for_140:  // from radiosity_src/multipath_program.cpp:139
       if (!mssp_master.wait_for({mssp_field::directWeight, mssp_field::transmittance, mssp_field::incomingTarget, mssp_field::outgoingTarget})) return true;
-#line 141 "radiosity_src/multipath_program.cpp"
+#line 140 "radiosity_src/multipath_program.cpp"
       mssp_frame.pc = (mssp_frame.level >= 1) ? mssp_pc::issue_transmittance_levels : mssp_pc::issue_hierarchy_divisors;
 #line 221 "multipath_program_master.cpp"
       return true;
-    case mssp_pc::issue_transmittance_levels:  // from radiosity_src/multipath_program.cpp:140
-#line 140 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_transmittance_levels:  // from radiosity_src/multipath_program.cpp:139
+#line 139 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::transmittance_levels, mssp::pack(mssp_frame.level));
       --mssp_frame.level;
 #line 227 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::for_141;
+      mssp_frame.pc = mssp_pc::for_140;
       return true;
-    case mssp_pc::issue_hierarchy_divisors:  // from radiosity_src/multipath_program.cpp:147
-#line 147 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_hierarchy_divisors:  // from radiosity_src/multipath_program.cpp:146
+#line 146 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::hierarchy_divisors, mssp::pack());
 #line 233 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_153;
+      mssp_frame.pc = mssp_pc::while_152;
       return true;
-    case mssp_pc::while_153:  // from radiosity_src/multipath_program.cpp:153
+    case mssp_pc::while_152:  // from radiosity_src/multipath_program.cpp:152
       mssp_frame.pc = mssp_master.branch(1, {mssp_field::settings, mssp_field::emittedPower, mssp_field::unshotLeft, mssp_field::iterations}, &mssp_condition_1) ? mssp_pc::issue_hierarchy_shares : mssp_pc::done;
       return true;
-    case mssp_pc::issue_hierarchy_shares:  // from radiosity_src/multipath_program.cpp:154
-#line 154 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_hierarchy_shares:  // from radiosity_src/multipath_program.cpp:153
+#line 153 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::hierarchy_shares, mssp::pack());
 #line 242 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::if_161;
+      mssp_frame.pc = mssp_pc::if_160;
       return true;
-    case mssp_pc::if_161:  // from radiosity_src/multipath_program.cpp:161
-      mssp_frame.pc = mssp_master.branch(2, {mssp_field::settings}, &mssp_condition_2) ? mssp_pc::wait_163 : mssp_pc::issue_hierarchy_immediate_iteration;
+    case mssp_pc::if_160:  // from radiosity_src/multipath_program.cpp:160
+      mssp_frame.pc = mssp_master.branch(2, {mssp_field::settings}, &mssp_condition_2) ? mssp_pc::wait_162 : mssp_pc::issue_hierarchy_immediate_iteration;
       return true;
-    case mssp_pc::wait_163:  // from radiosity_src/multipath_program.cpp:163
+    case mssp_pc::wait_162:  // from radiosity_src/multipath_program.cpp:162
       if (!mssp_master.wait_for({mssp_field::settings})) return true;
       mssp_frame.pc = mssp_pc::issue_hierarchy_deferred_exchange;
       return true;
-    case mssp_pc::issue_hierarchy_deferred_exchange:  // from radiosity_src/multipath_program.cpp:162
-#line 162 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_hierarchy_deferred_exchange:  // from radiosity_src/multipath_program.cpp:161
+#line 161 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::hierarchy_deferred_exchange, static_cast<std::int64_t>(0), static_cast<std::int64_t>(s.settings.bundleCount), mssp::pack());
 #line 255 "multipath_program_master.cpp"
       mssp_frame.pc = mssp_pc::issue_hierarchy_deferred_absorb;
       return true;
-    case mssp_pc::issue_hierarchy_deferred_absorb:  // from radiosity_src/multipath_program.cpp:176
-#line 176 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_hierarchy_deferred_absorb:  // from radiosity_src/multipath_program.cpp:175
+#line 175 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::hierarchy_deferred_absorb, mssp::pack());
 #line 261 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_153;
+      mssp_frame.pc = mssp_pc::while_152;
       return true;
-    case mssp_pc::issue_hierarchy_immediate_iteration:  // from radiosity_src/multipath_program.cpp:189
-#line 189 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_hierarchy_immediate_iteration:  // from radiosity_src/multipath_program.cpp:188
+#line 188 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::hierarchy_immediate_iteration, mssp::pack());
 #line 267 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_153;
+      mssp_frame.pc = mssp_pc::while_152;
       return true;
     case mssp_pc::done:
       return false;
-    case mssp_pc::if_206:  // from radiosity_src/multipath_program.cpp:206
-      mssp_frame.pc = mssp_master.branch(3, {mssp_field::settings}, &mssp_condition_3) ? mssp_pc::wait_209 : mssp_pc::done;
+    case mssp_pc::if_205:  // from radiosity_src/multipath_program.cpp:205
+      mssp_frame.pc = mssp_master.branch(3, {mssp_field::settings}, &mssp_condition_3) ? mssp_pc::wait_208 : mssp_pc::done;
       return true;
-    case mssp_pc::wait_209:  // from radiosity_src/multipath_program.cpp:209
+    case mssp_pc::wait_208:  // from radiosity_src/multipath_program.cpp:208
       if (!mssp_master.wait_for({mssp_field::settings})) return true;
       mssp_frame.pc = mssp_pc::issue_cast_lines;
       return true;
-    case mssp_pc::issue_cast_lines:  // from radiosity_src/multipath_program.cpp:208
-#line 208 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_cast_lines:  // from radiosity_src/multipath_program.cpp:207
+#line 207 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::cast_lines, static_cast<std::int64_t>(0), static_cast<std::int64_t>(s.settings.bundleCount), mssp::pack());
 #line 282 "multipath_program_master.cpp"
       mssp_frame.pc = mssp_pc::issue_share_divisors;
       return true;
-    case mssp_pc::issue_share_divisors:  // from radiosity_src/multipath_program.cpp:222
-#line 222 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_share_divisors:  // from radiosity_src/multipath_program.cpp:221
+#line 221 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::share_divisors, mssp::pack());
 #line 288 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_227;
+      mssp_frame.pc = mssp_pc::while_226;
       return true;
-    case mssp_pc::while_227:  // from radiosity_src/multipath_program.cpp:227
-      mssp_frame.pc = mssp_master.branch(4, {mssp_field::settings, mssp_field::emittedPower, mssp_field::unshotLeft, mssp_field::iterations}, &mssp_condition_4) ? mssp_pc::if_228 : mssp_pc::done;
+    case mssp_pc::while_226:  // from radiosity_src/multipath_program.cpp:226
+      mssp_frame.pc = mssp_master.branch(4, {mssp_field::settings, mssp_field::emittedPower, mssp_field::unshotLeft, mssp_field::iterations}, &mssp_condition_4) ? mssp_pc::if_227 : mssp_pc::done;
       return true;
-    case mssp_pc::if_228:  // from radiosity_src/multipath_program.cpp:228
+    case mssp_pc::if_227:  // from radiosity_src/multipath_program.cpp:227
       mssp_frame.pc = mssp_master.branch(5, {mssp_field::settings}, &mssp_condition_5) ? mssp_pc::issue_deferred_shares : mssp_pc::issue_immediate_iteration;
       return true;
-    case mssp_pc::issue_deferred_shares:  // from radiosity_src/multipath_program.cpp:229
-#line 229 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_deferred_shares:  // from radiosity_src/multipath_program.cpp:228
+#line 228 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::deferred_shares, mssp::pack());
 #line 300 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::wait_233;
+      mssp_frame.pc = mssp_pc::wait_232;
       return true;
-    case mssp_pc::wait_233:  // from radiosity_src/multipath_program.cpp:233
+    case mssp_pc::wait_232:  // from radiosity_src/multipath_program.cpp:232
       if (!mssp_master.wait_for({mssp_field::settings})) return true;
       mssp_frame.pc = mssp_pc::issue_deferred_exchange;
       return true;
-    case mssp_pc::issue_deferred_exchange:  // from radiosity_src/multipath_program.cpp:232
-#line 232 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_deferred_exchange:  // from radiosity_src/multipath_program.cpp:231
+#line 231 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::deferred_exchange, static_cast<std::int64_t>(0), static_cast<std::int64_t>(s.settings.bundleCount), mssp::pack());
 #line 310 "multipath_program_master.cpp"
       mssp_frame.pc = mssp_pc::issue_deferred_absorb;
       return true;
-    case mssp_pc::issue_deferred_absorb:  // from radiosity_src/multipath_program.cpp:240
-#line 240 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_deferred_absorb:  // from radiosity_src/multipath_program.cpp:239
+#line 239 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::deferred_absorb, mssp::pack());
 #line 316 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_227;
+      mssp_frame.pc = mssp_pc::while_226;
       return true;
-    case mssp_pc::issue_immediate_iteration:  // from radiosity_src/multipath_program.cpp:246
-#line 246 "radiosity_src/multipath_program.cpp"
+    case mssp_pc::issue_immediate_iteration:  // from radiosity_src/multipath_program.cpp:245
+#line 245 "radiosity_src/multipath_program.cpp"
       mssp_master.issue(mssp_block::immediate_iteration, mssp::pack());
 #line 322 "multipath_program_master.cpp"
-      mssp_frame.pc = mssp_pc::while_227;
+      mssp_frame.pc = mssp_pc::while_226;
       return true;
     default:
       return false;
@@ -334,7 +334,7 @@ void solveMultipath(MultipathState& s) {
 #line 335 "multipath_program_master.cpp"
   // Translated by msspc: the runtime runs the state machine mssp_step.
   mssp::run_program<radiosity::MultipathState, MsspFrame>(s, &mssp_step);
-#line 259 "radiosity_src/multipath_program.cpp"
+#line 258 "radiosity_src/multipath_program.cpp"
 }
 
 namespace {

@@ -122,15 +122,15 @@ void solveMultipath(MultipathState& s) {
   // msspc: the program function runs on the master; a slave runs its blocks.
   (void)s;
   throw std::logic_error("msspc: solveMultipath called on a slave");
-#line 259 "radiosity_src/multipath_program.cpp"
+#line 258 "radiosity_src/multipath_program.cpp"
 }
 
 namespace {
 
-#line 265 "radiosity_src/multipath_program.cpp"
+#line 264 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 270 "radiosity_src/multipath_program.cpp"
+#line 269 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
 // The hierarchy the run uses: boxes given by the caller, or what planHierarchy decides.
@@ -146,16 +146,16 @@ HierarchyPlan chooseHierarchy(const Scene& scene, const std::vector<Patch>& patc
   return plan;
 }
 
-#line 300 "radiosity_src/multipath_program.cpp"
+#line 299 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 352 "radiosity_src/multipath_program.cpp"
+#line 351 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 376 "radiosity_src/multipath_program.cpp"
+#line 375 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 419 "radiosity_src/multipath_program.cpp"
+#line 418 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
 }  // namespace
@@ -171,10 +171,10 @@ PreparedScene prepareScene(const Scene& scene, const SolverOptions& options) {
   return prepared;
 }
 
-#line 436 "radiosity_src/multipath_program.cpp"
+#line 435 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
-#line 460 "radiosity_src/multipath_program.cpp"
+#line 459 "radiosity_src/multipath_program.cpp"
 // (msspc: master only, removed from the slave)
 
 }  // namespace radiosity

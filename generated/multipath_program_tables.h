@@ -88,64 +88,63 @@ static void mssp_run_cast_subscene_lines(void* mssp_state, mssp::Buffer&, std::i
     const EmbreeScene& bvh = sceneBvh(s);
     s.bvhSeconds += bvhWatch.seconds();
     const Stopwatch watch;
-    const std::vector<LineElement> elements =
-        castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed, b * s.settings.linesPerBundle,
-                          bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering, s.directWeight);
-    countSubsceneCrossings(elements, s.hierarchy, s.crossingWeight, s.entering, s.leaving);
-    s.hopRows[b] = compileHops(elements);
+    s.hopRows[b] =
+        castSubsceneHops(bvh, s.patches, s.hierarchy, s.settings.seed, b * s.settings.linesPerBundle,
+                         bundleLength(s.settings.lines, s.settings.linesPerBundle, b),
+                         {s.crossingWeight, s.entering, s.leaving, s.directWeight});
     s.transfersStored += static_cast<std::int64_t>(s.hopRows[b].size());
     s.castSeconds += watch.seconds();
     mssp::report_progress("casting lines", b + 1, s.settings.bundleCount);
   }
-#line 101 "multipath_program_tables.h"
+#line 100 "multipath_program_tables.h"
 }
 
-// sequential_for transmittance_levels, from radiosity_src/multipath_program.cpp:140
+// sequential_for transmittance_levels, from radiosity_src/multipath_program.cpp:139
 static void mssp_run_transmittance_levels(void* mssp_state, mssp::Buffer& mssp_locals, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
   std::int32_t level;
   mssp::unpack(mssp_locals, level);
-  // from radiosity_src/multipath_program.cpp:141
-#line 141 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:140
+#line 140 "radiosity_src/multipath_program.cpp"
   {
     const RegionCrossings crossings{s.entering, s.leaving};
     const RegionTables tables{s.directWeight, s.transmittance, s.incomingTarget, s.outgoingTarget};
     transmittanceOfLevel(level, s.hopRows, s.hierarchy, crossings, tables);
   }
-#line 116 "multipath_program_tables.h"
+#line 115 "multipath_program_tables.h"
 }
 
-// block hierarchy_divisors, from radiosity_src/multipath_program.cpp:147
+// block hierarchy_divisors, from radiosity_src/multipath_program.cpp:146
 static void mssp_run_hierarchy_divisors(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:148
-#line 148 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:147
+#line 147 "radiosity_src/multipath_program.cpp"
   {
     s.shareDivisor = subsceneShareDivisors(s.settings.shareBy, s.crossingWeight, s.patches);
     s.incomingDivisor = incomingDivisors(s.entering, s.directWeight);
   }
-#line 128 "multipath_program_tables.h"
+#line 127 "multipath_program_tables.h"
 }
 
-// block hierarchy_shares, from radiosity_src/multipath_program.cpp:154
+// block hierarchy_shares, from radiosity_src/multipath_program.cpp:153
 static void mssp_run_hierarchy_shares(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:155
-#line 155 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:154
+#line 154 "radiosity_src/multipath_program.cpp"
   {
     const int channels = s.settings.channels;
     s.sharePerCrossing = sharesPerCrossing({s.unshot, channels}, s.shareDivisor, s.strandedPower);
     s.incomingShare = sharesPerCrossing({s.incomingUnshot, channels}, s.incomingDivisor, s.strandedPower);
     s.outgoingShare = sharesPerCrossing({s.outgoingUnshot, channels}, s.leaving, s.strandedPower);
   }
-#line 142 "multipath_program_tables.h"
+#line 141 "multipath_program_tables.h"
 }
 
-// parallel_for hierarchy_deferred_exchange, from radiosity_src/multipath_program.cpp:162
+// parallel_for hierarchy_deferred_exchange, from radiosity_src/multipath_program.cpp:161
 static void mssp_run_hierarchy_deferred_exchange(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:163
-#line 163 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:162
+#line 162 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch watch;
     const int channels = s.settings.channels;
@@ -158,14 +157,14 @@ static void mssp_run_hierarchy_deferred_exchange(void* mssp_state, mssp::Buffer&
                      s.strandedInTransit);
     s.iterationSeconds += watch.seconds();
   }
-#line 162 "multipath_program_tables.h"
+#line 161 "multipath_program_tables.h"
 }
 
-// block hierarchy_deferred_absorb, from radiosity_src/multipath_program.cpp:176
+// block hierarchy_deferred_absorb, from radiosity_src/multipath_program.cpp:175
 static void mssp_run_hierarchy_deferred_absorb(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:177
-#line 177 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:176
+#line 176 "radiosity_src/multipath_program.cpp"
   {
     const int channels = s.settings.channels;
     const HierarchyPower<Colours> received{
@@ -177,14 +176,14 @@ static void mssp_run_hierarchy_deferred_absorb(void* mssp_state, mssp::Buffer&, 
     s.strandedInTransit = 0;
     s.iterations += 1;
   }
-#line 181 "multipath_program_tables.h"
+#line 180 "multipath_program_tables.h"
 }
 
-// block hierarchy_immediate_iteration, from radiosity_src/multipath_program.cpp:189
+// block hierarchy_immediate_iteration, from radiosity_src/multipath_program.cpp:188
 static void mssp_run_hierarchy_immediate_iteration(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:190
-#line 190 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:189
+#line 189 "radiosity_src/multipath_program.cpp"
   {
     const Stopwatch watch;
     const int channels = s.settings.channels;
@@ -199,14 +198,14 @@ static void mssp_run_hierarchy_immediate_iteration(void* mssp_state, mssp::Buffe
     s.iterations += 1;
     s.iterationSeconds += watch.seconds();
   }
-#line 203 "multipath_program_tables.h"
+#line 202 "multipath_program_tables.h"
 }
 
-// parallel_for cast_lines, from radiosity_src/multipath_program.cpp:208
+// parallel_for cast_lines, from radiosity_src/multipath_program.cpp:207
 static void mssp_run_cast_lines(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:209
-#line 209 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:208
+#line 208 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch bvhWatch;
     const EmbreeScene& bvh = sceneBvh(s);
@@ -219,59 +218,59 @@ static void mssp_run_cast_lines(void* mssp_state, mssp::Buffer&, std::int64_t ms
     s.castSeconds += watch.seconds();
     mssp::report_progress("casting lines", b + 1, s.settings.bundleCount);
   }
-#line 223 "multipath_program_tables.h"
+#line 222 "multipath_program_tables.h"
 }
 
-// block share_divisors, from radiosity_src/multipath_program.cpp:222
+// block share_divisors, from radiosity_src/multipath_program.cpp:221
 static void mssp_run_share_divisors(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:223
-#line 223 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:222
+#line 222 "radiosity_src/multipath_program.cpp"
   s.shareDivisor = shareDivisors(s.settings.shareBy, s.crossings, s.patches,
                                  static_cast<double>(s.settings.lines), s.sphere);
-#line 233 "multipath_program_tables.h"
+#line 232 "multipath_program_tables.h"
 }
 
-// block deferred_shares, from radiosity_src/multipath_program.cpp:229
+// block deferred_shares, from radiosity_src/multipath_program.cpp:228
 static void mssp_run_deferred_shares(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:230
-#line 230 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:229
+#line 229 "radiosity_src/multipath_program.cpp"
   s.sharePerCrossing = sharesPerCrossing({s.unshot, s.settings.channels}, s.shareDivisor, s.strandedPower);
-#line 242 "multipath_program_tables.h"
+#line 241 "multipath_program_tables.h"
 }
 
-// parallel_for deferred_exchange, from radiosity_src/multipath_program.cpp:232
+// parallel_for deferred_exchange, from radiosity_src/multipath_program.cpp:231
 static void mssp_run_deferred_exchange(void* mssp_state, mssp::Buffer&, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:233
-#line 233 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:232
+#line 232 "radiosity_src/multipath_program.cpp"
   for (std::int64_t b = static_cast<std::int64_t>(mssp_lo); b < static_cast<std::int64_t>(mssp_hi); ++b) {
     const Stopwatch watch;
     const int channels = s.settings.channels;
     shootDeferred(s.bundles[b], {s.sharePerCrossing, channels}, {s.reflectance, channels}, {s.received, channels});
     s.iterationSeconds += watch.seconds();
   }
-#line 256 "multipath_program_tables.h"
+#line 255 "multipath_program_tables.h"
 }
 
-// block deferred_absorb, from radiosity_src/multipath_program.cpp:240
+// block deferred_absorb, from radiosity_src/multipath_program.cpp:239
 static void mssp_run_deferred_absorb(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:241
-#line 241 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:240
+#line 240 "radiosity_src/multipath_program.cpp"
   {
     s.unshotLeft = absorbReceived(s.received, s.power, s.unshot);
     s.iterations += 1;
   }
-#line 268 "multipath_program_tables.h"
+#line 267 "multipath_program_tables.h"
 }
 
-// block immediate_iteration, from radiosity_src/multipath_program.cpp:246
+// block immediate_iteration, from radiosity_src/multipath_program.cpp:245
 static void mssp_run_immediate_iteration(void* mssp_state, mssp::Buffer&, std::int64_t, std::int64_t) {
   radiosity::MultipathState& s = *static_cast<radiosity::MultipathState*>(mssp_state);
-  // from radiosity_src/multipath_program.cpp:247
-#line 247 "radiosity_src/multipath_program.cpp"
+  // from radiosity_src/multipath_program.cpp:246
+#line 246 "radiosity_src/multipath_program.cpp"
   {
     const Stopwatch watch;
     const int channels = s.settings.channels;
@@ -281,7 +280,7 @@ static void mssp_run_immediate_iteration(void* mssp_state, mssp::Buffer&, std::i
     s.iterations += 1;
     s.iterationSeconds += watch.seconds();
   }
-#line 285 "multipath_program_tables.h"
+#line 284 "multipath_program_tables.h"
 }
 
 // The runtime's tables for this program.
@@ -382,7 +381,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::outgoingTarget, mssp::Mode::Read},
          {mssp_field::outgoingTarget, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:140:1", &mssp_run_transmittance_levels},
+        "radiosity_src/multipath_program.cpp:139:1", &mssp_run_transmittance_levels},
        {"hierarchy_divisors", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::patches, mssp::Mode::Read},
@@ -392,7 +391,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::directWeight, mssp::Mode::Read},
          {mssp_field::incomingDivisor, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:147:1", &mssp_run_hierarchy_divisors},
+        "radiosity_src/multipath_program.cpp:146:1", &mssp_run_hierarchy_divisors},
        {"hierarchy_shares", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Read},
@@ -407,7 +406,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::incomingShare, mssp::Mode::Write},
          {mssp_field::outgoingShare, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:154:1", &mssp_run_hierarchy_shares},
+        "radiosity_src/multipath_program.cpp:153:1", &mssp_run_hierarchy_shares},
        {"hierarchy_deferred_exchange", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -425,7 +424,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::outgoingShare, mssp::Mode::Read},
          {mssp_field::strandedInTransit, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:162:1", &mssp_run_hierarchy_deferred_exchange},
+        "radiosity_src/multipath_program.cpp:161:1", &mssp_run_hierarchy_deferred_exchange},
        {"hierarchy_deferred_absorb", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::power, mssp::Mode::Read},
@@ -450,7 +449,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::strandedInTransit, mssp::Mode::Read},
          {mssp_field::strandedInTransit, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:176:1", &mssp_run_hierarchy_deferred_absorb},
+        "radiosity_src/multipath_program.cpp:175:1", &mssp_run_hierarchy_deferred_absorb},
        {"hierarchy_immediate_iteration", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -481,7 +480,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::incomingShare, mssp::Mode::Read},
          {mssp_field::outgoingShare, mssp::Mode::Read}},
         {},
-        "radiosity_src/multipath_program.cpp:189:1", &mssp_run_hierarchy_immediate_iteration},
+        "radiosity_src/multipath_program.cpp:188:1", &mssp_run_hierarchy_immediate_iteration},
        {"cast_lines", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::geometryId, mssp::Mode::Read},
@@ -494,7 +493,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::bvhSeconds, mssp::Mode::Reduce},
          {mssp_field::transfersStored, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:208:1", &mssp_run_cast_lines},
+        "radiosity_src/multipath_program.cpp:207:1", &mssp_run_cast_lines},
        {"share_divisors", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::patches, mssp::Mode::Read},
@@ -502,7 +501,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::crossings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:222:1", &mssp_run_share_divisors},
+        "radiosity_src/multipath_program.cpp:221:1", &mssp_run_share_divisors},
        {"deferred_shares", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::shareDivisor, mssp::Mode::Read},
@@ -511,7 +510,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::strandedPower, mssp::Mode::Read},
          {mssp_field::strandedPower, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:229:1", &mssp_run_deferred_shares},
+        "radiosity_src/multipath_program.cpp:228:1", &mssp_run_deferred_shares},
        {"deferred_exchange", mssp::BlockKind::ParallelFor, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -520,7 +519,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::sharePerCrossing, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Reduce}},
         {},
-        "radiosity_src/multipath_program.cpp:232:1", &mssp_run_deferred_exchange},
+        "radiosity_src/multipath_program.cpp:231:1", &mssp_run_deferred_exchange},
        {"deferred_absorb", mssp::BlockKind::Block, 1,
         {{mssp_field::power, mssp::Mode::Read},
          {mssp_field::power, mssp::Mode::Write},
@@ -532,7 +531,7 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterations, mssp::Mode::Read},
          {mssp_field::iterations, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:240:1", &mssp_run_deferred_absorb},
+        "radiosity_src/multipath_program.cpp:239:1", &mssp_run_deferred_absorb},
        {"immediate_iteration", mssp::BlockKind::Block, 1,
         {{mssp_field::settings, mssp::Mode::Read},
          {mssp_field::reflectance, mssp::Mode::Read},
@@ -552,8 +551,8 @@ static const mssp::Program& mssp_program() {
          {mssp_field::iterationSeconds, mssp::Mode::Read},
          {mssp_field::iterationSeconds, mssp::Mode::Write}},
         {},
-        "radiosity_src/multipath_program.cpp:246:1", &mssp_run_immediate_iteration}},
-      {"radiosity_src/multipath_program.cpp:120:7 (if)", "radiosity_src/multipath_program.cpp:153:12 (while)", "radiosity_src/multipath_program.cpp:161:11 (if)", "radiosity_src/multipath_program.cpp:206:14 (if)", "radiosity_src/multipath_program.cpp:227:12 (while)", "radiosity_src/multipath_program.cpp:228:11 (if)"}};
+        "radiosity_src/multipath_program.cpp:245:1", &mssp_run_immediate_iteration}},
+      {"radiosity_src/multipath_program.cpp:120:7 (if)", "radiosity_src/multipath_program.cpp:152:12 (while)", "radiosity_src/multipath_program.cpp:160:11 (if)", "radiosity_src/multipath_program.cpp:205:14 (if)", "radiosity_src/multipath_program.cpp:226:12 (while)", "radiosity_src/multipath_program.cpp:227:11 (if)"}};
   return program;
 }
 

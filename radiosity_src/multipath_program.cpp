@@ -125,11 +125,10 @@ void solveMultipath(MultipathState& s) {
       const EmbreeScene& bvh = sceneBvh(s);
       s.bvhSeconds += bvhWatch.seconds();
       const Stopwatch watch;
-      const std::vector<LineElement> elements =
-          castSubsceneLines(bvh, s.patches, s.hierarchy, s.settings.seed, b * s.settings.linesPerBundle,
-                            bundleLength(s.settings.lines, s.settings.linesPerBundle, b), s.entering, s.directWeight);
-      countSubsceneCrossings(elements, s.hierarchy, s.crossingWeight, s.entering, s.leaving);
-      s.hopRows[b] = compileHops(elements);
+      s.hopRows[b] =
+          castSubsceneHops(bvh, s.patches, s.hierarchy, s.settings.seed, b * s.settings.linesPerBundle,
+                           bundleLength(s.settings.lines, s.settings.linesPerBundle, b),
+                           {s.crossingWeight, s.entering, s.leaving, s.directWeight});
       s.transfersStored += static_cast<std::int64_t>(s.hopRows[b].size());
       s.castSeconds += watch.seconds();
       mssp::report_progress("casting lines", b + 1, s.settings.bundleCount);

@@ -91,6 +91,20 @@ void mergeEnds(std::vector<Hop>& hops, size_t begin, size_t middle) {
   }
 }
 
+// Appends the hops of the line [begin, end) of `elements` (begin is its LineStart): forward,
+// then backward, its ends merged.
+void appendLineHops(const LineElement* elements, size_t begin, size_t end, std::vector<Hop>& hops) {
+  const size_t lineBegin = hops.size();
+  size_t middle = lineBegin;
+  for (const bool forward : {true, false}) {
+    DirectionCompiler direction(elements[begin].a, hops);
+    for (size_t i = 1; i < end - begin; ++i) direction.element(elements[forward ? begin + i : end - i], forward);
+    direction.end();
+    if (forward) middle = hops.size();
+  }
+  mergeEnds(hops, lineBegin, middle);
+}
+
 }  // namespace
 
 std::vector<Hop> compileHops(const std::vector<LineElement>& elements) {
@@ -99,18 +113,28 @@ std::vector<Hop> compileHops(const std::vector<LineElement>& elements) {
   for (size_t begin = 0; begin < elements.size();) {
     size_t end = begin + 1;
     while (end < elements.size() && elements[end].kind != ElementKind::LineStart) ++end;
-    const size_t lineBegin = hops.size();
-    size_t middle = lineBegin;
-    for (const bool forward : {true, false}) {
-      DirectionCompiler direction(elements[begin].a, hops);
-      for (size_t i = 1; i < end - begin; ++i) direction.element(elements[forward ? begin + i : end - i], forward);
-      direction.end();
-      if (forward) middle = hops.size();
-    }
-    mergeEnds(hops, lineBegin, middle);
+    appendLineHops(elements.data(), begin, end, hops);
     begin = end;
   }
   return hops;
+}
+
+std::vector<Hop> castSubsceneHops(const EmbreeScene& bvh, const std::vector<Patch>& patches,
+                                  const Hierarchy& hierarchy, std::uint64_t seed, std::int64_t firstLine,
+                                  std::int64_t count, const CastTallies& tallies) {
+  // Built in a scratch vector kept between bundles and returned at its size, as castLines
+  // builds a flat row (line_casting.cpp): grown anew by doubling, a bundle's steps fault in
+  // fresh heap pages or not depending on what the run freed before.
+  thread_local std::vector<Hop> hops;
+  hops.clear();
+  SubsceneLineCaster caster(bvh, patches, hierarchy, seed, tallies.entering, tallies.directWeight);
+  for (std::int64_t k = firstLine; k < firstLine + count; ++k) {
+    const std::vector<LineElement>& line = caster.cast(k);
+    if (line.empty()) continue;
+    countSubsceneCrossings(line, hierarchy, tallies.crossingWeight, tallies.entering, tallies.leaving);
+    appendLineHops(line.data(), 0, line.size(), hops);
+  }
+  return std::vector<Hop>(hops.begin(), hops.end());
 }
 
 double directWeightFrom(const std::vector<Hop>& hops, size_t entry, const std::vector<double>& transmittance) {

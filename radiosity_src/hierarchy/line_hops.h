@@ -53,6 +53,22 @@ struct Hop {
 // its ends facing a patch merged into PatchThenWall hops where the first of the two was.
 std::vector<Hop> compileHops(const std::vector<LineElement>& elements);
 
+// What casting sums up for the divisors and the transmittance (countSubsceneCrossings).
+struct CastTallies {
+  std::vector<double>& crossingWeight;
+  std::vector<double>& entering;
+  std::vector<double>& leaving;
+  std::vector<double>& directWeight;
+};
+
+// The hops of global lines [firstLine, firstLine + count), compiled line by line as they are
+// cast: compileHops(castSubsceneLines(...)) and countSubsceneCrossings of those elements, without
+// the bundle's row of elements in between (written, copied out and read twice: on the gallery at
+// 1e6 lines the casting took 0.560 s with it, 0.532 s without).
+std::vector<Hop> castSubsceneHops(const EmbreeScene& bvh, const std::vector<Patch>& patches,
+                                  const Hierarchy& hierarchy, std::uint64_t seed, std::int64_t firstLine,
+                                  std::int64_t count, const CastTallies& tallies);
+
 // For the hop at `entry` (source Entry): the weight its line carries across the subscene to
 // the far own wall untouched, the product of the transmittances of the inner boxes it passes,
 // or 0 when it meets a patch or a solid first.

@@ -9,6 +9,8 @@
 
 #include "embree_scene.h"
 #include "hierarchy/subscene_hierarchy.h"
+#include "hierarchy/virtual_walls.h"
+#include "line_casting.h"
 
 namespace radiosity {
 
@@ -44,9 +46,39 @@ struct LineElement {
 inline bool entersInside(const LineElement& e, bool forward) { return e.inside & (forward ? kNearInside : kFarInside); }
 inline bool leavesInside(const LineElement& e, bool forward) { return e.inside & (forward ? kFarInside : kNearInside); }
 
-// The elements of global lines [firstLine, firstLine + count), in line order. A line that
-// misses its box, or meets nothing in it, is not stored; one that crosses a box meeting
+// Casts the lines of a hierarchy one at a time, each into the elements it is stored as. A line
+// that misses its box, or meets nothing in it, is not stored; one that crosses a box meeting
 // nothing adds 1 to `entering` and to `directWeight` at both its walls (a direct line each way).
+class SubsceneLineCaster {
+ public:
+  SubsceneLineCaster(const EmbreeScene& bvh, const std::vector<Patch>& patches, const Hierarchy& hierarchy,
+                     std::uint64_t seed, std::vector<double>& entering, std::vector<double>& directWeight);
+
+  // The elements of global line `line`, its LineStart first, or none when it is not stored;
+  // valid until the next call.
+  const std::vector<LineElement>& cast(std::int64_t line);
+
+ private:
+  struct InnerCrossing {
+    BoxSpan span;
+    std::int32_t box;
+  };
+
+  const EmbreeScene& bvh_;
+  const std::vector<Patch>& patches_;
+  const Hierarchy& hierarchy_;
+  const std::uint64_t seed_;
+  const double tolerance_;  // crossings closer than this along a line are one (mergeCoincident)
+  std::vector<double>& entering_;
+  std::vector<double>& directWeight_;
+  // Scratch kept between lines.
+  std::vector<LineElement> elements_;
+  std::vector<InnerCrossing> inner_;
+  std::vector<RayHit> hits_;
+  std::vector<Crossing> crossings_;
+};
+
+// The elements of global lines [firstLine, firstLine + count), in line order (SubsceneLineCaster).
 std::vector<LineElement> castSubsceneLines(const EmbreeScene& bvh, const std::vector<Patch>& patches,
                                            const Hierarchy& hierarchy, std::uint64_t seed, std::int64_t firstLine,
                                            std::int64_t count, std::vector<double>& entering,
