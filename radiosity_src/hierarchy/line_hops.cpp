@@ -1,7 +1,23 @@
 #include "hierarchy/line_hops.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace radiosity {
 namespace {
+
+// A hop whose line leaves no box inside a solid (finish() sets that flag); the packed fields
+// take no braced list.
+Hop hopOf(std::int32_t from, std::int32_t to, std::int32_t subscene, HopSource source, HopSink sink) {
+  Hop hop;
+  hop.from = from;
+  hop.to = to;
+  hop.subscene = subscene;
+  hop.source = source;
+  hop.sink = sink;
+  hop.leavesSolid = 0;
+  return hop;
+}
 
 // The hops of one direction of one line [first, last) (first is its LineStart).
 class DirectionCompiler {
@@ -48,7 +64,7 @@ class DirectionCompiler {
 
  private:
   void start(HopSource source, std::int32_t from) {
-    pending_ = {from, -1, subscene_, source, HopSink::Nowhere, 0};
+    pending_ = hopOf(from, -1, subscene_, source, HopSink::Nowhere);
     active_ = true;
   }
   void finish(HopSink sink, std::int32_t to, bool leavesSolid = false) {
@@ -86,7 +102,7 @@ void mergeEnds(std::vector<Hop>& hops, size_t begin, size_t middle) {
   }
   const Hop farWall = hops[middle - 1];
   if (wallFrom(farWall, farWall.from, farWall.to) && entryTo(hops[middle], farWall.to, farWall.from)) {
-    hops[middle - 1] = {farWall.to, farWall.from, farWall.subscene, HopSource::Entry, HopSink::PatchThenWall, 0};
+    hops[middle - 1] = hopOf(farWall.to, farWall.from, farWall.subscene, HopSource::Entry, HopSink::PatchThenWall);
     hops.erase(hops.begin() + static_cast<long>(middle));
   }
 }
@@ -125,6 +141,9 @@ std::vector<Hop> castSubsceneHops(const EmbreeScene& bvh, const std::vector<Patc
   // Built in a scratch vector kept between bundles and returned at its size, as castLines
   // builds a flat row (line_casting.cpp): grown anew by doubling, a bundle's steps fault in
   // fresh heap pages or not depending on what the run freed before.
+  if (hierarchy.boxes.size() > kMaxHopSubscenes)
+    throw std::length_error("a hierarchy of " + std::to_string(hierarchy.boxes.size()) + " boxes: hops number at most " +
+                            std::to_string(kMaxHopSubscenes));
   thread_local std::vector<Hop> hops;
   hops.clear();
   SubsceneLineCaster caster(bvh, patches, hierarchy, seed, tallies.entering, tallies.directWeight);

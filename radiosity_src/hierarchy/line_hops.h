@@ -39,15 +39,18 @@ enum class HopSink : std::uint8_t {
   PatchThenWall = 4,
 };
 
+// 12 bytes, where whole fields took 16: an iteration reads every hop, and the rows are most of
+// what casting writes to fresh pages.
 struct Hop {
-  std::int32_t from;      // a patch or a region, by `source`
-  std::int32_t to;        // a patch or a region, by `sink`; -1 for Nowhere
-  std::int32_t subscene;  // the line's subscene: its line weight
-  HopSource source;
-  HopSink sink;
-  std::uint8_t leavesSolid;  // Box sink: the line leaves the box inside a solid, so T = 0 (see InsideFlags)
-  std::uint8_t unused = 0;
+  std::int32_t from;              // a patch or a region, by `source`
+  std::int32_t to;                // a patch or a region, by `sink`; -1 for Nowhere
+  std::int32_t subscene : 26;     // the line's subscene: its line weight (kMaxHopSubscenes)
+  HopSource source : 2;
+  HopSink sink : 3;
+  std::uint8_t leavesSolid : 1;  // Box sink: the line leaves the box inside a solid, so T = 0 (see InsideFlags)
 };
+static_assert(sizeof(Hop) == 12, "a hop's subscene, source, sink and flag share one word");
+constexpr std::size_t kMaxHopSubscenes = std::size_t{1} << 25;
 
 // The hops of a row of stored lines (castSubsceneLines' order), each line forward then backward,
 // its ends facing a patch merged into PatchThenWall hops where the first of the two was.
