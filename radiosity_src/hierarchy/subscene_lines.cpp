@@ -26,7 +26,22 @@ SubsceneLineCaster::SubsceneLineCaster(const EmbreeScene& bvh, const std::vector
       seed_(seed),
       tolerance_(0.5e-6 * length(hierarchy.boxes[0].hi - hierarchy.boxes[0].lo)),
       entering_(entering),
-      directWeight_(directWeight) {}
+      directWeight_(directWeight) {
+  for (const SubsceneBox& box : hierarchy.boxes) {
+    const Vec3 half = (box.hi - box.lo) * 0.5;
+    spheres_.push_back({box.lo + half, dot(half, half)});
+  }
+}
+
+bool SubsceneLineCaster::missesSphere(const Line& line, std::int32_t box) const {
+  const BoundingSphere& sphere = spheres_[box];
+  const Vec3 toCentre = sphere.centre - line.origin;
+  const Vec3 off = cross(toCentre, line.direction);  // |off| / |direction|: the line's distance from the centre
+  const double scale = dot(toCentre, toCentre) * dot(line.direction, line.direction);
+  // Rounding moves |off|^2 by a few 1e-16 of `scale`: the margins keep every doubtful line
+  // for the exact test.
+  return dot(off, off) > sphere.radius2 * dot(line.direction, line.direction) * (1 + 1e-9) + 1e-12 * scale;
+}
 
 const std::vector<LineElement>& SubsceneLineCaster::cast(std::int64_t k) {
   elements_.clear();
@@ -43,7 +58,7 @@ const std::vector<LineElement>& SubsceneLineCaster::cast(std::int64_t k) {
   for (int i = 0; i < box.childCount; ++i) {
     const std::int32_t c = h.children[box.firstChild + i];
     BoxSpan span;
-    if (spanThroughBox(line.origin, line.direction, h.boxes[c].lo, h.boxes[c].hi, span)) inner_.push_back({span, c});
+    if (!missesSphere(line, c) && spanThroughBox(line.origin, line.direction, h.boxes[c].lo, h.boxes[c].hi, span)) inner_.push_back({span, c});
   }
   std::sort(inner_.begin(), inner_.end(),
             [](const InnerCrossing& x, const InnerCrossing& y) { return x.span.enter < y.span.enter; });

@@ -63,6 +63,13 @@ class SubsceneLineCaster {
     BoxSpan span;
     std::int32_t box;
   };
+  // A box's circumscribed sphere: a line that misses it misses the box, found without the
+  // six divisions of spanThroughBox (most of the top's lines miss a given inner box).
+  struct BoundingSphere {
+    Vec3 centre;
+    double radius2;
+  };
+  bool missesSphere(const Line& line, std::int32_t box) const;
 
   const EmbreeScene& bvh_;
   const std::vector<Patch>& patches_;
@@ -71,6 +78,7 @@ class SubsceneLineCaster {
   const double tolerance_;  // crossings closer than this along a line are one (mergeCoincident)
   std::vector<double>& entering_;
   std::vector<double>& directWeight_;
+  std::vector<BoundingSphere> spheres_;  // per box
   // Scratch kept between lines.
   std::vector<LineElement> elements_;
   std::vector<InnerCrossing> inner_;
