@@ -9,10 +9,10 @@ namespace radiosity {
 namespace {
 
 // Going from `from` along `direction` for at most `length`, is the first patch met from behind?
-bool meetsBackFirst(const EmbreeScene& bvh, const std::vector<Patch>& patches, const Vec3& from,
+bool meetsBackFirst(const EmbreeScene& bvh, const std::vector<Vec3>& normals, const Vec3& from,
                     const Vec3& direction, double length) {
   const RayHit hit = bvh.firstHit(from, direction, length);
-  return hit.patch >= 0 && dot(patches[hit.patch].normal, direction) > 0;
+  return hit.patch >= 0 && dot(normals[hit.patch], direction) > 0;
 }
 
 }  // namespace
@@ -27,6 +27,8 @@ SubsceneLineCaster::SubsceneLineCaster(const EmbreeScene& bvh, const std::vector
       tolerance_(0.5e-6 * length(hierarchy.boxes[0].hi - hierarchy.boxes[0].lo)),
       entering_(entering),
       directWeight_(directWeight) {
+  normals_.reserve(patches.size());
+  for (const Patch& p : patches) normals_.push_back(p.normal);
   for (const SubsceneBox& box : hierarchy.boxes) {
     const Vec3 half = (box.hi - box.lo) * 0.5;
     spheres_.push_back({box.lo + half, dot(half, half)});
@@ -71,7 +73,7 @@ const std::vector<LineElement>& SubsceneLineCaster::cast(std::int64_t k) {
     hits_.clear();
     if (to > from) bvh_.allHits(at(from), line.direction, to - from, hits_);
     for (const RayHit& hit : hits_) {
-      const double facing = dot(patches_[hit.patch].normal, line.direction);
+      const double facing = dot(normals_[hit.patch], line.direction);
       if (facing != 0) crossings_.push_back({from + hit.distance, hit.patch, facing > 0});
     }
     if (i < inner_.size()) from = inner_[i].span.exit;
@@ -95,8 +97,8 @@ const std::vector<LineElement>& SubsceneLineCaster::cast(std::int64_t k) {
   auto pushInner = [&](const InnerCrossing& ic) {
     const double depth = ic.span.exit - ic.span.enter;
     const std::uint8_t inside =
-        (meetsBackFirst(bvh_, patches_, at(ic.span.enter), line.direction, depth) ? kNearInside : 0) |
-        (meetsBackFirst(bvh_, patches_, at(ic.span.exit), -line.direction, depth) ? kFarInside : 0);
+        (meetsBackFirst(bvh_, normals_, at(ic.span.enter), line.direction, depth) ? kNearInside : 0) |
+        (meetsBackFirst(bvh_, normals_, at(ic.span.exit), -line.direction, depth) ? kFarInside : 0);
     out.push_back({ElementKind::InnerBox, inside,
                    regionAt(h, ic.box, ic.span.enterWall, at(ic.span.enter), line.direction),
                    regionAt(h, ic.box, ic.span.exitWall, at(ic.span.exit), line.direction)});

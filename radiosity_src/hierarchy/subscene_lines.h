@@ -79,6 +79,7 @@ class SubsceneLineCaster {
   std::vector<double>& entering_;
   std::vector<double>& directWeight_;
   std::vector<BoundingSphere> spheres_;  // per box
+  std::vector<Vec3> normals_;            // per patch: what a hit's facing needs, packed
   // Scratch kept between lines.
   std::vector<LineElement> elements_;
   std::vector<InnerCrossing> inner_;
