@@ -18,14 +18,15 @@ void tangentAxes(int axis, int& u, int& v) {
   v = (axis + 2) % 3;
 }
 
+// The point n on `axis`, a and b on its tangent axes (tangentAxes). Spelt out per axis: stored
+// into an array by index and read back as a vector, the components stalled the load that
+// followed: a sixth of subsceneLine's own time went so.
 Vec3 onAxes(int axis, double n, double a, double b) {
-  int u = 0, v = 0;
-  tangentAxes(axis, u, v);
-  double c[3];
-  c[axis] = n;
-  c[u] = a;
-  c[v] = b;
-  return {c[0], c[1], c[2]};
+  switch (axis) {
+    case 0: return {n, a, b};
+    case 1: return {b, n, a};
+    default: return {a, b, n};
+  }
 }
 
 }  // namespace
