@@ -74,7 +74,11 @@ const std::vector<LineElement>& SubsceneLineCaster::cast(std::int64_t k) {
     if (to > from) bvh_.allHits(at(from), line.direction, to - from, hits_);
     for (const RayHit& hit : hits_) {
       const double facing = dot(normals_[hit.patch], line.direction);
-      if (facing != 0) crossings_.push_back({from + hit.distance, hit.patch, facing > 0});
+      if (facing == 0) continue;
+      Crossing& crossing = crossings_.emplace_back();  // in place, as `append` below
+      crossing.distance = from + hit.distance;
+      crossing.patch = hit.patch;
+      crossing.leavesFront = facing > 0;
     }
     if (i < inner_.size()) from = inner_[i].span.exit;
   }
@@ -91,26 +95,34 @@ const std::vector<LineElement>& SubsceneLineCaster::cast(std::int64_t k) {
   }
 
   std::vector<LineElement>& out = elements_;
-  out.push_back({ElementKind::LineStart, 0, s, 0});
+  // Written in place field by field: a braced temporary pushed back was stored in pieces and
+  // loaded back whole, which waits for the stores to retire (a third of this function's time).
+  auto append = [&out](ElementKind kind, std::uint8_t inside, std::int32_t a, std::int32_t b) {
+    LineElement& e = out.emplace_back();
+    e.kind = kind;
+    e.inside = inside;
+    e.a = a;
+    e.b = b;
+  };
+  append(ElementKind::LineStart, 0, s, 0);
   if (s != 0)
-    out.push_back({ElementKind::OwnWallNear, 0, regionAt(h, s, own.enterWall, at(own.enter), line.direction), 0});
+    append(ElementKind::OwnWallNear, 0, regionAt(h, s, own.enterWall, at(own.enter), line.direction), 0);
   auto pushInner = [&](const InnerCrossing& ic) {
     const double depth = ic.span.exit - ic.span.enter;
     const std::uint8_t inside =
         (meetsBackFirst(bvh_, normals_, at(ic.span.enter), line.direction, depth) ? kNearInside : 0) |
         (meetsBackFirst(bvh_, normals_, at(ic.span.exit), -line.direction, depth) ? kFarInside : 0);
-    out.push_back({ElementKind::InnerBox, inside,
-                   regionAt(h, ic.box, ic.span.enterWall, at(ic.span.enter), line.direction),
-                   regionAt(h, ic.box, ic.span.exitWall, at(ic.span.exit), line.direction)});
+    append(ElementKind::InnerBox, inside, regionAt(h, ic.box, ic.span.enterWall, at(ic.span.enter), line.direction),
+           regionAt(h, ic.box, ic.span.exitWall, at(ic.span.exit), line.direction));
   };
   size_t next = 0;
   for (const Crossing& c : crossings_) {
     for (; next < inner_.size() && inner_[next].span.enter < c.distance; ++next) pushInner(inner_[next]);
-    out.push_back({ElementKind::Patch, 0, c.patch, c.leavesFront ? 1 : 0});
+    append(ElementKind::Patch, 0, c.patch, c.leavesFront ? 1 : 0);
   }
   for (; next < inner_.size(); ++next) pushInner(inner_[next]);
   if (s == 0) return elements_;
-  out.push_back({ElementKind::OwnWallFar, 0, regionAt(h, s, own.exitWall, at(own.exit), line.direction), 0});
+  append(ElementKind::OwnWallFar, 0, regionAt(h, s, own.exitWall, at(own.exit), line.direction), 0);
   // Inward from an own wall, the first element past it tells whether a patch is met from
   // behind (a front facing away from the wall).
   const LineElement& first = out[2];
