@@ -6,16 +6,16 @@
 namespace radiosity {
 namespace {
 
-// A hop whose line leaves no box inside a solid (finish() sets that flag); the packed fields
-// take no braced list.
-Hop hopOf(std::int32_t from, std::int32_t to, std::int32_t subscene, HopSource source, HopSink sink) {
+// The packed fields take no braced list.
+Hop hopOf(std::int32_t from, std::int32_t to, std::int32_t subscene, HopSource source, HopSink sink,
+          bool leavesSolid = false) {
   Hop hop;
   hop.from = from;
   hop.to = to;
   hop.subscene = subscene;
   hop.source = source;
   hop.sink = sink;
-  hop.leavesSolid = 0;
+  hop.leavesSolid = leavesSolid ? 1 : 0;
   return hop;
 }
 
@@ -64,20 +64,21 @@ class DirectionCompiler {
 
  private:
   void start(HopSource source, std::int32_t from) {
-    pending_ = hopOf(from, -1, subscene_, source, HopSink::Nowhere);
+    source_ = source;
+    from_ = from;
     active_ = true;
   }
+  // The hop is put together only here, in registers: a pending hop kept in memory and completed
+  // field by field made its copy into the row wait for those stores (half of compiling a line).
   void finish(HopSink sink, std::int32_t to, bool leavesSolid = false) {
-    pending_.sink = sink;
-    pending_.to = to;
-    pending_.leavesSolid = leavesSolid ? 1 : 0;
-    out_.push_back(pending_);
+    out_.push_back(hopOf(from_, to, subscene_, source_, sink, leavesSolid));
     active_ = false;
   }
 
   const std::int32_t subscene_;
   std::vector<Hop>& out_;
-  Hop pending_{};
+  HopSource source_ = HopSource::Patch;  // of the power on its way
+  std::int32_t from_ = -1;
   bool active_ = false;  // some source's power is on its way (else nothing is carried)
 };
 
