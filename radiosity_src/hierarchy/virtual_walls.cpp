@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "random_stream.h"
 
@@ -11,6 +12,43 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;
 
 int clampCell(double x, int cells) { return std::clamp(static_cast<int>(std::floor(x * cells)), 0, cells - 1); }
+
+// The sector of the direction (x, y) in a wall's plane as the angular grid numbers it: of m
+// equal sectors from the u axis, clampCell(atan2(y, x) / 2 pi, m).
+int sectorByAtan2(double x, double y, int m) {
+  double azimuth = std::atan2(y, x);
+  if (azimuth < 0) azimuth += kTwoPi;
+  return clampCell(azimuth / kTwoPi, m);
+}
+
+// A stand-in for the angle of (x, y), growing with it from 0 to 4 round the circle (one per
+// quadrant), for a division instead of an atan2.
+double pseudoAngle(double x, double y) {
+  const double p = y / (std::abs(x) + std::abs(y));
+  return x < 0 ? 2 - p : y < 0 ? 4 + p : p;
+}
+
+// sectorByAtan2's sector, found by comparing pseudo-angles with the sectors' bounds. Within
+// 1e-9 of a bound (rounding moves either way by some 1e-15) atan2 decides, so the sector is
+// always atan2's.
+int sectorOf(double x, double y, int m) {
+  thread_local int boundsFor = 0;
+  thread_local std::vector<double> bounds;  // the sectors' bounds as pseudo-angles, m + 1 of them
+  if (m != boundsFor) {
+    bounds.resize(m + 1);
+    for (int j = 0; j < m; ++j) bounds[j] = pseudoAngle(std::cos(kTwoPi * j / m), std::sin(kTwoPi * j / m));
+    bounds[m] = 4;
+    boundsFor = m;
+  }
+  if (!(std::abs(x) + std::abs(y) > 0)) return sectorByAtan2(x, y, m);
+  const double p = pseudoAngle(x, y);
+  int j = std::clamp(static_cast<int>(p * m / 4), 0, m - 1);
+  while (j > 0 && p < bounds[j]) --j;
+  while (j < m - 1 && p >= bounds[j + 1]) ++j;
+  constexpr double kMargin = 1e-9;
+  if (p - bounds[j] < kMargin || bounds[j + 1] - p < kMargin) return sectorByAtan2(x, y, m);
+  return j;
+}
 
 // The two axes spanning wall planes of `axis`, in right-handed order.
 void tangentAxes(int axis, int& u, int& v) {
@@ -93,9 +131,7 @@ std::int32_t regionAt(const Hierarchy& hierarchy, std::int32_t box, int wall, co
   const double sign = direction[axis] < 0 ? -1 : 1;
   const double normal = sign * direction[axis];
   const int ring = clampCell(1 - normal * normal, m);
-  double azimuth = std::atan2(sign * direction[v], sign * direction[u]);
-  if (azimuth < 0) azimuth += kTwoPi;
-  const int sector = clampCell(azimuth / kTwoPi, m);
+  const int sector = sectorOf(sign * direction[u], sign * direction[v], m);
   return b.firstRegion + (wall * g * g + vp) * m * m + ring * m + sector;
 }
 

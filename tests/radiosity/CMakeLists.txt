@@ -12,6 +12,7 @@ add_executable(radiosity_tests
   scene_loading_test.cpp
   stability_test.cpp
   vertex_radiosity_test.cpp
+  virtual_walls_test.cpp
 )
 target_link_libraries(radiosity_tests PRIVATE radiosity_program GTest::gtest_main)
 gtest_discover_tests(radiosity_tests TEST_PREFIX radiosity. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
