@@ -143,8 +143,8 @@ std::vector<Hop> castSubsceneHops(const EmbreeScene& bvh, const std::vector<Patc
   // builds a flat row (line_casting.cpp): grown anew by doubling, a bundle's steps fault in
   // fresh heap pages or not depending on what the run freed before.
   if (hierarchy.boxes.size() > kMaxHopSubscenes)
-    throw std::length_error("a hierarchy of " + std::to_string(hierarchy.boxes.size()) + " boxes: hops number at most " +
-                            std::to_string(kMaxHopSubscenes));
+    throw std::length_error("a hierarchy of " + std::to_string(hierarchy.boxes.size()) +
+                            " boxes: a hop names at most " + std::to_string(kMaxHopSubscenes) + " subscenes");
   thread_local std::vector<Hop> hops;
   hops.clear();
   SubsceneLineCaster caster(bvh, patches, hierarchy, seed, tallies.entering, tallies.directWeight);

@@ -60,7 +60,8 @@ const std::vector<LineElement>& SubsceneLineCaster::cast(std::int64_t k) {
   for (int i = 0; i < box.childCount; ++i) {
     const std::int32_t c = h.children[box.firstChild + i];
     BoxSpan span;
-    if (!missesSphere(line, c) && spanThroughBox(line.origin, line.direction, h.boxes[c].lo, h.boxes[c].hi, span)) inner_.push_back({span, c});
+    if (!missesSphere(line, c) && spanThroughBox(line.origin, line.direction, h.boxes[c].lo, h.boxes[c].hi, span))
+      inner_.push_back({span, c});
   }
   std::sort(inner_.begin(), inner_.end(),
             [](const InnerCrossing& x, const InnerCrossing& y) { return x.span.enter < y.span.enter; });

@@ -45,7 +45,8 @@ TEST(VirtualWalls, SectorsAreAtan2sOnBesideAndBetweenTheirBounds) {
     for (int j = 0; j < m; ++j)
       for (const double offset : {0.0, 1e-15, -1e-15, 1e-12, -1e-12, 1e-9, -1e-9, 1e-6, -1e-6}) {
         const double azimuth = kTwoPi * j / m + offset;
-        for (const double normal : {0.6, -0.6}) directions.push_back({normal, 0.8 * std::cos(azimuth), 0.8 * std::sin(azimuth)});
+        for (const double normal : {0.6, -0.6})
+          directions.push_back({normal, 0.8 * std::cos(azimuth), 0.8 * std::sin(azimuth)});
       }
     for (int k = 0; k < 20000; ++k) directions.push_back({uniform(random), uniform(random), uniform(random)});
     for (const Vec3& d : directions)
