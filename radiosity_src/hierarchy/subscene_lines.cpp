@@ -31,7 +31,7 @@ SubsceneLineCaster::SubsceneLineCaster(const EmbreeScene& bvh, const std::vector
   for (const Patch& p : patches) normals_.push_back(p.normal);
   for (const SubsceneBox& box : hierarchy.boxes) {
     const Vec3 half = (box.hi - box.lo) * 0.5;
-    spheres_.push_back({box.lo + half, dot(half, half)});
+    spheres_.push_back({box.lo + half, length(half)});
   }
 }
 
@@ -42,7 +42,8 @@ bool SubsceneLineCaster::missesSphere(const Line& line, std::int32_t box) const 
   const double scale = dot(toCentre, toCentre) * dot(line.direction, line.direction);
   // Rounding moves |off|^2 by a few 1e-16 of `scale`: the margins keep every doubtful line
   // for the exact test.
-  return dot(off, off) > sphere.radius2 * dot(line.direction, line.direction) * (1 + 1e-9) + 1e-12 * scale;
+  const double radius2 = sphere.radius * sphere.radius;
+  return dot(off, off) > radius2 * dot(line.direction, line.direction) * (1 + 1e-9) + 1e-12 * scale;
 }
 
 const std::vector<LineElement>& SubsceneLineCaster::cast(std::int64_t k) {

@@ -63,12 +63,8 @@ class SubsceneLineCaster {
     BoxSpan span;
     std::int32_t box;
   };
-  // A box's circumscribed sphere: a line that misses it misses the box, found without the
+  // Whether the line misses the box's circumscribed sphere, so the box too: found without the
   // six divisions of spanThroughBox (most of the top's lines miss a given inner box).
-  struct BoundingSphere {
-    Vec3 centre;
-    double radius2;
-  };
   bool missesSphere(const Line& line, std::int32_t box) const;
 
   const EmbreeScene& bvh_;
@@ -78,7 +74,7 @@ class SubsceneLineCaster {
   const double tolerance_;  // crossings closer than this along a line are one (mergeCoincident)
   std::vector<double>& entering_;
   std::vector<double>& directWeight_;
-  std::vector<BoundingSphere> spheres_;  // per box
+  std::vector<BoundingSphere> spheres_;  // per box, circumscribed
   std::vector<Vec3> normals_;            // per patch: what a hit's facing needs, packed
   // Scratch kept between lines.
   std::vector<LineElement> elements_;

@@ -65,8 +65,6 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
   for (const Access& a : *entry.accesses) {
     if (a.mode != Mode::Read) continue;
     const ElementRange range = access_range(a, entry.lo, entry.hi, versions_.size(a.field));
-    const std::int64_t writer = older_writer(entry, a.field, range);
-    if (writer == 0) continue;
     if (kept_rows_.keeps_rows(a.field)) {
       // Rows that stay where they are written: read there, or forwarded, once the writers'
       // runs end (placement), when nothing can squash those writers.
@@ -78,6 +76,8 @@ MasterEngine::Readiness MasterEngine::readiness(const Entry& entry) {
       }
       continue;
     }
+    const std::int64_t writer = older_writer(entry, a.field, range);
+    if (writer == 0) continue;
     const auto speculation = std::find_if(block.speculate.begin(), block.speculate.end(),
                                           [&a](const Speculation& s) { return s.field == a.field; });
     if (!config_.speculation || speculation == block.speculate.end() ||
