@@ -11,6 +11,7 @@ add_library(msspc_lib STATIC
   lib/ProgramContext.cpp
   lib/StateAnalysis.cpp
   lib/BlockAccess.cpp
+  lib/FieldSwap.cpp
   lib/HiddenState.cpp
   lib/HiddenStateFunctions.cpp
   lib/ProgramLowering.cpp

@@ -12,8 +12,9 @@ set(bench_program_test_arguments_sieve 20000000)
 set(bench_program_test_arguments_gravity 300 5)
 set(bench_program_test_arguments_forest 96 30)
 set(bench_program_test_arguments_diffusion 48 40)
+set(bench_program_test_arguments_wave 48 70)
 
-foreach(program cg jacobi kmeans sieve gravity forest diffusion)
+foreach(program cg jacobi kmeans sieve gravity forest diffusion wave)
   add_executable(${program}_sequential ${program}.cpp)
   target_compile_options(${program}_sequential PRIVATE -Wno-unknown-pragmas)
   mssp_add_program(${program} ${program}.cpp)
@@ -28,10 +29,14 @@ foreach(program cg jacobi kmeans sieve gravity forest diffusion)
 endforeach()
 
 # CG's bytes through the master per iteration stay flat when the grid grows 16 times; the
-# halos go from slave to slave.
-add_test(NAME bench_programs_cg_halo_bytes
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/halo_bytes.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:cg>)
-set_tests_properties(bench_programs_cg_halo_bytes PROPERTIES TIMEOUT 120
+# halos go from slave to slave. So do the wave's, whose three grids rotate by std::swap: the
+# swaps rename the grids where they are.
+add_test(NAME bench_programs_cg_master_bytes
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/master_bytes.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:cg>)
+add_test(NAME bench_programs_wave_master_bytes
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/master_bytes.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:wave>
+                 --steps 10 30)
+set_tests_properties(bench_programs_cg_master_bytes bench_programs_wave_master_bytes PROPERTIES TIMEOUT 120
                      ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 
 # k-means reduces into vectors (per-cluster sums and counts) in a loop with chunk(): its

@@ -13,6 +13,7 @@
 #include "clang/Basic/SourceManager.h"
 
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -104,6 +105,10 @@ struct CountedLoop {
   bool inclusive = false;              // i <= B
 };
 bool matchCountedLoop(const clang::ForStmt* loop, CountedLoop& out);
+
+/// `std::swap(s.a, s.b);` or `s.a.swap(s.b);` of two distinct vector fields of one type (both
+/// scratch or neither), named on the state parameter: a swap the runtime does by renaming.
+std::optional<FieldSwap> matchFieldSwap(const ProgramContext& context, const clang::Stmt* statement);
 
 /// The state fields an expression of the program body reads (all of them if it passes
 /// the state itself somewhere).

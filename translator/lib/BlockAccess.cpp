@@ -232,8 +232,49 @@ class BlockAnalyzer {
     region_ = region;
     checkJumps(region);
     aliases_.insert(context_.state_parameter);
-    walk(region, /*top_level=*/true);
+    if (block_.kind != BlockKind::Block) {
+      walk(region, /*top_level=*/true);
+      return;
+    }
+    // A block's statements all run (none can leave it early), so swaps among them may be done
+    // by renaming after the block, in their order, when no other statement names their fields.
+    std::vector<const clang::Stmt*> statements;
+    if (auto* compound = llvm::dyn_cast<clang::CompoundStmt>(region))
+      statements.assign(compound->body_begin(), compound->body_end());
+    else
+      statements.push_back(region);
+    std::vector<std::pair<const clang::Stmt*, FieldSwap>> swaps;
+    for (const clang::Stmt* statement : statements) {
+      if (auto swap = matchFieldSwap(context_, statement))
+        swaps.push_back({statement, *swap});
+      else
+        walk(statement, /*top_level=*/true);
+    }
+    // A swap that shares a field with one that cannot be renamed cannot be either.
+    std::set<int> moved;  // fields the block reads or writes as it runs
+    for (const auto& [field, access] : accesses_) moved.insert(field);
+    std::vector<bool> renamed(swaps.size(), true);
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t k = 0; k < swaps.size(); ++k) {
+        if (!renamed[k] || (!moved.count(swaps[k].second.first) && !moved.count(swaps[k].second.second))) continue;
+        renamed[k] = false;
+        moved.insert({swaps[k].second.first, swaps[k].second.second});
+        changed = true;
+      }
+    }
+    for (std::size_t k = 0; k < swaps.size(); ++k) {
+      if (renamed[k]) {
+        block_.swaps.push_back(swaps[k].second);
+        swap_statements_.push_back(swaps[k].first);
+      } else {
+        walk(swaps[k].first, /*top_level=*/true);  // the fields move as any whole read and write does
+      }
+    }
   }
+
+  /// The statements of the swaps in block_.swaps, in the same order.
+  const std::vector<const clang::Stmt*>& swapStatements() const { return swap_statements_; }
 
   void finish() {
     for (auto& [field, access] : accesses_) {
@@ -1035,6 +1076,7 @@ class BlockAnalyzer {
   UseClassifier uses_;
   std::map<int, ReduceOp> reduced_;  // reduce() fields and their operations
   std::set<int> constant_offsets_;  // fields read at a constant offset: offset_min/max are set
+  std::vector<const clang::Stmt*> swap_statements_;  // of block_.swaps
   std::set<int> offset_fields_;     // state fields read by loop-invariant offsets
   std::set<int> scratch_reported_;  // scratch fields written whole: one error each
   std::set<const clang::ValueDecl*> aliases_;
@@ -1141,6 +1183,16 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
   analyzer.analyzeRegion(region);
   analyzer.finish();
   if (context.reporter.failed()) return false;
+  // The renamed swaps leave the body as blanks, so its lines and columns stay the source's.
+  const TextRange body_range = context.textRange(region->getSourceRange());
+  for (const clang::Stmt* swap : analyzer.swapStatements()) {
+    TextRange range = context.textRange(swap->getSourceRange());
+    auto semicolon = clang::Lexer::findNextToken(swap->getEndLoc(), context.sources(), context.ast.getLangOpts());
+    if (semicolon && semicolon->is(clang::tok::semi))
+      range.length = context.sources().getFileOffset(semicolon->getEndLoc()) - range.offset;
+    for (unsigned at = range.offset - body_range.offset, end = at + range.length; at < end && at < block.body.size(); ++at)
+      if (block.body[at] != '\n') block.body[at] = ' ';
+  }
 
   for (const Speculation& speculation : block.speculate) {
     auto access = std::find_if(block.accesses.begin(), block.accesses.end(),

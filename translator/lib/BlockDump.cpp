@@ -161,6 +161,18 @@ std::string dumpBlocks(const ProgramModel& model) {
           json.attribute("predicted", site.predicted);
         });
     });
+    // Swaps of two vector fields the master does by renaming them (Master::swap).
+    json.attributeArray("swaps", [&] {
+      for (const PcState& pc : model.machine)
+        for (const MasterOp& op : pc.ops)
+          if (op.kind == MasterOp::Swap)
+            json.object([&] {
+              json.attributeBegin("fields");
+              fieldNames(json, model, op.fields);
+              json.attributeEnd();
+              json.attribute("at", place(op.place));
+            });
+    });
     json.attributeArray("cached", [&] {
       for (const CachedFunction& cached : model.cached)
         json.object([&] {

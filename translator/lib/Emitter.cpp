@@ -371,10 +371,19 @@ class ProgramEmitter {
     for (const BranchSite& site : model_.branches)
       sites.push_back(quoted(site.place.file + ":" + std::to_string(site.place.line) + ":" +
                              std::to_string(site.place.column) + " (" + site.statement + ")"));
+    std::vector<std::string> swaps;  // each pair once
+    for (const PcState& pc : model_.machine)
+      for (const MasterOp& op : pc.ops) {
+        if (op.kind != MasterOp::Swap) continue;
+        const std::string pair = "{" + fieldId(std::min(op.fields[0], op.fields[1])) + ", " +
+                                 fieldId(std::max(op.fields[0], op.fields[1])) + "}";
+        if (std::find(swaps.begin(), swaps.end(), pair) == swaps.end()) swaps.push_back(pair);
+      }
     return "// The runtime's tables for this program.\nstatic const mssp::Program& mssp_program() {\n"
            "  static const mssp::Program program = {\n      " + quoted(model_.stem) + ",\n      mssp::state_type<" +
            state + ">(),\n      {" + join(fields, ",\n       ") + "},\n      {" + join(blocks, ",\n       ") +
-           "},\n      {" + join(sites, ", ") + "}};\n  return program;\n}\n\n";
+           "},\n      {" + join(sites, ", ") + "}" + (swaps.empty() ? "" : ",\n      {" + join(swaps, ", ") + "}") +
+           "};\n  return program;\n}\n\n";
   }
 
   std::string frame() const {
@@ -429,6 +438,8 @@ class ProgramEmitter {
       case MasterOp::Assign: return "      " + op.text + "\n";
       case MasterOp::WaitFor:
         return "      if (!mssp_master.wait_for(" + fieldList(op.fields) + ")) return true;\n";
+      case MasterOp::Swap:
+        return "      if (!mssp_master.swap(" + fieldId(op.fields[0]) + ", " + fieldId(op.fields[1]) + ")) return true;\n";
       case MasterOp::Issue: {
         const BlockModel& block = model_.blocks[op.block];
         if (block.kind == BlockKind::ParallelFor)
@@ -450,8 +461,8 @@ class ProgramEmitter {
     llvm_unreachable("a master operation without code");
   }
 
-  /// Names the pc states after what they do and where: issue_BLOCK, while_LINE (if, for, do),
-  /// wait_LINE, done, line_LINE (plain code); a second state of the same name gets a suffix.
+  /// Names the pc states after what they do and where: issue_BLOCK, swap_LINE, while_LINE (if,
+  /// for, do), wait_LINE, done, line_LINE (plain code); a second state of the same name gets a suffix.
   void namePcStates() {
     std::map<std::string, int> taken;
     for (const PcState& pc : model_.machine) {
@@ -473,6 +484,7 @@ class ProgramEmitter {
       if (!op.place.file.empty() && !placed) placed = &op;
     }
     if (event && event->kind == MasterOp::Issue) return "issue_" + model_.blocks[event->block].name;
+    if (event && event->kind == MasterOp::Swap) return "swap_" + std::to_string(event->place.line);
     if (transfer && transfer->kind == MasterOp::Done) return "done";
     if (transfer) return transfer->statement + "_" + std::to_string(transfer->place.line);
     if (event) return "wait_" + std::to_string(event->place.line);

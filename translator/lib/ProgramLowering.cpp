@@ -204,6 +204,10 @@ class Lowering {
 
   /// `i += 2;`, `++round;`, `x = s.total;`: control-flow bookkeeping on locals.
   void lowerLocalUpdate(const clang::Expr* expression) {
+    if (auto swap = matchFieldSwap(context_, expression)) {  // double buffering: a rename, not a write
+      addSwap(*swap);
+      return;
+    }
     const clang::Expr* target = nullptr;
     if (auto* binary = llvm::dyn_cast<clang::BinaryOperator>(expression->IgnoreParens()))
       if (binary->isAssignmentOp()) target = binary->getLHS();
@@ -563,8 +567,22 @@ class Lowering {
       if (loop.inclusive) issue.hi = "(" + issue.hi + ") + 1";
     }
     block_directives_.push_back(&directive);
+    const std::vector<FieldSwap> swaps = block.swaps;
+    // A block that only swapped fields has nothing left to run: the renames are all it does.
+    const bool only_swaps = !swaps.empty() && block.accesses.empty() &&
+                            block.body.find_first_not_of(" \t\n{};") == std::string::npos;
     model_.blocks.push_back(std::move(block));
-    add(issue);
+    if (!only_swaps) add(issue);
+    for (const FieldSwap& swap : swaps) addSwap(swap);
+  }
+
+  /// The master renames the two fields once every older instance has committed.
+  void addSwap(const FieldSwap& swap) {
+    MasterOp op;
+    op.kind = MasterOp::Swap;
+    op.fields = {swap.first, swap.second};
+    op.place = swap.place;
+    add(op);
   }
 
   /// Each iteration is one instance, issued after the previous one has committed: the loop

@@ -20,6 +20,7 @@
 //     m.issue(kA, mssp::pack(f.i)); ++f.i; f.pc = 3; return true;
 //   case 5:
 //     return false;
+// A swap of two vector fields is an event too: `if (!m.swap(kCells, kNext)) return true;`.
 #pragma once
 
 #include <cstdint>
@@ -74,6 +75,12 @@ class Master {
   // True when no in-flight instance writes any of `fields`: the master may read them now.
   // False: return from step at once (`return true;`); step is called again when they are.
   bool wait_for(std::initializer_list<int> fields);
+
+  // The program swaps two vector fields of the same type (`std::swap(s.a, s.b)`,
+  // `s.a.swap(s.b)`): the master and every slave rename them where they are, and no element
+  // moves. It happens in program order, once every older instance has committed. False: as
+  // for wait_for, return from step at once; step is called again.
+  bool swap(int first, int second);
 
  private:
   MasterEngine& engine_;

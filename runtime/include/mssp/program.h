@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "mssp/buffer.h"
@@ -55,6 +56,10 @@ struct FieldInfo {
   // sizeof an element of a vector field (the field's own for a Whole one): what a length
   // costs before any element holds data of its own.
   std::size_t element_bytes;
+  // The field in a state, and swapping two objects of its type: two fields whose swap_values
+  // are the same function have the same type, and a swap of them (Master::swap) renames them.
+  void* (*address)(void* state);
+  void (*swap_values)(void* first, void* second);
 };
 
 enum class Mode : std::uint8_t { Read, Write, Reduce };
@@ -115,6 +120,9 @@ struct Program {
   std::vector<FieldInfo> fields;
   std::vector<BlockInfo> blocks;
   std::vector<const char*> branch_sites;  // "file.cpp:line:col" of each branch site id
+  // Pairs of vector fields the program swaps (Master::swap): a swap renames them, so they
+  // must move alike (fields_read_whole gives both the same answer).
+  std::vector<std::pair<int, int>> swapped_fields = {};
 };
 
 // ---- helpers that build the tables from a pointer to member -------------------------------
@@ -127,6 +135,11 @@ struct MemberTraits<T S::*> {
   using State = S;
   using Type = T;
 };
+template <class T>
+void swap_values(void* first, void* second) {
+  using std::swap;
+  swap(*static_cast<T*>(first), *static_cast<T*>(second));
+}
 template <class T>
 struct VectorTraits : std::false_type {};
 template <class U>
@@ -153,6 +166,8 @@ FieldInfo field(const char* name, Residence residence = Residence::Master) {
   info.residence = residence;
   info.save = [](const void* s, Buffer& b) { Codec<T>::save(b, static_cast<const State*>(s)->*Member); };
   info.load = [](void* s, Buffer& b) { Codec<T>::load(b, static_cast<State*>(s)->*Member); };
+  info.address = [](void* s) -> void* { return &(static_cast<State*>(s)->*Member); };
+  info.swap_values = &detail::swap_values<T>;
   if constexpr (std::is_arithmetic_v<T>) {
     info.scalar = std::is_floating_point_v<T> ? ScalarKind::Floating
                   : std::is_signed_v<T>        ? ScalarKind::Signed

@@ -75,6 +75,7 @@ void MasterEngine::handle_message(Message& message) {
     return;
   }
   stats_.bytes_received += static_cast<std::int64_t>(message.body.size());  // a squashed run's result
+  if (queues_.all_answered()) step_blocked_ = false;  // a swap waits for every run's answer
 }
 
 void MasterEngine::inputs_arrived() {

@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "master/recovery.h"
 #include "versions/field_generation.h"
 #include "wire/instance_access.h"
 #include "wire/protocol.h"
 #include "wire/simulated_mpi.h"  // kSimulatedMpi
+#include "wire/wire_messages.h"
 
 namespace mssp {
 namespace {
@@ -32,6 +34,7 @@ bool Master::branch(int site, std::initializer_list<int> fields_read, Condition 
   return engine_.branch(site, fields_read, condition);
 }
 bool Master::wait_for(std::initializer_list<int> fields) { return engine_.wait_for(fields); }
+bool Master::swap(int first, int second) { return engine_.swap(first, second); }
 
 // ---- the engine ---------------------------------------------------------------------------
 
@@ -269,6 +272,43 @@ bool MasterEngine::wait_for(std::initializer_list<int> field_list) {
     throw std::logic_error("mssp: the step function waited for fields after an issue/branch in the same call");
   call_.not_ready = true;
   return false;
+}
+
+bool MasterEngine::swap(int first, int second) {
+  if (call_.not_ready) return false;
+  if (!call_.active) throw std::logic_error("mssp: swap outside the step function");
+  const FieldInfo& a = field_at(program_, first);
+  const FieldInfo& b = field_at(program_, second);
+  if (first == second || a.shape == FieldShape::Whole || !a.swap_values || a.swap_values != b.swap_values ||
+      a.residence != b.residence)
+    throw std::logic_error(std::string("mssp: swap of fields '") + a.name + "' and '" + b.name +
+                           "': only two distinct vector fields of one type and residence are swapped by renaming");
+  // Nothing sent before may still name them by their old names: every older instance has
+  // committed (so no guess or branch can undo the swap either), every run, squashed ones too,
+  // has answered (the slaves handle the order at once), and no fetch or sum is on its way.
+  const bool quiet = rob_.empty() && !pending_.active && queues_.all_answered() && !reductions_.awaiting_any() &&
+                     !reductions_.any_open() && kept_rows_.fetches_in_flight() == 0;
+  // A field that keeps rows and one that does not trade names only once both are home.
+  const bool home = kept_rows_.keeps_rows(first) == kept_rows_.keeps_rows(second) ||
+                    (quiet && !kept_rows_.bring_home({first, second}));
+  if (!quiet || !home) {
+    if (call_.entered_buffer)
+      throw std::logic_error("mssp: the step function swapped fields after an issue/branch in the same call");
+    call_.not_ready = true;
+    return false;
+  }
+  a.swap_values(a.address(state_), b.address(state_));
+  versions_.swap(first, second);
+  kept_rows_.swap(first, second);
+  bump_field_generation(first);
+  bump_field_generation(second);
+  for (const SlaveProcess& slave : session_.slaves) {
+    Buffer order;
+    put_message(order, SwapOrder{first, second});
+    stats_.bytes_sent += static_cast<std::int64_t>(order.size());
+    session_.channel.send(slave.rank, kSwap, std::move(order));
+  }
+  return true;
 }
 
 std::shared_ptr<const std::vector<Access>> MasterEngine::accesses_with_halos(int block,

@@ -45,6 +45,7 @@ class MasterEngine {
   void issue(int block, std::int64_t lo, std::int64_t hi, Buffer locals, std::initializer_list<Halo> halos);
   bool branch(int site, std::initializer_list<int> fields_read, Condition condition);
   bool wait_for(std::initializer_list<int> fields);
+  bool swap(int first, int second);
 
  private:
   struct PendingIssue {

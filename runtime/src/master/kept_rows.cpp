@@ -28,7 +28,9 @@
 // a cycle. This took the master out of the path from one halo loop to the next (Jacobi's two
 // sweeps, CG's direction update and stencil).
 #include <algorithm>
+#include <initializer_list>
 #include <map>
+#include <utility>
 
 #include "versions/field_generation.h"
 #include "wire/instance_access.h"
@@ -72,6 +74,17 @@ void KeptRows::kept(int field, ElementRange range, int slave) {
   if (range.first < 0 || range.first > range.second || range.second > versions_.size(field))
     throw ProtocolError(std::string("kept rows outside field '") + f.name + "'");
   keepers_[field].assign(range, slave);
+}
+
+void KeptRows::swap(int first, int second) {
+  if (keeps_rows(first) == keeps_rows(second)) {
+    std::swap(keepers_[first], keepers_[second]);
+    std::swap(fetching_[first], fetching_[second]);
+    return;
+  }
+  // One keeps rows and the other does not: both are home, so the one that keeps has every row
+  // on the master at its new length (versions_ has swapped already).
+  for (int field : {first, second}) whole_written(field, versions_.size(field));
 }
 
 bool KeptRows::keeps_rows(int field) const {

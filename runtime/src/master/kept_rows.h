@@ -83,6 +83,10 @@ class KeptRows {
   // kept rows of a partitioned write stay on `slave`.
   void whole_written(int field, std::int64_t size);
   void kept(int field, ElementRange range, int slave);
+  // The program swapped the two fields (Master::swap), after versions_ did: their keepers swap
+  // with them. No fetch of them is in flight, and when only one of them keeps rows, the
+  // caller has brought both home.
+  void swap(int first, int second);
 
  private:
   // The oldest entry older than `entry` that reads or writes `range` of `field` and is not

@@ -206,6 +206,16 @@ class Slave {
     peer_rows_[header.run].push_back({header, get_bytes(body)});
     if (body.remaining() != 0) throw ProtocolError("rows message has trailing bytes");
   }
+  // The master swapped two fields; every run it sent before has ended here.
+  void swap(const SwapOrder& order) {
+    const FieldInfo& first = field_at(program_, order.first);
+    const FieldInfo& second = field_at(program_, order.second);
+    if (!first.swap_values || first.swap_values != second.swap_values)
+      throw ProtocolError(std::string("swap of fields '") + first.name + "' and '" + second.name + "' of different types");
+    first.swap_values(first.address(state_.get()), second.address(state_.get()));
+    bump_field_generation(order.first);
+    bump_field_generation(order.second);
+  }
   // Whether a Run may start: every Rows message it waits for is in.
   bool can_start(Message& run_message) {
     if (run_message.tag != kRun) return true;
@@ -546,6 +556,8 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
           put_message(done, ResetDone{reset.epoch});
           channel.send(kMaster, kResetDone, std::move(done));
           channel.progress();
+        } else if (message->tag == kSwap) {
+          slave.swap(get_message<SwapOrder>(message->body));
         } else if (message->tag == kForward) {
           const auto order = get_message<ForwardOrder>(message->body);
           if (message->body.remaining() != 0) throw ProtocolError("forward order has trailing bytes");

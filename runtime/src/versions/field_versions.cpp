@@ -1,5 +1,7 @@
 #include "versions/field_versions.h"
 
+#include <utility>
+
 namespace mssp {
 
 FieldVersions::FieldVersions(std::size_t fields, int slaves)
@@ -35,6 +37,11 @@ void FieldVersions::mark_rewriting(int slave, int field, ElementRange range, std
 void FieldVersions::commit(int field, ElementRange range, std::int64_t version, int slave, std::int64_t run) {
   committed_[field].assign(range, version);
   if (slave >= 0) held_[slave][field].replace(range, -run, version);
+}
+
+void FieldVersions::swap(int first, int second) {
+  std::swap(committed_[first], committed_[second]);
+  for (auto& held : held_) std::swap(held[first], held[second]);
 }
 
 }  // namespace mssp

@@ -36,6 +36,8 @@ class FieldVersions {
   // The run's write commits as `version`; on the slave that ran it the elements it still
   // holds from that run become current.
   void commit(int field, ElementRange range, std::int64_t version, int slave, std::int64_t run);
+  // The program swapped the two fields (Master::swap), and every slave its copies.
+  void swap(int first, int second);
 
  private:
   std::vector<PiecewiseVersions> committed_;            // [field]

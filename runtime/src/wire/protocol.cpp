@@ -74,6 +74,10 @@ std::uint64_t fingerprint(const Program& program) {
       mix(&a.row_length, sizeof a.row_length);
     }
   }
+  for (const auto& [first, second] : program.swapped_fields) {
+    mix(&first, sizeof first);
+    mix(&second, sizeof second);
+  }
   return h;
 }
 
@@ -124,6 +128,17 @@ std::vector<bool> fields_read_whole(const Program& program) {
       if (a.mode == Mode::Read && a.extent == Extent::Whole && a.field >= 0 &&
           a.field < static_cast<int>(whole.size()))
         whole[a.field] = true;
+  // A field's name may stand for the other's rows after a swap: read whole if either is.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& [first, second] : program.swapped_fields) {
+      if (first < 0 || second < 0 || first >= static_cast<int>(whole.size()) || second >= static_cast<int>(whole.size()))
+        continue;
+      if (whole[first] == whole[second]) continue;
+      whole[first] = whole[second] = true;
+      changed = true;
+    }
+  }
   return whole;
 }
 

@@ -37,7 +37,7 @@ namespace mssp {
 
 enum Tag : int {
   kHello = 101, kRun, kResult, kFailure, kHeartbeat, kShutdown, kFetch, kFetched,
-  kMerge, kSend, kGiveBack, kDrop, kPartial, kGiven, kForward, kRows, kForwarded, kWelcome, kReset, kResetDone
+  kMerge, kSend, kGiveBack, kDrop, kPartial, kGiven, kForward, kRows, kForwarded, kWelcome, kReset, kResetDone, kSwap
 };
 
 // Resize: the vector gets a elements. Whole: data is the field. Range: data holds elements [a, b).
@@ -116,9 +116,10 @@ void get_bytes_in_place(Buffer& b, const FieldInfo& field, Read read) {
 void put_string(Buffer& b, const std::string& s);
 std::string get_string(Buffer& b);
 
-// Per field: whether some block reads it whole. Under MSSP_RESIDENCE=owner the rows of such a
-// field come back with each result instead of staying on their slave (master/kept_rows.cpp);
-// master and slave decide it from the same tables.
+// Per field: whether some block reads it whole, or a field it is swapped with
+// (Program::swapped_fields). Under MSSP_RESIDENCE=owner the rows of such a field come back with
+// each result instead of staying on their slave (master/kept_rows.cpp); master and slave decide
+// it from the same tables.
 std::vector<bool> fields_read_whole(const Program& program);
 
 // Same tables on both sides: names, shapes and accesses hashed.

@@ -159,6 +159,14 @@ struct GiveBackOrder {
   template <class Io, class Self>
   static void fields(Io& io, Self& m) { io(m.field, m.run); }
 };
+// master -> slave, handled at once: the program swapped two vector fields of the same type
+// (Master::swap); the slave swaps its copies. Sent when every run sent before it has answered,
+// so no run, order or rows in flight still names the fields by their old names.
+struct SwapOrder {
+  std::int32_t first = 0, second = 0;
+  template <class Io, class Self>
+  static void fields(Io& io, Self& m) { io(m.first, m.second); }
+};
 // master -> slave: the run was squashed; its kept partials go.
 struct DropOrder {
   std::int64_t run = 0;

@@ -82,6 +82,14 @@ struct Speculation {
   std::string never_fires;
 };
 
+/// Two vector fields of one type the program swaps (`std::swap(s.a, s.b)`): the runtime renames
+/// them on every process, no element moves (Master::swap).
+struct FieldSwap {
+  int first = -1;
+  int second = -1;
+  SourcePlace place;  // the swap statement
+};
+
 /// A variable of the program function as the master keeps it (a member of the Frame).
 struct FrameVariable {
   std::string name;        // name in the source
@@ -107,15 +115,19 @@ struct BlockModel {
   unsigned body_indent = 0;  // leading spaces of the source line where the body begins
   bool uses_state = false;  // the body names the state parameter
   bool continues = false;   // a loop body with `continue`: it ends the iteration
+  // Swaps among the body's statements whose fields nothing else in the block names: the
+  // master renames the fields once the block is issued, and their statements are blanked
+  // out of `body`.
+  std::vector<FieldSwap> swaps;
 };
 
 /// One step of the master's state machine. A pc state holds plain code and at most one
-/// event (WaitFor, Issue, Branch), and ends with a transfer (Jump, Branch, Test, Done).
+/// event (WaitFor, Issue, Swap, Branch), and ends with a transfer (Jump, Branch, Test, Done).
 struct MasterOp {
-  enum Kind { Assign, WaitFor, Issue, Jump, Branch, Test, Done } kind = Jump;
+  enum Kind { Assign, WaitFor, Issue, Swap, Jump, Branch, Test, Done } kind = Jump;
   SourcePlace place;
   std::string text;         // Assign: a statement over the frame; Branch, Test: the condition
-  std::vector<int> fields;  // WaitFor, Branch: state fields the master reads
+  std::vector<int> fields;  // WaitFor, Branch: state fields the master reads; Swap: the two fields
   int block = -1;           // Issue
   std::string lo, hi;       // Issue of a parallel_for: iteration range, over the frame
   int target = -1;          // Jump: next pc; Branch, Test: pc when true
@@ -125,7 +137,7 @@ struct MasterOp {
   // What its expressions name, so that the generated code binds only what it uses.
   bool names_state = false;   // Assign, Test, Issue (bounds, halos): the program function's parameter
   bool names_locals = false;  // Branch: a local of the program function (its condition reads the frame)
-  bool isEvent() const { return kind == WaitFor || kind == Issue || kind == Branch; }
+  bool isEvent() const { return kind == WaitFor || kind == Issue || kind == Swap || kind == Branch; }
   bool isTransfer() const { return kind == Jump || kind == Branch || kind == Test || kind == Done; }
 };
 

@@ -29,7 +29,7 @@ static void mssp_run_commit(void* mssp_state, mssp::Buffer&, std::int64_t, std::
   // from parallel_for_in_loop.cpp:25
 #line 25 "parallel_for_in_loop.cpp"
   {
-    s.x.swap(s.next);
+                     
     s.sweeps += 1;
   }
 #line 36 "parallel_for_in_loop_tables.h"
@@ -52,15 +52,12 @@ static const mssp::Program& mssp_program() {
         {},
         "parallel_for_in_loop.cpp:19:1", &mssp_run_sweep},
        {"commit", mssp::BlockKind::Block, 1,
-        {{mssp_field::x, mssp::Mode::Read},
-         {mssp_field::x, mssp::Mode::Write},
-         {mssp_field::next, mssp::Mode::Read},
-         {mssp_field::next, mssp::Mode::Write},
-         {mssp_field::sweeps, mssp::Mode::Read},
+        {{mssp_field::sweeps, mssp::Mode::Read},
          {mssp_field::sweeps, mssp::Mode::Write}},
         {},
         "parallel_for_in_loop.cpp:24:1", &mssp_run_commit}},
-      {"parallel_for_in_loop.cpp:18:10 (while)"}};
+      {"parallel_for_in_loop.cpp:18:10 (while)"},
+      {{mssp_field::x, mssp_field::next}}};
   return program;
 }
 
