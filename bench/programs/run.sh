@@ -21,13 +21,13 @@ while [[ $# -gt 0 ]]; do
   esac
   shift
 done
-programs=(cg jacobi kmeans sieve gravity forest diffusion)
+programs=(cg jacobi kmeans sieve gravity forest diffusion wave)
 declare -A size
 if ((quick)); then
-  size=([cg]="60" [jacobi]="64 400" [kmeans]="50000 8" [sieve]="50000000" [gravity]="400 5" [forest]="128 40" [diffusion]="64 100")
+  size=([cg]="60" [jacobi]="64 400" [kmeans]="50000 8" [sieve]="50000000" [gravity]="400 5" [forest]="128 40" [diffusion]="64 100" [wave]="64 100")
 else
   size=([cg]="450" [jacobi]="500 6000" [kmeans]="1000000 16" [sieve]="1500000000" [gravity]="3000 70"
-        [forest]="768 250" [diffusion]="600 1500")
+        [forest]="768 250" [diffusion]="600 1500" [wave]="1000 2000")
 fi
 slave_counts=(1 2 4)
 for program in "${programs[@]}"; do
