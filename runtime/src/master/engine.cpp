@@ -306,7 +306,8 @@ bool MasterEngine::swap(int first, int second) {
     Buffer order;
     put_message(order, SwapOrder{first, second});
     stats_.bytes_sent += static_cast<std::int64_t>(order.size());
-    session_.channel.send(slave.rank, kSwap, std::move(order));
+    // Not worth a wake-up of its own: the slave needs it only before its next order.
+    session_.channel.send(slave.rank, kSwap, std::move(order), /*wake=*/false);
   }
   return true;
 }

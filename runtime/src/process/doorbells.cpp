@@ -78,13 +78,13 @@ void Doorbells::forget_name() {
   file_name.clear();
 }
 
-void Doorbells::ring(int rank) {
+void Doorbells::ring(int rank, bool wake) {
   if (!bells) return;
   Bell& bell = bells[rank];
   // Sequentially consistent, against wait(): either the sleeper's load of `rings` sees this
   // ring, or this load sees the sleeper and wakes it.
   bell.rings.fetch_add(1);
-  if (bell.sleepers.load() != 0) futex(&bell.rings, FUTEX_WAKE, INT_MAX, nullptr);
+  if (wake && bell.sleepers.load() != 0) futex(&bell.rings, FUTEX_WAKE, INT_MAX, nullptr);
 }
 
 void Doorbells::note_received() { ++taken; }

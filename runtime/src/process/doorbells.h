@@ -26,7 +26,9 @@ class Doorbells {
   static void forget_name();
 
   // After a message to `rank` was started. Cheap when `rank` is awake: no system call.
-  static void ring(int rank);
+  // `wake` false: a sleeping `rank` is left asleep; it takes the message when a later one
+  // wakes it (one that must come before the receiver has anything to do).
+  static void ring(int rank, bool wake = true);
   // After this rank took a message: a ring it has not matched with one is a message on its way
   // (MPI may show it a little after the ring).
   static void note_received();

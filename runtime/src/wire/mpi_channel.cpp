@@ -86,13 +86,13 @@ void MpiChannel::abandon_receives_from(int source) {
   abandoned_receives_.splice(abandoned_receives_.end(), from->second);
 }
 
-void MpiChannel::send(int destination, Tag tag, GatheredBody body) {
+void MpiChannel::send(int destination, Tag tag, GatheredBody body, bool wake) {
   if (body.size() > static_cast<std::size_t>(INT_MAX))
     throw ProtocolError("message of " + std::to_string(body.size()) + " bytes exceeds MPI's int count");
   outbox_.push_back(Outgoing{MPI_REQUEST_NULL, std::move(body), destination});
   ++unfinished_sends;
   start_send(outbox_.back(), tag);
-  Doorbells::ring(destination);
+  Doorbells::ring(destination, wake);
 }
 
 void MpiChannel::start_send(Outgoing& out, Tag tag) {

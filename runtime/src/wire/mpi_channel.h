@@ -31,7 +31,8 @@ class MpiChannel {
   std::optional<Message> try_receive();
   // Starts the send and keeps the body (and what it shares) until it completes: a large field
   // for a busy slave must not stop the master.
-  void send(int destination, Tag tag, GatheredBody body);
+  // `wake` false: a sleeping destination is not woken for it (Doorbells::ring).
+  void send(int destination, Tag tag, GatheredBody body, bool wake = true);
   // Completes what it can of the sends started; flush() waits for all of them.
   void progress();
   void flush();
