@@ -18,11 +18,12 @@ set(example_arguments_progress 20000 4)
 set(example_arguments_plate 96 120)
 set(example_arguments_phases 3000 200)
 set(example_arguments_buffers 300 9)
+set(example_arguments_life 50 30)
 
 # The n-body example spans files: its state is in a header, its main in main.cpp.
 set(example_sources_nbody nbody/main.cpp)
 
-foreach(example heat nbody mandelbrot shares rows sized fill stencil extremes progress plate phases buffers)
+foreach(example heat nbody mandelbrot shares rows sized fill stencil extremes progress plate phases buffers life)
   add_executable(${example}_sequential ${example}/${example}.cpp ${example_sources_${example}})
   target_compile_options(${example}_sequential PRIVATE -Wno-unknown-pragmas)
   if(example_sources_${example})

@@ -29,14 +29,18 @@ foreach(program cg jacobi kmeans sieve gravity forest diffusion wave)
 endforeach()
 
 # CG's bytes through the master per iteration stay flat when the grid grows 16 times; the
-# halos go from slave to slave. So do the wave's, whose three grids rotate by std::swap: the
-# swaps rename the grids where they are.
+# halos go from slave to slave. So do the wave's, whose three grids rotate by std::swap (the
+# swaps rename the grids where they are), and the forest fire's, whose neighbours wrap around
+# a torus (each wrap reads the far side's row).
 add_test(NAME bench_programs_cg_master_bytes
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/master_bytes.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:cg>)
-add_test(NAME bench_programs_wave_master_bytes
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/master_bytes.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:wave>
-                 --steps 10 30)
-set_tests_properties(bench_programs_cg_master_bytes bench_programs_wave_master_bytes PROPERTIES TIMEOUT 120
+foreach(program wave forest)
+  add_test(NAME bench_programs_${program}_master_bytes
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/master_bytes.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:${program}>
+                   --steps 10 30)
+endforeach()
+set_tests_properties(bench_programs_cg_master_bytes bench_programs_wave_master_bytes bench_programs_forest_master_bytes
+                     PROPERTIES TIMEOUT 120
                      ENVIRONMENT "OMPI_MCA_btl=self,vader,tcp;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 
 # k-means reduces into vectors (per-cluster sums and counts) in a loop with chunk(): its

@@ -284,7 +284,14 @@ class BlockAnalyzer {
         if (access.offset_min != access.offset_max)
           access.issue_offsets.insert(access.issue_offsets.begin(), std::to_string(access.offset_min));
       }
-      if (access.read_whole) access.issue_offsets.clear();
+      // A torus's offsets are of a flat k (rows of one element); with rows of another length
+      // the wrapped reads are read whole.
+      if (!access.wrap_offsets.empty() && (access.row_length != 1 || !access.row_length_at_issue.empty()))
+        access.read_whole = true;
+      if (access.read_whole) {
+        access.issue_offsets.clear();
+        access.wrap_offsets.clear();
+      }
       block_.accesses.push_back(access);
     }
     block_.offset_fields.assign(offset_fields_.begin(), offset_fields_.end());
@@ -381,7 +388,8 @@ class BlockAnalyzer {
     std::optional<PartitionedIndex> partition;
     std::string not_a_row;  // why an index shaped f[i * n + j] is not a row after all
     bool indexed = false;
-    if (const clang::Expr* index = subscriptIndex(path)) {
+    const clang::Expr* index = subscriptIndex(path);
+    if (index) {
       indexed = true;
       if (auto offset = inductionOffset(index)) partition = PartitionedIndex{Offset{1}, *offset, true, nullptr, "1"};
       else partition = rowIndex(index, not_a_row);
@@ -411,8 +419,24 @@ class BlockAnalyzer {
         (deeper || !unconditional(path, partition ? partition->column_loop : nullptr) ||
          (partition && !partition->covers_row)))
       use = Use::Write;
+    if (index && !partition && use == Use::Read && !reduced_.count(field) &&
+        context_.model.state.fields[field].shape != FieldShape::Whole) {
+      std::set<int> read_by_offsets;
+      const std::vector<std::string> offsets = torusOffsets(index, read_by_offsets);
+      if (!offsets.empty()) {
+        FieldAccess& access = accesses_[field];
+        access.field = field;
+        access.read_partitioned = true;
+        for (const std::string& offset : offsets)
+          if (std::find(access.wrap_offsets.begin(), access.wrap_offsets.end(), offset) == access.wrap_offsets.end())
+            access.wrap_offsets.push_back(offset);
+        offset_fields_.insert(read_by_offsets.begin(), read_by_offsets.end());
+        return;
+      }
+    }
     record(field, use, indexed, partition, path->getExprLoc(), path, not_a_row);
   }
+
 
   /// `laplacian(s.p, n, i)`: a field passed by reference to a helper msspc can see is followed
   /// into it, so that the helper's `u[idx - n]` is the partitioned read it is, not a whole read.
@@ -676,6 +700,101 @@ class BlockAnalyzer {
         assignedIn(variable, loop->getBody()))
       return nullptr;
     return loop;
+  }
+
+  /// The expression a fixed local stands for (fixedValue), through parentheses and casts.
+  const clang::Expr* valueOf(const clang::Expr* expression) const {
+    for (;;) {
+      expression = expression->IgnoreParenImpCasts();
+      auto* reference = llvm::dyn_cast<clang::DeclRefExpr>(expression);
+      auto* variable = reference ? llvm::dyn_cast<clang::VarDecl>(reference->getDecl()) : nullptr;
+      const clang::Expr* value = variable && variable != induction_ ? fixedValue(variable) : nullptr;
+      if (!value) return expression;
+      expression = value;
+    }
+  }
+
+  /// `k / n` (`op` BO_Div: the row of k) or `k % n` (BO_Rem: its column), k the induction
+  /// variable and n loop-invariant: n.
+  std::optional<Offset> gridCoordinate(const clang::Expr* expression, clang::BinaryOperatorKind op) const {
+    auto* binary = llvm::dyn_cast<clang::BinaryOperator>(valueOf(expression));
+    if (!binary || binary->getOpcode() != op || !isInduction(binary->getLHS())) return std::nullopt;
+    return invariantOffset(binary->getRHS());
+  }
+
+  /// A sum of one grid coordinate (gridCoordinate, added) and loop-invariant terms: the
+  /// coordinate's n in `n`, the terms in `shift`.
+  bool coordinatePlus(const clang::Expr* expression, clang::BinaryOperatorKind op, bool negative,
+                      std::optional<Offset>& n, Offset& shift) const {
+    expression = valueOf(expression);
+    if (auto invariant = invariantOffset(expression)) {
+      shift = shift.plus(*invariant, negative);
+      return true;
+    }
+    auto* binary = llvm::dyn_cast<clang::BinaryOperator>(expression);
+    if (binary && (binary->getOpcode() == clang::BO_Add || binary->getOpcode() == clang::BO_Sub))
+      return coordinatePlus(binary->getLHS(), op, negative, n, shift) &&
+             coordinatePlus(binary->getRHS(), op, binary->getOpcode() == clang::BO_Sub ? !negative : negative, n, shift);
+    if (negative || n) return false;
+    n = gridCoordinate(expression, op);
+    return n.has_value();
+  }
+
+  /// One coordinate of a torus index: plain (`i`, `j`) or wrapped (`(i + c) % n`), as the
+  /// offsets it adds to k in units of `unit` (n for a row, 1 for a column), in the master's
+  /// spelling; the coordinates' n in `n`.
+  std::optional<std::vector<std::string>> torusCoordinate(const clang::Expr* expression, clang::BinaryOperatorKind op,
+                                                          std::optional<Offset>& n) const {
+    const auto same = [&n](const Offset& mine) {
+      if (!n) n = mine;
+      return n->constant == mine.constant && n->sameInvariant(mine);
+    };
+    if (auto plain = gridCoordinate(expression, op)) {
+      if (!same(*plain)) return std::nullopt;
+      return std::vector<std::string>{"0"};
+    }
+    auto* remainder = llvm::dyn_cast<clang::BinaryOperator>(valueOf(expression));
+    if (!remainder || remainder->getOpcode() != clang::BO_Rem) return std::nullopt;
+    std::optional<Offset> coordinate_n;
+    Offset shift;
+    auto modulus = invariantOffset(remainder->getRHS());
+    if (!modulus || !coordinatePlus(remainder->getLHS(), op, false, coordinate_n, shift) ||
+        !same(*coordinate_n) || !same(*modulus))
+      return std::nullopt;
+    // (x + c) % n - x is c mod n, or that minus n once x + c passes n (x in [0, n)). The master
+    // computes it at every issue, even of a loop without iterations: n may be 0 then.
+    const std::string size = "(" + n->text() + ")";
+    const std::string step =
+        "(" + size + " == 0 ? 0 : ((" + shift.text() + ") % " + size + " + " + size + ") % " + size + ")";
+    return std::vector<std::string>{step, "(" + step + " - " + size + ")"};
+  }
+
+  /// Neighbours on a torus over a flat k of rows of n (i = k / n, j = k % n, written out or as
+  /// locals): `((i + c) % n) * n + j`, `i * n + (j + c) % n`, both wrapped, either order of
+  /// the sum and the product. The index is k plus one of the offsets returned, which the master
+  /// computes at issue (exact for any n and c); empty when the index is no such neighbour.
+  std::vector<std::string> torusOffsets(const clang::Expr* index, std::set<int>& fields) const {
+    auto* sum = llvm::dyn_cast<clang::BinaryOperator>(valueOf(index));
+    if (!sum || sum->getOpcode() != clang::BO_Add || !induction_) return {};
+    for (auto [row_term, column_term] : {std::pair{sum->getLHS(), sum->getRHS()}, std::pair{sum->getRHS(), sum->getLHS()}}) {
+      auto* product = llvm::dyn_cast<clang::BinaryOperator>(valueOf(row_term));
+      if (!product || product->getOpcode() != clang::BO_Mul) continue;
+      for (auto [row, length] : {std::pair{product->getLHS(), product->getRHS()}, std::pair{product->getRHS(), product->getLHS()}}) {
+        std::optional<Offset> n;
+        auto rows = torusCoordinate(row, clang::BO_Div, n);
+        auto columns = rows ? torusCoordinate(column_term, clang::BO_Rem, n) : std::nullopt;
+        auto row_length = columns ? invariantOffset(length) : std::nullopt;
+        if (!row_length || row_length->constant != n->constant || !row_length->sameInvariant(*n)) continue;
+        if (rows->size() == 1 && columns->size() == 1) return {};  // k itself: not a neighbour across an edge
+        std::vector<std::string> offsets;
+        for (const std::string& r : *rows)
+          for (const std::string& c : *columns)
+            offsets.push_back(r == "0" ? c : c == "0" ? r + " * (" + n->text() + ")" : r + " * (" + n->text() + ") + " + c);
+        fields.insert(n->fields.begin(), n->fields.end());
+        return offsets;
+      }
+    }
+    return {};
   }
 
   /// The induction variable plus an offset: `i`, `i + c`, `c + i`, `i - c`, and sums of those

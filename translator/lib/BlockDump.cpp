@@ -42,6 +42,10 @@ void access(llvm::json::OStream& json, const ProgramModel& model, const FieldAcc
         json.value(a.offset_min);
         json.value(a.offset_max);
       });
+    if (!a.read_whole && !a.wrap_offsets.empty())
+      json.attributeArray("wrap_offsets", [&] {
+        for (const std::string& offset : a.wrap_offsets) json.value(offset);
+      });
     if (!a.row_length_at_issue.empty()) json.attribute("row_length_at_issue", a.row_length_at_issue);
     else if (a.row_length != 1) json.attribute("row_length", a.row_length);
     json.attribute("write", writeName(a.write));

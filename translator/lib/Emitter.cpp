@@ -308,6 +308,10 @@ class ProgramEmitter {
                                std::to_string(access.offset_min) + ", " + std::to_string(access.offset_max) + rows + "}",
                            ""});
       }
+      if (!access.read_whole)
+        for (const std::string& offset : access.wrap_offsets)
+          entries.push_back({"{" + id + ", mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0, /*offsets_at_issue=*/true}",
+                             "mssp::Halo::covering({static_cast<std::int64_t>(" + offset + ")})"});
       if (access.write == WriteAccess::Whole) entries.push_back({"{" + id + ", mssp::Mode::Write}", ""});
       if (access.write == WriteAccess::Partitioned && access.row_length_at_issue.empty())
         entries.push_back({"{" + id + ", mssp::Mode::Write, mssp::Extent::Partitioned" + (rows.empty() ? "" : ", 0, 0" + rows) + "}", ""});

@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <initializer_list>
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include "versions/field_generation.h"
@@ -177,6 +178,24 @@ Placement KeptRows::placement(const Entry& entry, bool guesses) {
     });
   }
   if (kept_by.empty()) return Placement::anywhere();
+  // Overlapping and adjacent reads of one keeper's rows (a stencil's offsets, each an access of
+  // its own on a torus) go as one forward: every message to a busy slave waits its turn.
+  std::sort(reads.begin(), reads.end(), [](const Kept& x, const Kept& y) {
+    return std::tie(x.field, x.slave, x.writing_run, x.range.first) < std::tie(y.field, y.slave, y.writing_run, y.range.first);
+  });
+  std::vector<Kept> merged;
+  for (const Kept& k : reads) {
+    if (!merged.empty()) {
+      Kept& last = merged.back();
+      if (last.field == k.field && last.slave == k.slave && last.writing_run == k.writing_run &&
+          k.range.first <= last.range.second) {
+        last.range.second = std::max(last.range.second, k.range.second);
+        continue;
+      }
+    }
+    merged.push_back(k);
+  }
+  reads = std::move(merged);
   const int keeper = std::max_element(kept_by.begin(), kept_by.end(),
                                       [](const auto& x, const auto& y) { return x.second < y.second; })->first;
   Placement placement;

@@ -63,6 +63,10 @@ struct FieldAccess {
   // Set when some c is loop-invariant but not a constant (f[i - n]): every offset c, constant
   // or not, as the master's step function computes it at issue; offset_min/max do not apply.
   std::vector<std::string> issue_offsets;
+  // Neighbours on a torus (`((i + 1) % n) * n + j` over a flat k, i = k / n, j = k % n): each
+  // offset, computed at issue, is a read f[i + c] of its own, so a wrap to the far side of the
+  // grid reads that side's row, not everything between.
+  std::vector<std::string> wrap_offsets;
   // Rows of a flat array, f[i * n + c + j] with 0 <= j < n (for f[i + c], 1): iteration i touches
   // the elements [i * n + c, (i + 1) * n + c), c the offsets above. A constant, or, when n is
   // loop-invariant but not constant, as the master computes it at issue (row_length_at_issue;
