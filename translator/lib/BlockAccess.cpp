@@ -292,6 +292,7 @@ class BlockAnalyzer {
         access.issue_offsets.clear();
         access.wrap_offsets.clear();
       }
+      warnIfReadsNeighboursItWrites(access);
       block_.accesses.push_back(access);
     }
     block_.offset_fields.assign(offset_fields_.begin(), offset_fields_.end());
@@ -300,6 +301,27 @@ class BlockAnalyzer {
   }
 
  private:
+  /// A parallel_for that writes f[i] and reads f a halo away: each instance is sent the values
+  /// from before the loop, where the sequential program reads what an earlier iteration wrote,
+  /// so the answer would depend on how the loop is cut. (A whole read is left alone: it may be
+  /// of other members than the ones written, `s.p[i].b = s.p[j].a`.)
+  void warnIfReadsNeighboursItWrites(const FieldAccess& access) {
+    if (block_.kind != BlockKind::ParallelFor || access.write != WriteAccess::Partitioned || access.read_whole) return;
+    const bool constant_neighbour = constant_offsets_.count(access.field) && access.issue_offsets.empty() &&
+                                    (access.offset_min != 0 || access.offset_max != 0);
+    const bool neighbour = constant_neighbour || !access.wrap_offsets.empty() ||
+                           std::any_of(access.issue_offsets.begin(), access.issue_offsets.end(),
+                                       [](const std::string& offset) { return offset != "0"; });
+    if (!neighbour) return;
+    const std::string& name = context_.model.state.fields[access.field].name;
+    context_.reporter.warning(directive_.hash,
+                              "parallel_for '" + block_.name + "' writes '" + name + "' at its own elements and reads it "
+                              "at neighbouring ones; its instances run at once and read the values from before the "
+                              "loop, where the sequential program reads what an earlier iteration wrote, so the answer "
+                              "depends on how the loop is cut: read one field and write another (and std::swap them "
+                              "after the loop)");
+  }
+
   /// Visits the block's code (top_level), a callee that received the state, or (without
   /// accesses) a callee searched for recursion only.
   class Walker : public clang::RecursiveASTVisitor<Walker> {
