@@ -24,8 +24,9 @@ print("bytes sent with the cache", on["bytes_sent"], "without", off["bytes_sent"
 assert on["instances_committed"] == off["instances_committed"]
 # Without the cache each of the 50 chunks gets its 8 cells (64 bytes) every round, on top of
 # its ~100 bytes of header, locals and bias; with it, only a chunk that moved to the other
-# slave does.
-assert on["bytes_sent"] < 0.7 * off["bytes_sent"], (on["bytes_sent"], off["bytes_sent"])
+# slave does. How many move depends on the load: 0.52 of the bytes on an idle machine, up to
+# 0.70 seen beside a full ctest -j2; a cache that saved nothing would give 1.
+assert on["bytes_sent"] < 0.8 * off["bytes_sent"], (on["bytes_sent"], off["bytes_sent"])
 owner = json.load(open(f"{sys.argv[1]}/owner.json"))
 print("bytes received with rows kept on the slaves", owner["bytes_received"], "coming back", on["bytes_received"])
 PY
