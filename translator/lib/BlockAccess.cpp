@@ -228,6 +228,8 @@ class BlockAnalyzer {
     for (const ReduceName& name : directive.reduce) reduced_[context.fieldIndex(name.name)] = name.op;
   }
 
+  void setLoop(const CountedLoop* loop) { loop_ = loop; }
+
   void analyzeRegion(const clang::Stmt* region) {
     region_ = region;
     checkJumps(region);
@@ -791,13 +793,36 @@ class BlockAnalyzer {
     return std::vector<std::string>{step, "(" + step + " - " + size + ")"};
   }
 
+  /// The loop runs k over [a, n * n) with a a constant 0 or more, so that i = k / n and
+  /// j = k % n stay in [0, n), where the torus's two offsets per coordinate are all there are
+  /// (a loop past n * n would wrap rows it reads by other offsets). The bound may be a const
+  /// local of the program function (`const int cells = n * n;`).
+  bool loopCoversGrid(const Offset& n) const {
+    auto first = invariantOffset(loop_->first);
+    if (!first || !first->invariant.empty() || first->constant < 0 || loop_->inclusive) return false;
+    const clang::Expr* bound = valueOf(loop_->bound);
+    for (int hops = 0; hops < 8; ++hops) {  // through const locals of the program function
+      auto* reference = llvm::dyn_cast<clang::DeclRefExpr>(bound);
+      auto* variable = reference ? llvm::dyn_cast<clang::VarDecl>(reference->getDecl()) : nullptr;
+      if (!variable || !variable->getType().isConstQualified() || !variable->getInit()) break;
+      bound = valueOf(variable->getInit());
+    }
+    auto* product = llvm::dyn_cast<clang::BinaryOperator>(bound);
+    if (!product || product->getOpcode() != clang::BO_Mul) return false;
+    auto left = invariantOffset(product->getLHS()), right = invariantOffset(product->getRHS());
+    const auto is_n = [&n](const std::optional<Offset>& o) {
+      return o && o->constant == n.constant && o->sameInvariant(n);
+    };
+    return is_n(left) && is_n(right);
+  }
+
   /// Neighbours on a torus over a flat k of rows of n (i = k / n, j = k % n, written out or as
   /// locals): `((i + c) % n) * n + j`, `i * n + (j + c) % n`, both wrapped, either order of
   /// the sum and the product. The index is k plus one of the offsets returned, which the master
   /// computes at issue (exact for any n and c); empty when the index is no such neighbour.
   std::vector<std::string> torusOffsets(const clang::Expr* index, std::set<int>& fields) const {
     auto* sum = llvm::dyn_cast<clang::BinaryOperator>(valueOf(index));
-    if (!sum || sum->getOpcode() != clang::BO_Add || !induction_) return {};
+    if (!sum || sum->getOpcode() != clang::BO_Add || !induction_ || !loop_) return {};
     for (auto [row_term, column_term] : {std::pair{sum->getLHS(), sum->getRHS()}, std::pair{sum->getRHS(), sum->getLHS()}}) {
       auto* product = llvm::dyn_cast<clang::BinaryOperator>(valueOf(row_term));
       if (!product || product->getOpcode() != clang::BO_Mul) continue;
@@ -807,6 +832,7 @@ class BlockAnalyzer {
         auto columns = rows ? torusCoordinate(column_term, clang::BO_Rem, n) : std::nullopt;
         auto row_length = columns ? invariantOffset(length) : std::nullopt;
         if (!row_length || row_length->constant != n->constant || !row_length->sameInvariant(*n)) continue;
+        if (!loopCoversGrid(*n)) return {};
         if (rows->size() == 1 && columns->size() == 1) return {};  // k itself: not a neighbour across an edge
         std::vector<std::string> offsets;
         for (const std::string& r : *rows)
@@ -1214,6 +1240,7 @@ class BlockAnalyzer {
   const Directive& directive_;
   const clang::Stmt* region_ = nullptr;
   const clang::VarDecl* induction_;
+  const CountedLoop* loop_ = nullptr;  // a parallel_for's, for the torus's grid (torusOffsets)
   UseClassifier uses_;
   std::map<int, ReduceOp> reduced_;  // reduce() fields and their operations
   std::set<int> constant_offsets_;  // fields read at a constant offset: offset_min/max are set
@@ -1240,8 +1267,8 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
   const Directive& directive = *context.block_directives.at(statement);
   const clang::Stmt* region = statement;
   const clang::VarDecl* induction = nullptr;
+  CountedLoop loop;
   if (block.kind == BlockKind::ParallelFor) {
-    CountedLoop loop;
     auto* for_loop = llvm::cast<clang::ForStmt>(statement);
     if (!matchCountedLoop(for_loop, loop)) {
       // Name the part that is not counted, where it is: `!=` is the common one.
@@ -1321,6 +1348,7 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
   if (context.reporter.failed()) return false;
 
   BlockAnalyzer analyzer(context, block, directive, induction);
+  if (block.kind == BlockKind::ParallelFor) analyzer.setLoop(&loop);
   analyzer.analyzeRegion(region);
   analyzer.finish();
   if (context.reporter.failed()) return false;

@@ -5,19 +5,19 @@
 
 // Ids of the state's fields and of the blocks, as the runtime's tables number them.
 namespace mssp_field {
-enum : int { n, shift, a, b, c, out };
+enum : int { n, shift, a, b, c, out, tall };
 }  // namespace mssp_field
 namespace mssp_block {
-enum : int { average };
+enum : int { average, taller };
 }  // namespace mssp_block
 
-// parallel_for average, from torus_neighbours.cpp:17
+// parallel_for average, from torus_neighbours.cpp:18
 static void mssp_run_average(void* mssp_state, mssp::Buffer& mssp_locals, std::int64_t mssp_lo, std::int64_t mssp_hi) {
   Grid& s = *static_cast<Grid*>(mssp_state);
   int n;
   mssp::unpack(mssp_locals, n);
-  // from torus_neighbours.cpp:18
-#line 18 "torus_neighbours.cpp"
+  // from torus_neighbours.cpp:19
+#line 19 "torus_neighbours.cpp"
   for (int k = static_cast<int>(mssp_lo); k < static_cast<int>(mssp_hi); ++k) {
     const int i = k / n, j = k % n;
     const int up = (i + n - 1) % n;
@@ -26,6 +26,17 @@ static void mssp_run_average(void* mssp_state, mssp::Buffer& mssp_locals, std::i
                s.c[((i * 2) % n) * n + j];
   }
 #line 29 "torus_neighbours_tables.h"
+}
+
+// parallel_for taller, from torus_neighbours.cpp:26
+static void mssp_run_taller(void* mssp_state, mssp::Buffer& mssp_locals, std::int64_t mssp_lo, std::int64_t mssp_hi) {
+  Grid& s = *static_cast<Grid*>(mssp_state);
+  int n;
+  mssp::unpack(mssp_locals, n);
+  // from torus_neighbours.cpp:27
+#line 27 "torus_neighbours.cpp"
+  for (int k = static_cast<int>(mssp_lo); k < static_cast<int>(mssp_hi); ++k) s.tall[k] = s.a[((k / n + 1) % n) * n + k % n];
+#line 40 "torus_neighbours_tables.h"
 }
 
 // The runtime's tables for this program.
@@ -38,7 +49,8 @@ static const mssp::Program& mssp_program() {
        mssp::field<&Grid::a>("a"),
        mssp::field<&Grid::b>("b"),
        mssp::field<&Grid::c>("c"),
-       mssp::field<&Grid::out>("out")},
+       mssp::field<&Grid::out>("out"),
+       mssp::field<&Grid::tall>("tall")},
       {{"average", mssp::BlockKind::ParallelFor, mssp::kAutoChunk,
         {{mssp_field::shift, mssp::Mode::Read},
          {mssp_field::a, mssp::Mode::Read, mssp::Extent::Partitioned, 0, 0},
@@ -54,7 +66,12 @@ static const mssp::Program& mssp_program() {
          {mssp_field::c, mssp::Mode::Read},
          {mssp_field::out, mssp::Mode::Write, mssp::Extent::Partitioned}},
         {},
-        "torus_neighbours.cpp:17:1", &mssp_run_average}},
+        "torus_neighbours.cpp:18:1", &mssp_run_average},
+       {"taller", mssp::BlockKind::ParallelFor, mssp::kAutoChunk,
+        {{mssp_field::a, mssp::Mode::Read},
+         {mssp_field::tall, mssp::Mode::Write, mssp::Extent::Partitioned}},
+        {},
+        "torus_neighbours.cpp:26:1", &mssp_run_taller}},
       {}};
   return program;
 }
