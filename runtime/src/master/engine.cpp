@@ -279,19 +279,19 @@ bool MasterEngine::swap(int first, int second) {
   if (!call_.active) throw std::logic_error("mssp: swap outside the step function");
   const FieldInfo& a = field_at(program_, first);
   const FieldInfo& b = field_at(program_, second);
+  // Listed in Program::swapped_fields, two fields of one residence keep rows alike
+  // (fields_read_whole), so renaming them never mixes rows kept on slaves with the master's.
   if (first == second || a.shape == FieldShape::Whole || !a.swap_values || a.swap_values != b.swap_values ||
-      a.residence != b.residence)
+      a.residence != b.residence || kept_rows_.keeps_rows(first) != kept_rows_.keeps_rows(second))
     throw std::logic_error(std::string("mssp: swap of fields '") + a.name + "' and '" + b.name +
-                           "': only two distinct vector fields of one type and residence are swapped by renaming");
+                           "': only two distinct vector fields of one type and residence, listed in the tables' "
+                           "swapped_fields, are swapped by renaming");
   // Nothing sent before may still name them by their old names: every older instance has
   // committed (so no guess or branch can undo the swap either), every run, squashed ones too,
   // has answered (the slaves handle the order at once), and no fetch or sum is on its way.
   const bool quiet = rob_.empty() && !pending_.active && queues_.all_answered() && !reductions_.awaiting_any() &&
                      !reductions_.any_open() && kept_rows_.fetches_in_flight() == 0;
-  // A field that keeps rows and one that does not trade names only once both are home.
-  const bool home = kept_rows_.keeps_rows(first) == kept_rows_.keeps_rows(second) ||
-                    (quiet && !kept_rows_.bring_home({first, second}));
-  if (!quiet || !home) {
+  if (!quiet) {
     if (call_.entered_buffer)
       throw std::logic_error("mssp: the step function swapped fields after an issue/branch in the same call");
     call_.not_ready = true;

@@ -28,7 +28,6 @@
 // a cycle. This took the master out of the path from one halo loop to the next (Jacobi's two
 // sweeps, CG's direction update and stencil).
 #include <algorithm>
-#include <initializer_list>
 #include <map>
 #include <tuple>
 #include <utility>
@@ -78,14 +77,8 @@ void KeptRows::kept(int field, ElementRange range, int slave) {
 }
 
 void KeptRows::swap(int first, int second) {
-  if (keeps_rows(first) == keeps_rows(second)) {
-    std::swap(keepers_[first], keepers_[second]);
-    std::swap(fetching_[first], fetching_[second]);
-    return;
-  }
-  // One keeps rows and the other does not: both are home, so the one that keeps has every row
-  // on the master at its new length (versions_ has swapped already).
-  for (int field : {first, second}) whole_written(field, versions_.size(field));
+  std::swap(keepers_[first], keepers_[second]);
+  std::swap(fetching_[first], fetching_[second]);
 }
 
 bool KeptRows::keeps_rows(int field) const {

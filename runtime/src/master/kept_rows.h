@@ -83,9 +83,8 @@ class KeptRows {
   // kept rows of a partitioned write stay on `slave`.
   void whole_written(int field, std::int64_t size);
   void kept(int field, ElementRange range, int slave);
-  // The program swapped the two fields (Master::swap), after versions_ did: their keepers swap
-  // with them. No fetch of them is in flight, and when only one of them keeps rows, the
-  // caller has brought both home.
+  // The program swapped the two fields (Master::swap): their keepers swap with them. Both keep
+  // rows or neither does, and no fetch of them is in flight.
   void swap(int first, int second);
 
  private:
