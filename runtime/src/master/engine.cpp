@@ -135,7 +135,7 @@ Stats MasterEngine::run() {
       continue;
     }
     session_.channel.progress();
-    const double idle_from = session_.now();
+    const double idle_from = session_.now_with_computation();
     if (queues_.master_shares_a_core()) waiter_.expect_quiet(quiet_seconds());
     session_.channel.idle(waiter_);
     stats_.master_idle_seconds += session_.now() - idle_from;

@@ -30,7 +30,7 @@ void MasterEngine::run_here(Entry& entry, std::int64_t version) {
   const BlockInfo& block = program_.blocks[entry.block];
   entry.run = session_.next_run++;
   entry.slave = -1;
-  entry.sent_at = session_.now();
+  entry.sent_at = session_.now_with_computation();  // the block's own time is measured
   ++stats_.instances_issued;
   Buffer locals(entry.locals.bytes());
   try {
@@ -38,7 +38,7 @@ void MasterEngine::run_here(Entry& entry, std::int64_t version) {
   } catch (const std::exception& e) {
     session_.fail("the master failed in " + describe_instance(block, entry.lo, entry.hi) + ": " + e.what());
   }
-  entry.done_at = session_.now();
+  entry.done_at = session_.now_with_computation();
   entry.slave_seconds = entry.done_at - entry.sent_at;
   entry.status = InstanceStatus::Done;
   // What a slave's result would have said: the written fields are committed, held by no slave.

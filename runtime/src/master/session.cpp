@@ -14,6 +14,7 @@
 #include "process/startup_watch.h"
 #include "report/output_file.h"
 #include "report/stats_file.h"
+#include "wire/simulated_mpi.h"
 #include "wire/wire_messages.h"
 
 namespace mssp {
@@ -41,7 +42,8 @@ void MasterSession::start(const Program& program, const ProcessWorld& world,
   });
 }
 
-double MasterSession::now() const { return MPI_Wtime() - clock_origin_; }
+double MasterSession::now() const { return mpi_clock_seconds() - clock_origin_; }
+double MasterSession::now_with_computation() const { return MPI_Wtime() - clock_origin_; }
 
 bool MasterSession::restart_silence_after_pause(double now) {
   const bool paused = now - last_silence_check_ > kPausedSeconds;

@@ -49,6 +49,10 @@ class MasterSession {
   static constexpr int kOutputFailureStatus = 4;   // MSSP_STATS or MSSP_TRACE not written at the end
 
   double now() const;
+  // now(), with the master's computation since its last MPI call counted (now() lags by it
+  // under SMPI, wire/simulated_mpi.h): where what the master computed is timed, a block it
+  // runs itself or a busy stretch that ends.
+  double now_with_computation() const;
   // Called before the slaves' silence is judged, every kFaultCheckSeconds or so. When the
   // master's clock jumped by more than kPausedSeconds since the last call, the master itself
   // was not running (the job stopped and continued, Ctrl-Z, a paused VM): every slave's silence

@@ -124,12 +124,25 @@ void MpiChannel::start_send(Outgoing& out, Tag tag) {
 }
 
 void MpiChannel::progress() {
+  if (outbox_.empty()) return;
   const auto lock = lock_mpi();
-  for (auto it = outbox_.begin(); it != outbox_.end();) {
-    int done = 0;
-    MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
-    if (done) --unfinished_sends;
-    it = done ? outbox_.erase(it) : std::next(it);
+  // One call for every send in flight, not one each: a master with sends to 64 slaves tested
+  // them all at every pass, and each MPI call costs a simulated rank its measurement
+  // (wire/simulated_mpi.h).
+  testing_.clear();
+  for (const Outgoing& out : outbox_) testing_.push_back(out.request);
+  completed_.resize(testing_.size());
+  int count = 0;
+  MPI_Testsome(static_cast<int>(testing_.size()), testing_.data(), &count, completed_.data(), MPI_STATUSES_IGNORE);
+  if (count == MPI_UNDEFINED || count == 0) return;
+  std::size_t index = 0;  // a completed send's request is now MPI_REQUEST_NULL
+  for (auto it = outbox_.begin(); it != outbox_.end(); ++index) {
+    if (testing_[index] != MPI_REQUEST_NULL) {
+      ++it;
+      continue;
+    }
+    --unfinished_sends;
+    it = outbox_.erase(it);
   }
 }
 

@@ -63,6 +63,9 @@ class MpiChannel {
 
   std::list<Outgoing> outbox_;
   std::list<Outgoing> abandoned_;
+  // progress()'s arguments to MPI_Testsome, kept to spare an allocation a call.
+  std::vector<MPI_Request> testing_;
+  std::vector<int> completed_;
   // Messages matched and being received, per source in the order matched. A blocking MPI_Recv
   // of a matched message waited for ever when its sender died in the middle of it (over TCP,
   // the master in 1 of 12 office runs that lost a slave), so a message is received with
