@@ -43,6 +43,7 @@ add_library(mssp
   src/versions/piecewise_versions.cpp
   src/wire/gathered_body.cpp
   src/wire/mpi_channel.cpp
+  src/wire/simulated_wake.cpp
   src/wire/protocol.cpp
   src/wire/scalar_value.cpp)
 add_library(mssp::mssp ALIAS mssp)

@@ -8,6 +8,7 @@
 #include "mssp/huge_pages.h"
 #include "process/doorbells.h"
 #include "wire/simulated_mpi.h"
+#include "wire/simulated_wake.h"
 
 namespace mssp {
 namespace {
@@ -24,12 +25,13 @@ std::unique_lock<std::mutex> MpiChannel::lock_mpi() {
 }
 
 void MpiChannel::idle(IdleWaiter& waiter, int source) {
-  if constexpr (kSimulatedMpi) {
-    MPI_Status status;
-    MPI_Probe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
-  } else {
-    waiter.pause(unfinished_sends.load() == 0);
-  }
+#ifdef SMPI_H
+  (void)waiter;
+  simulated_wait(source);
+#else
+  (void)source;
+  waiter.pause(unfinished_sends.load() == 0);
+#endif
 }
 
 std::optional<Message> MpiChannel::try_receive() {
@@ -92,7 +94,11 @@ void MpiChannel::send(int destination, Tag tag, GatheredBody body, bool wake) {
   outbox_.push_back(Outgoing{MPI_REQUEST_NULL, std::move(body), destination});
   ++unfinished_sends;
   start_send(outbox_.back(), tag);
+#ifdef SMPI_H
+  if (wake) simulated_wake(destination);
+#else
   Doorbells::ring(destination, wake);
+#endif
 }
 
 void MpiChannel::start_send(Outgoing& out, Tag tag) {

@@ -46,8 +46,9 @@ class MpiChannel {
   // their buffers stay alive as MPI may still write them.
   void abandon_receives_from(int source);
   // Nothing to do until a message from `source` comes: pause (real MPI; sleeping until the
-  // doorbell rings when no send of the process is unfinished) or block in MPI_Probe (simulated
-  // MPI). Every send rings its receiver's doorbell.
+  // doorbell rings when no send of the process is unfinished) or block until a send to this
+  // rank wakes it (simulated MPI, wire/simulated_wake.h). Every send rings its receiver's
+  // doorbell, or wakes it.
   void idle(IdleWaiter& waiter, int source = MPI_ANY_SOURCE);
 
   // Every MPI call holds it (not taken on simulated MPI, which runs no second thread).

@@ -1,7 +1,7 @@
 // Whether this build runs on SimGrid's SMPI (compiled with smpicxx, whose mpi.h defines
-// SMPI_H) instead of a real MPI. Simulated ranks are actors of one process: they wait with
-// blocking MPI calls (they cost no real CPU there, while a polling loop stalls the
-// simulation), run no heartbeat thread, and no slave is ever lost.
+// SMPI_H) instead of a real MPI. Simulated ranks are actors of one process: they wait without
+// polling (wire/simulated_wake.h; a polling loop stalls the simulation), run no heartbeat
+// thread, and no slave is ever lost.
 #pragma once
 
 #include <mpi.h>
