@@ -489,8 +489,8 @@ int serve_as_slave(const Program& program, const ProcessWorld& world) {
   // Sends of a lost run of the program function (master/recovery.h) to slaves that are left:
   // they complete here, and nobody waits for them.
   MpiChannel lost_run_sends;
-  // On simulated MPI a send always ends, and a slave with nothing to do blocks until a message comes,
-  // where it would never see its rows go: each is reported as it leaves (else the master,
+  // On simulated MPI a send always ends, and a slave with nothing to do blocks until a message
+  // comes, where it would never see its rows go: each is reported as it leaves (else the master,
   // waiting for the word, and the relay, waiting for a message, wait for ever: the office's
   // last pass on 128 simulated slaves).
   auto report_rows_sent = [&] {
