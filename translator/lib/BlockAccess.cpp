@@ -221,14 +221,12 @@ class UseClassifier {
 
 class BlockAnalyzer {
  public:
-  BlockAnalyzer(ProgramContext& context, BlockModel& block, const Directive& directive,
-                const clang::VarDecl* induction)
-      : context_(context), block_(block), directive_(directive), induction_(induction),
-        uses_(context.ast) {
+  /// `loop`: a parallel_for's counted loop, null for other blocks.
+  BlockAnalyzer(ProgramContext& context, BlockModel& block, const Directive& directive, const CountedLoop* loop)
+      : context_(context), block_(block), directive_(directive), loop_(loop),
+        induction_(loop ? loop->variable : nullptr), uses_(context.ast) {
     for (const ReduceName& name : directive.reduce) reduced_[context.fieldIndex(name.name)] = name.op;
   }
-
-  void setLoop(const CountedLoop* loop) { loop_ = loop; }
 
   void analyzeRegion(const clang::Stmt* region) {
     region_ = region;
@@ -822,7 +820,7 @@ class BlockAnalyzer {
   /// computes at issue (exact for any n and c); empty when the index is no such neighbour.
   std::vector<std::string> torusOffsets(const clang::Expr* index, std::set<int>& fields) const {
     auto* sum = llvm::dyn_cast<clang::BinaryOperator>(valueOf(index));
-    if (!sum || sum->getOpcode() != clang::BO_Add || !induction_ || !loop_) return {};
+    if (!sum || sum->getOpcode() != clang::BO_Add || !loop_) return {};
     for (auto [row_term, column_term] : {std::pair{sum->getLHS(), sum->getRHS()}, std::pair{sum->getRHS(), sum->getLHS()}}) {
       auto* product = llvm::dyn_cast<clang::BinaryOperator>(valueOf(row_term));
       if (!product || product->getOpcode() != clang::BO_Mul) continue;
@@ -1239,8 +1237,8 @@ class BlockAnalyzer {
   BlockModel& block_;
   const Directive& directive_;
   const clang::Stmt* region_ = nullptr;
-  const clang::VarDecl* induction_;
-  const CountedLoop* loop_ = nullptr;  // a parallel_for's, for the torus's grid (torusOffsets)
+  const CountedLoop* loop_;          // a parallel_for's, or null
+  const clang::VarDecl* induction_;  // loop_'s variable, or null
   UseClassifier uses_;
   std::map<int, ReduceOp> reduced_;  // reduce() fields and their operations
   std::set<int> constant_offsets_;  // fields read at a constant offset: offset_min/max are set
@@ -1266,7 +1264,6 @@ class BlockAnalyzer {
 bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockModel& block) {
   const Directive& directive = *context.block_directives.at(statement);
   const clang::Stmt* region = statement;
-  const clang::VarDecl* induction = nullptr;
   CountedLoop loop;
   if (block.kind == BlockKind::ParallelFor) {
     auto* for_loop = llvm::cast<clang::ForStmt>(statement);
@@ -1281,7 +1278,6 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
                                  std::string(not_equal ? "; its condition uses '!=': write 'i < B'" : ""));
       return false;
     }
-    induction = loop.variable;
     region = for_loop->getBody();
     block.induction_variable = loop.variable->getNameAsString();
     block.induction_type = loop.variable->getType().getUnqualifiedType().getAsString(context.ast.getPrintingPolicy());
@@ -1347,8 +1343,7 @@ bool analyzeBlock(ProgramContext& context, const clang::Stmt* statement, BlockMo
   }
   if (context.reporter.failed()) return false;
 
-  BlockAnalyzer analyzer(context, block, directive, induction);
-  if (block.kind == BlockKind::ParallelFor) analyzer.setLoop(&loop);
+  BlockAnalyzer analyzer(context, block, directive, block.kind == BlockKind::ParallelFor ? &loop : nullptr);
   analyzer.analyzeRegion(region);
   analyzer.finish();
   if (context.reporter.failed()) return false;

@@ -32,15 +32,21 @@ void register_self() {
   self->set_property(kRank, std::to_string(rank));
 }
 
-simgrid::s4u::ActorPtr actor_of(int rank) {
-  static std::vector<simgrid::s4u::ActorPtr> found;  // [rank], this rank's
-  if (rank < static_cast<int>(found.size()) && found[rank]) return found[rank];
+// A rank's actor and its bell, once that rank has registered.
+struct Waiter {
+  simgrid::s4u::ActorPtr actor;
+  simgrid::s4u::Semaphore* bell = nullptr;
+};
+
+const Waiter* waiter_of(int rank) {
+  static std::vector<Waiter> found;  // [rank], this rank's
+  if (rank < static_cast<int>(found.size()) && found[rank].actor) return &found[rank];
   for (const simgrid::s4u::ActorPtr& actor : simgrid::s4u::Engine::get_instance()->get_all_actors()) {
     const char* of = actor->get_property(kRank);
     if (of == nullptr || std::stoi(of) != rank) continue;
     if (rank >= static_cast<int>(found.size())) found.resize(rank + 1);
-    found[rank] = actor;
-    return actor;
+    found[rank] = {actor, reinterpret_cast<simgrid::s4u::Semaphore*>(std::stoull(actor->get_property(kBell)))};
+    return &found[rank];
   }
   return nullptr;
 }
@@ -60,12 +66,12 @@ void simulated_wait(int source) {
 }
 
 void simulated_wake(int rank) {
-  const simgrid::s4u::ActorPtr receiver = actor_of(rank);
+  const Waiter* receiver = waiter_of(rank);
   if (!receiver) return;  // it has not waited yet: its first wait probes before it blocks
-  const char* rung = receiver->get_property(kRung);
+  const char* rung = receiver->actor->get_property(kRung);
   if (rung != nullptr && rung[0] == '1') return;  // rung already: one release is enough
-  receiver->set_property(kRung, "1");
-  reinterpret_cast<simgrid::s4u::Semaphore*>(std::stoull(receiver->get_property(kBell)))->release();
+  receiver->actor->set_property(kRung, "1");
+  receiver->bell->release();
 }
 
 }  // namespace mssp
